@@ -1,0 +1,135 @@
+"""Validate a behaviour program, run it on a simulated robot in a scenario, and collect what happened."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from genem.execution.errors import ProgramError, ProgramRejected, RunStopped
+from genem.execution.safety import DEFAULT_MIN_PERSON_DISTANCE, SafetyLayer
+from genem.execution.sandbox import Limits, Sandbox, runtime_error
+from genem.execution.signatures import describe
+from genem.execution.validator import Program, validate
+from genem.robots import robot_class
+from genem.robots.description import Skill
+from genem.sim.scenarios import get_scenario
+from genem.sim.simulator import PersonView, SimTimeExceeded, Simulator
+from genem.sim.trajectory import Trajectory
+
+SETTLE_S = 5.0  # how long background activities may play on after the program returns
+TAIL_S = 0.5
+
+
+@dataclass
+class RunResult:
+    robot: str
+    scenario: str
+    program: Program
+    params: dict[str, Any]
+    trajectory: Trajectory
+    trace: list[dict] = field(default_factory=list)
+    interventions: list[dict] = field(default_factory=list)
+    error: ProgramError | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.error is None
+
+    def called(self, skill: str) -> list[dict]:
+        return [c for c in self.trace if c["skill"] == skill]
+
+    def trace_dict(self) -> dict:
+        return {"robot": self.robot, "scenario": self.scenario, "behaviour": self.program.entry,
+                "params": self.params, "ok": self.ok, "error": self.error.model_dump() if self.error else None,
+                "duration_s": self.trajectory.duration, "calls": self.trace, "interventions": self.interventions}
+
+
+def _jsonable(value: Any) -> Any:
+    if isinstance(value, PersonView):
+        return {"person": value.id, "distance": value.distance}
+    if isinstance(value, (list, tuple)):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, dict):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if value is None or isinstance(value, (bool, int, float, str)):
+        return value
+    return describe(value)
+
+
+def check_params(program: Program, params: dict[str, Any] | None) -> dict[str, Any]:
+    """The behaviour function's defaults with ``params`` applied; each override must match its default's type."""
+    merged = dict(program.params)
+    errors = []
+    for key, value in (params or {}).items():
+        if key not in program.params:
+            errors.append(ProgramError(code="unknown-parameter", call=program.entry, argument=key,
+                                       message=f"behaviour '{program.entry}' has no parameter '{key}'; it has: "
+                                               f"{', '.join(program.params) or 'none'}",
+                                       expected=", ".join(program.params), given=key))
+            continue
+        default = program.params[key]
+        numeric = (int, float)
+        ok = (default is None or (isinstance(default, bool) and isinstance(value, bool))
+              or (not isinstance(default, bool) and isinstance(default, numeric) and isinstance(value, numeric)
+                  and not isinstance(value, bool))
+              or (isinstance(default, str) and isinstance(value, str)))
+        if not ok:
+            errors.append(ProgramError(code="parameter-type", call=program.entry, argument=key,
+                                       message=f"parameter '{key}' expects {type(default).__name__}, got "
+                                               f"{describe(value)}",
+                                       expected=type(default).__name__, given=describe(value)))
+        merged[key] = value
+    if errors:
+        raise ProgramRejected(errors)
+    return merged
+
+
+def run_program(source: str, robot: str = "mobile", scenario: str = "empty", *, name: str | None = None,
+                params: dict[str, Any] | None = None, limits: Limits | None = None,
+                min_person_distance: float = DEFAULT_MIN_PERSON_DISTANCE, learned: dict[str, Skill] | None = None,
+                rate_hz: int = 30) -> RunResult:
+    """Validate and run ``source``. Raises :class:`ProgramRejected` if it does not pass the checks;
+    a problem while running ends the run and is returned in ``RunResult.error``."""
+    body_cls = robot_class(robot)
+    world = get_scenario(scenario)
+    description = body_cls.description
+    program = validate(source, description, name=name, learned=learned)
+    merged = check_params(program, params)
+    limits = limits or Limits()
+    safety = SafetyLayer(description, min_person_distance)
+    sim = Simulator(description, world, safety, rate_hz=rate_hz, time_limit=limits.sim_time_s)
+    body = body_cls(sim)
+    trace: list[dict] = []
+    skills = {s.name: s for s in description.skills}
+
+    def call_skill(skill: Skill, bound: dict, line: int | None) -> Any:
+        entry = {"i": len(trace), "skill": skill.name, "line": line, "args": _jsonable(bound),
+                 "t_start": round(sim.t, 4)}
+        trace.append(entry)
+        before = len(safety.interventions)
+        try:
+            result = getattr(body, skill.name)(**bound)
+        finally:
+            entry["t_end"] = round(sim.t, 4)
+            entry["interventions"] = [dict(x) for x in safety.interventions[before:]]
+        entry["result"] = _jsonable(result)
+        return result
+
+    result = RunResult(robot=robot, scenario=scenario, program=program, params=merged, trajectory=sim.trajectory,
+                       trace=trace, interventions=safety.interventions)
+    sandbox = Sandbox(program, skills, call_skill, limits)
+    try:
+        sandbox.run(merged)
+    except SimTimeExceeded as e:
+        result.error = ProgramError(code="budget-time", message=str(e), line=runtime_error(e).line)
+    except RunStopped as e:
+        result.error = e.error
+    except Exception as e:  # noqa: BLE001 - any failure of untrusted code ends the run, never the host
+        result.error = runtime_error(e)
+    if result.error is None:
+        try:
+            sim.run_until(lambda: not sim.background_busy(), timeout=SETTLE_S)
+            sim.run_for(TAIL_S)
+        except SimTimeExceeded:
+            pass
+    return result

@@ -1,0 +1,28 @@
+"""Embodiments: one folder per robot with its description (config.py) and its simulated body (robot.py)."""
+
+from __future__ import annotations
+
+from genem.robots.description import Joint, Param, RobotDescription, Skill
+from genem.robots.mobile.config import DESCRIPTION as MOBILE
+from genem.robots.mobile.robot import MobileRobot
+from genem.robots.quadruped.config import DESCRIPTION as QUADRUPED
+from genem.robots.quadruped.robot import QuadrupedRobot
+from genem.robots.sim_robot import SimRobot
+
+ROBOTS: dict[str, type[SimRobot]] = {"mobile": MobileRobot, "quadruped": QuadrupedRobot}
+
+
+def load_robot(name: str) -> RobotDescription:
+    """The description of a robot by name (``mobile`` or ``quadruped``)."""
+    return robot_class(name).description
+
+
+def robot_class(name: str) -> type[SimRobot]:
+    try:
+        return ROBOTS[name]
+    except KeyError:
+        raise KeyError(f"unknown robot {name!r}; choose one of: {', '.join(ROBOTS)}") from None
+
+
+__all__ = ["ROBOTS", "MOBILE", "QUADRUPED", "Joint", "Param", "RobotDescription", "Skill", "load_robot",
+           "robot_class", "SimRobot"]
