@@ -13,6 +13,8 @@ from genem.robots.description import Param, Skill
 from genem.sim.simulator import PersonView
 
 DEFAULT_MAX_STR = 200
+TOO_LONG = "characters, too long"
+RANGE_PROBLEMS = ("below the range", "above the range", "not one of the choices")
 
 
 def describe(value: Any) -> str:
@@ -50,13 +52,13 @@ def check_value(param: Param, value: Any) -> str | None:
         if not isinstance(value, str):
             return f"{type(value).__name__}, not str"
         limit = param.max_length or DEFAULT_MAX_STR
-        return None if len(value) <= limit else f"{len(value)} characters, more than {limit}"
+        return None if len(value) <= limit else f"{len(value)} {TOO_LONG}"
     return f"unsupported parameter type {t}"
 
 
 def argument_error(skill: Skill, param: Param, value: Any, problem: str, line: int | None) -> ProgramError:
     return ProgramError(
-        code="argument-type" if "not" in problem and "range" not in problem else "argument-range",
+        code="argument-range" if problem in RANGE_PROBLEMS or problem.endswith(TOO_LONG) else "argument-type",
         message=f"{skill.name}(): argument '{param.name}' expects {param.expected()}, got {describe(value)} ({problem})",
         line=line, call=skill.name, argument=param.name, expected=param.expected(), given=describe(value))
 

@@ -65,8 +65,29 @@ def _err(code: str, node: ast.AST | None, message: str, **kw) -> ProgramError:
     return ProgramError(code=code, message=message, line=getattr(node, "lineno", None), **kw)
 
 
+_CONST_OPS = {ast.Add: lambda a, b: a + b, ast.Sub: lambda a, b: a - b, ast.Mult: lambda a, b: a * b,
+              ast.Div: lambda a, b: a / b, ast.FloorDiv: lambda a, b: a // b, ast.Mod: lambda a, b: a % b}
+
+
 def _literal(node: ast.AST) -> tuple[bool, Any]:
-    """(True, value) for a constant expression such as ``0.3``, ``-1`` or ``'red'``."""
+    """(True, value) for a constant expression such as ``0.3``, ``-1``, ``'red'`` or ``10 ** 6``.
+
+    Arithmetic on numbers is folded (so ``range(10 ** 9)`` is caught statically); a power with a
+    large exponent is left unevaluated and reported by its own check.
+    """
+    if isinstance(node, ast.BinOp) and isinstance(node.op, (*_CONST_OPS, ast.Pow)):
+        ok_a, a = _literal(node.left)
+        ok_b, b = _literal(node.right)
+        numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in (a, b))
+        if not (ok_a and ok_b and numeric):
+            return False, None
+        if isinstance(node.op, ast.Pow) and abs(b) > MAX_POW_EXPONENT:
+            return False, None
+        try:
+            value = a ** b if isinstance(node.op, ast.Pow) else _CONST_OPS[type(node.op)](a, b)
+        except (ArithmeticError, ValueError):
+            return False, None
+        return (True, value) if not isinstance(value, int) or value.bit_length() < 4096 else (False, None)
     try:
         return True, ast.literal_eval(node)
     except (ValueError, TypeError, SyntaxError, MemoryError, RecursionError):
@@ -324,6 +345,10 @@ class _Checker:
             if isinstance(f.value, ast.Name) and f.value.id == "math" and f.attr in MATH_NAMES:
                 self._check_plain_args(node, f"math.{f.attr}")
                 return None
+            if f.attr.startswith("_"):
+                self.errors.append(_err("dunder-attribute", node, f"attribute '{f.attr}' is not allowed",
+                                        given=f.attr))
+                return False
             self.errors.append(_err("method-call", node, f"calling '.{f.attr}()' is not allowed; call robot skills, "
                                                          "your own functions and helpers by name",
                                     call=f.attr, given=ast.unparse(f)[:60]))

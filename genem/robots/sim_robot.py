@@ -10,8 +10,7 @@ import math
 
 from genem.robots.common import SOUND_DURATION_S
 from genem.robots.description import RobotDescription
-from genem.sim.simulator import MoveTo, PersonView, Simulator, Track, TurnTo
-from genem.sim.world import wrap_angle
+from genem.sim.simulator import MoveTo, PersonView, Simulator, Track, TurnBy, TurnTo
 
 
 class SimRobot:
@@ -63,13 +62,7 @@ class SimRobot:
     # --- base -------------------------------------------------------------------------------------------------
 
     def rotate(self, angle: float, speed: float) -> None:
-        # Split into quarter turns so that a full turn is not wrapped into no turn at all.
-        chunks = max(1, math.ceil(abs(angle) / (math.pi / 2)))
-        yaw = self.sim.base.yaw
-        goals = []
-        for i in range(1, chunks + 1):
-            goals.append(TurnTo(wrap_angle(yaw + angle * i / chunks), speed))
-        self.sim.command_base(*goals)
+        self.sim.command_base(TurnBy(angle, speed))
         self._wait_base()
 
     def face_person(self, person: PersonView, speed: float) -> None:

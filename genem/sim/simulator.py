@@ -120,6 +120,14 @@ class TurnTo:
 
 
 @dataclass
+class TurnBy:
+    """Turn by a relative angle (which may exceed half a turn, unlike :class:`TurnTo`)."""
+
+    remaining: float
+    speed: float
+
+
+@dataclass
 class MoveTo:
     """Move to a point without turning (driving straight, backing up, or a legged robot strafing)."""
 
@@ -223,9 +231,9 @@ class Simulator:
 
     # --- base -------------------------------------------------------------------------------------------------
 
-    def command_base(self, *goals: TurnTo | MoveTo | Track) -> None:
+    def command_base(self, *goals: TurnTo | TurnBy | MoveTo | Track) -> None:
         for g in goals:
-            if isinstance(g, TurnTo):
+            if isinstance(g, (TurnTo, TurnBy)):
                 g.speed = self.guard.clamp_speed("base_turn", g.speed, self.robot.max_angular_speed, self.t)
             else:
                 g.speed = self.guard.clamp_speed("base_drive", g.speed, self.robot.max_linear_speed, self.t)
@@ -265,6 +273,11 @@ class Simulator:
         done = False
         if isinstance(goal, TurnTo):
             done = self._turn(goal.yaw, goal.speed)
+        elif isinstance(goal, TurnBy):
+            step = min(abs(goal.remaining), goal.speed * self.dt)
+            b.yaw = wrap_angle(b.yaw + math.copysign(step, goal.remaining))
+            goal.remaining -= math.copysign(step, goal.remaining)
+            done = abs(goal.remaining) < 1e-9
         elif isinstance(goal, MoveTo):
             dx, dy = goal.x - b.x, goal.y - b.y
             dist = math.hypot(dx, dy)

@@ -124,7 +124,7 @@ class PersonAgent:
         self.script = list(spec.script)
         self.index = 0
         self.action_started: float | None = None
-        self.walking = False
+        self.walking = bool(self.script) and isinstance(self.script[0], Walk)  # as perceived before the first tick
         self.waving = False
         self.speaking_until = -1.0
         self.last_said = ""

@@ -1,0 +1,205 @@
+"""The `genem` command line: a thin layer over the package (robots, scenarios, run)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any, Optional
+
+import typer
+from rich.console import Console
+from rich.syntax import Syntax
+from rich.table import Table
+
+app = typer.Typer(add_completion=False, no_args_is_help=True,
+                  help="GenEM: generative expressive robot behaviours, offline.")
+out_console = Console()
+err_console = Console(stderr=True)
+
+EXIT_FAILED_RUN = 1
+EXIT_BAD_INPUT = 2
+
+
+def fail(message: str) -> None:
+    """One clear line on stderr and exit 2."""
+    err_console.print(f"[bold red]error:[/] {message}", highlight=False, soft_wrap=True)
+    raise typer.Exit(EXIT_BAD_INPUT)
+
+
+def _parse_value(text: str) -> Any:
+    lowered = text.lower()
+    if lowered in ("true", "false"):
+        return lowered == "true"
+    for cast in (int, float):
+        try:
+            return cast(text)
+        except ValueError:
+            pass
+    return text
+
+
+def parse_sets(items: list[str]) -> dict[str, Any]:
+    params: dict[str, Any] = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip().isidentifier():
+            fail(f"--set expects NAME=VALUE, got {item!r}")
+        params[key.strip()] = _parse_value(value.strip())
+    return params
+
+
+@app.command()
+def robots(name: Optional[str] = typer.Argument(None, help="Show this robot's API as the code agent sees it.")) -> None:
+    """List the robots, or print one robot's API."""
+    from genem.robots import ROBOTS, load_robot
+
+    if name is None:
+        table = Table("robot", "description", "skills")
+        for key, cls in ROBOTS.items():
+            table.add_row(key, cls.description.summary, str(len(cls.description.skills)))
+        out_console.print(table)
+        return
+    try:
+        description = load_robot(name)
+    except KeyError as e:
+        fail(str(e.args[0]))
+    out_console.print(Syntax(description.api_listing(), "python", theme="ansi_dark", word_wrap=True))
+
+
+@app.command()
+def scenarios() -> None:
+    """List the scenarios (people and walls the robot meets)."""
+    from genem.sim.scenarios import SCENARIOS
+
+    table = Table("scenario", "people", "what happens")
+    for s in SCENARIOS.values():
+        table.add_row(s.name, str(len(s.people)), s.summary)
+    out_console.print(table)
+
+
+@app.command()
+def oracles() -> None:
+    """List the hand-authored oracle behaviours and their scenarios."""
+    from genem.oracle import BEHAVIOURS
+
+    table = Table("behaviour", "scenario", "instruction")
+    for name, info in BEHAVIOURS.items():
+        table.add_row(name, info["scenario"], info["instruction"])
+    out_console.print(table)
+
+
+def _read_program(path: Path) -> str:
+    if not path.exists():
+        fail(f"program file not found: {path}")
+    if not path.is_file():
+        fail(f"program path is not a file: {path}")
+    try:
+        data = path.read_bytes()
+    except OSError as e:
+        fail(f"cannot read {path}: {e.strerror or e}")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        fail(f"{path} is not UTF-8 text (byte {e.start}: {data[e.start:e.start + 1]!r})")
+    raise AssertionError  # unreachable
+
+
+@app.command()
+def run(
+    program: Optional[Path] = typer.Argument(None, help="Behaviour program (.py) to run."),
+    robot: str = typer.Option("mobile", "--robot", "-r", help="mobile or quadruped."),
+    scenario: Optional[str] = typer.Option(None, "--scenario", "-s", help="Scenario (default: the oracle's, or empty)."),
+    out: Path = typer.Option(Path("out/run"), "--out", "-o", help="Folder for the results."),
+    render: str = typer.Option("", "--render", help="Comma-separated clips: mp4,gif,html,png."),
+    oracle: Optional[str] = typer.Option(None, "--oracle", help="Run a built-in oracle behaviour instead of a file."),
+    name: Optional[str] = typer.Option(None, "--name", help="Name of the behaviour function (default: inferred)."),
+    set_: list[str] = typer.Option([], "--set", help="Override a behaviour parameter, NAME=VALUE (repeatable)."),
+    time_limit: float = typer.Option(60.0, "--time-limit", help="Simulated-time budget in seconds."),
+    min_distance: float = typer.Option(0.5, "--min-distance", help="Closest the base may come to a person (m)."),
+    as_json: bool = typer.Option(False, "--json", help="Print a JSON summary instead of tables."),
+) -> None:
+    """Check a behaviour program, run it in the simulator and write trajectory, trace and clips.
+
+    Exit 0 on success, 1 if the program stopped with an error while running, 2 on bad input or a rejected program.
+    """
+    from genem.execution import Limits, ProgramRejected, run_program
+    from genem.execution.artifacts import parse_formats, write_rejection, write_run
+    from genem.robots import ROBOTS
+    from genem.sim.scenarios import SCENARIOS
+
+    if robot not in ROBOTS:
+        fail(f"unknown robot {robot!r}; choose one of: {', '.join(ROBOTS)}")
+    try:
+        formats = parse_formats(render)
+    except ValueError as e:
+        fail(str(e))
+    if (program is None) == (oracle is None):
+        fail("give either a PROGRAM file or --oracle NAME (not both)")
+    if oracle is not None:
+        from genem.oracle import BEHAVIOURS, oracle_source
+
+        if oracle not in BEHAVIOURS:
+            fail(f"unknown oracle behaviour {oracle!r}; choose one of: {', '.join(BEHAVIOURS)}")
+        source = oracle_source(robot, oracle)
+        scenario = scenario or BEHAVIOURS[oracle]["scenario"]
+        name = name or oracle
+    else:
+        source = _read_program(program)
+    scenario = scenario or "empty"
+    if scenario not in SCENARIOS:
+        fail(f"unknown scenario {scenario!r}; choose one of: {', '.join(SCENARIOS)}")
+    if time_limit <= 0 or min_distance < 0:
+        fail("--time-limit must be positive and --min-distance not negative")
+    if out.exists() and not out.is_dir():
+        fail(f"output path {out} exists and is not a folder")
+    params = parse_sets(set_)
+    try:
+        result = run_program(source, robot, scenario, name=name, params=params,
+                             limits=Limits(sim_time_s=time_limit), min_person_distance=min_distance)
+    except ProgramRejected as e:
+        path = write_rejection(e.errors, out, source)
+        if as_json:
+            out_console.print_json(json.dumps({"ok": False, "stage": "validate",
+                                               "errors": [x.model_dump() for x in e.errors]}))
+        else:
+            err_console.print(f"[bold red]program rejected[/] ({len(e.errors)} error(s)):", highlight=False)
+            for err in e.errors:
+                err_console.print(f"  {err}", highlight=False, soft_wrap=True)
+            err_console.print(f"errors written to {path}", highlight=False)
+        raise typer.Exit(EXIT_BAD_INPUT)
+    files = write_run(result, out, formats)
+    _report(result, files, as_json)
+    if not result.ok:
+        raise typer.Exit(EXIT_FAILED_RUN)
+
+
+def _report(result, files: dict[str, Path], as_json: bool) -> None:
+    if as_json:
+        summary = {"ok": result.ok, "behaviour": result.program.entry, "robot": result.robot,
+                   "scenario": result.scenario, "duration_s": result.trajectory.duration,
+                   "calls": len(result.trace), "interventions": len(result.interventions),
+                   "error": result.error.model_dump() if result.error else None,
+                   "files": {k: str(v) for k, v in files.items()}}
+        out_console.print_json(json.dumps(summary))
+        return
+    table = Table("t (s)", "skill", "arguments", "line", title=f"{result.program.entry} on {result.robot} "
+                                                                  f"in {result.scenario}")
+    for call in result.trace[:60]:
+        args = ", ".join(f"{k}={v}" for k, v in call["args"].items())
+        table.add_row(f"{call['t_start']:.2f}", call["skill"], args[:70], str(call["line"]))
+    if len(result.trace) > 60:
+        table.add_row("…", f"{len(result.trace) - 60} more calls", "", "")
+    out_console.print(table)
+    for x in result.interventions:
+        out_console.print(f"[yellow]safety[/] t={x['t']:.2f}s {x['kind']}: "
+                          + ", ".join(f"{k}={v}" for k, v in x.items() if k not in ("t", "kind")), highlight=False)
+    if result.error:
+        err_console.print(f"[bold red]run stopped:[/] {result.error}", highlight=False)
+    else:
+        out_console.print(f"[green]ok[/]: {result.trajectory.duration:.1f} s simulated, {len(result.trace)} calls")
+    for fname, path in files.items():
+        out_console.print(f"  {path}", highlight=False)
+
+
+if __name__ == "__main__":
+    app()
