@@ -122,7 +122,7 @@ def run(
 
     Exit 0 on success, 1 if the program stopped with an error while running, 2 on bad input or a rejected program.
     """
-    from genem.execution import Limits, ProgramRejected, run_program
+    from genem.execution import Limits, ParameterRejected, ProgramRejected, run_program
     from genem.execution.artifacts import parse_formats, write_rejection, write_run
     from genem.robots import ROBOTS
     from genem.sim.scenarios import SCENARIOS
@@ -156,6 +156,8 @@ def run(
     try:
         result = run_program(source, robot, scenario, name=name, params=params,
                              limits=Limits(sim_time_s=time_limit), min_person_distance=min_distance)
+    except ParameterRejected as e:
+        fail("; ".join(err.message for err in e.errors))
     except ProgramRejected as e:
         path = write_rejection(e.errors, out, source)
         if as_json:

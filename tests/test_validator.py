@@ -79,6 +79,9 @@ REJECTED = [
     (HEAD + "    y = [z for z in range(3)]\n    y.__len__()\n", "dunder-attribute", "__len__"),
     (HEAD + "    y = math.os\n", "forbidden-attribute", "math.os"),
     (HEAD + "    y = (z := 3)\n", "forbidden-syntax", "walrus"),
+    (HEAD + "    w = 9\n    y = f'{x:{w}}'\n", "forbidden-syntax", "format specs"),
+    (HEAD + "    y = " + "+".join(["1"] * 12000) + "\n", "too-deep", "nested too deeply"),
+    (HEAD + "    y = " + "+".join(["x"] * 3000) + "\n", "too-deep", "nested too deeply"),
 ]
 
 
@@ -93,7 +96,7 @@ def test_hostile_program_is_rejected_with_the_right_error(source, code, fragment
     assert code in codes, info.value.errors
     err = next(e for e in info.value.errors if e.code == code)
     assert fragment in err.message
-    assert err.line is not None or code in ("no-function",)
+    assert err.line is not None or code in ("no-function", "too-deep")
 
 
 def test_corpus_is_large_enough():
@@ -147,6 +150,7 @@ RUNTIME = [
     ("say(text=str(x) * 300)\n", "argument-range"),
     ("p = nearest_person()\nlook_at_person(person=p)\n", "argument-type"),
     ("y = 1 / 0\n", "runtime-error"),
+    ("f = '%' + '99999999' + 'd'\ns = f % 1\n", "huge-string"),
     ("p = nearest_person()\nd = p.distance\n", "none-value"),
 ]
 

@@ -29,6 +29,10 @@ class ProgramRejected(Exception):
         super().__init__("; ".join(str(e) for e in errors))
 
 
+class ParameterRejected(ProgramRejected):
+    """The program is fine but a parameter override does not fit the behaviour function's parameters."""
+
+
 class RunStopped(Exception):
     """Raised inside a run to end it with a structured error (budgets, bad arguments at run time)."""
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from genem.execution.errors import ProgramError, ProgramRejected, RunStopped
+from genem.execution.errors import ParameterRejected, ProgramError, RunStopped
 from genem.execution.safety import DEFAULT_MIN_PERSON_DISTANCE, SafetyLayer
 from genem.execution.sandbox import Limits, Sandbox, runtime_error
 from genem.execution.signatures import describe
@@ -80,7 +80,7 @@ def check_params(program: Program, params: dict[str, Any] | None) -> dict[str, A
                                        expected=type(default).__name__, given=describe(value)))
         merged[key] = value
     if errors:
-        raise ProgramRejected(errors)
+        raise ParameterRejected(errors)
     return merged
 
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import ast
 import math
+import re
 import sys
 import time
 from dataclasses import dataclass, field
@@ -18,7 +19,7 @@ from typing import Any, Callable
 
 from genem.execution.errors import ProgramError, RunStopped
 from genem.execution.signatures import bind, describe
-from genem.execution.validator import MATH_NAMES, MAX_POW_EXPONENT, MAX_RANGE, Program
+from genem.execution.validator import MATH_NAMES, MAX_FORMAT_WIDTH, MAX_POW_EXPONENT, MAX_RANGE, Program
 from genem.robots.description import Skill
 from genem.sim.simulator import PersonView
 
@@ -59,6 +60,10 @@ def _stop(code: str, message: str, **kw) -> RunStopped:
     return RunStopped(ProgramError(code=code, message=message, line=_caller_line(), **kw))
 
 
+_GUARDED_OPS = {ast.Pow: "**", ast.Mult: "*", ast.Add: "+", ast.Mod: "%"}
+_FORMAT_WIDTH = re.compile(r"%[-+ #0]*(\d+)")
+
+
 class _Instrument(ast.NodeTransformer):
     """Insert budget hooks. Runs after validation, so the hooks' underscore names cannot clash."""
 
@@ -83,7 +88,7 @@ class _Instrument(ast.NodeTransformer):
 
     def visit_BinOp(self, node: ast.BinOp) -> ast.AST:
         self.generic_visit(node)
-        op = {ast.Pow: "**", ast.Mult: "*", ast.Add: "+"}.get(type(node.op))
+        op = _GUARDED_OPS.get(type(node.op))
         if op is None:
             return node
         return ast.Call(func=ast.Name("_g_binop", ast.Load()), args=[ast.Constant(op), node.left, node.right],
@@ -91,7 +96,7 @@ class _Instrument(ast.NodeTransformer):
 
     def visit_AugAssign(self, node: ast.AugAssign) -> ast.AST:
         self.generic_visit(node)
-        op = {ast.Pow: "**", ast.Mult: "*", ast.Add: "+"}.get(type(node.op))
+        op = _GUARDED_OPS.get(type(node.op))
         if op is None or not isinstance(node.target, ast.Name):
             return node
         value = ast.Call(func=ast.Name("_g_binop", ast.Load()),
@@ -153,6 +158,10 @@ class Sandbox:
                     raise _stop("huge-string", f"repeating a {type(seq).__name__} of {len(seq)} items {n} times "
                                                f"makes more than {MAX_SEQUENCE}")
             return a * b
+        if op == "%":
+            if isinstance(a, str) and any(int(w) > MAX_FORMAT_WIDTH for w in _FORMAT_WIDTH.findall(a)):
+                raise _stop("huge-string", "format width in a '%' format string is too large")
+            return a % b
         if isinstance(a, (str, list, tuple)) and isinstance(b, (str, list, tuple)) and len(a) + len(b) > MAX_SEQUENCE:
             raise _stop("huge-string", f"joining makes a {type(a).__name__} longer than {MAX_SEQUENCE}")
         return a + b

@@ -103,7 +103,10 @@ def parse(source: str, filename: str = "<behaviour>") -> ast.Module:
     except SyntaxError as e:
         raise ProgramRejected([ProgramError(code="syntax", line=e.lineno,
                                             message=f"syntax error: {e.msg}")]) from None
-    except (ValueError, RecursionError, MemoryError) as e:
+    except (RecursionError, MemoryError):
+        raise ProgramRejected([ProgramError(code="too-deep", message="program is nested too deeply to parse")]) \
+            from None
+    except ValueError as e:
         raise ProgramRejected([ProgramError(code="syntax", message=f"cannot parse program: {e}")]) from None
 
 
@@ -112,7 +115,10 @@ def validate(source: str, robot: RobotDescription, *, name: str | None = None,
     """Check ``source`` for ``robot``; return a :class:`Program` or raise :class:`ProgramRejected`."""
     tree = parse(source)
     checker = _Checker(robot, learned or {})
-    errors = checker.check_module(tree, name)
+    try:
+        errors = checker.check_module(tree, name)
+    except RecursionError:
+        errors = [ProgramError(code="too-deep", message="program is nested too deeply to check")]
     if errors:
         raise ProgramRejected(errors)
     entry = checker.entry
@@ -286,6 +292,10 @@ class _Checker:
             self.errors.append(_err("huge-number", node, "integer literal is too large", given=str(v)[:30]))
 
     def _visit_FormattedValue(self, node: ast.FormattedValue, fn, local) -> None:
+        if node.format_spec is not None and any(isinstance(n, ast.FormattedValue)
+                                                for n in ast.walk(node.format_spec)):
+            self.errors.append(_err("forbidden-syntax", node, "format specs computed at run time are not allowed"))
+            return
         spec = ast.unparse(node.format_spec) if node.format_spec is not None else ""
         if any(int(n) > MAX_FORMAT_WIDTH for n in re.findall(r"\d+", spec)):
             self.errors.append(_err("huge-string", node, f"format width in '{spec}' is too large"))
