@@ -21,10 +21,15 @@ class SimRobot:
 
     # --- helpers ----------------------------------------------------------------------------------------------
 
+    # A motion command takes at least one control tick, even if already on target, so that a polling
+    # loop of motions always advances simulated time (and meets the time budget, not only the call budget).
+
     def _wait_joints(self, names: list[str]) -> None:
+        self.sim.step()
         self.sim.run_until(lambda: self.sim.joints_settled(names))
 
     def _wait_base(self) -> None:
+        self.sim.step()
         self.sim.run_until(self.sim.base_idle)
 
     def _live(self, person: PersonView):

@@ -156,6 +156,8 @@ class PersonAgent:
                 return events
             self.index += 1
             self.action_started = None
+            if action.kind == "walk" and not self.walking:
+                continue  # a walk that needed no step takes no time
             if action.kind in ("walk", "stand", "wave", "until", "await_signal"):
                 return events  # time-consuming actions end the tick
         return events
@@ -165,14 +167,15 @@ class PersonAgent:
         if isinstance(a, Walk):
             dx, dy = a.x - self.x, a.y - self.y
             dist = math.hypot(dx, dy)
-            if dist < 1e-6:
-                return True
-            self.yaw = math.atan2(dy, dx)
             step = a.speed * dt
-            self.walking = True
-            if dist <= step:
+            if dist <= step + 1e-6:  # arrive this tick (float drift must not leave a sliver for the next)
+                if dist > 1e-9:
+                    self.yaw = math.atan2(dy, dx)
+                    self.walking = True
                 self.x, self.y = a.x, a.y
                 return True
+            self.yaw = math.atan2(dy, dx)
+            self.walking = True
             self.x += dx / dist * step
             self.y += dy / dist * step
             return False
