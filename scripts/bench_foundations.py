@@ -15,6 +15,7 @@ from pathlib import Path
 
 from genem.execution import run_program
 from genem.oracle import BEHAVIOURS, oracle_source
+from genem.sim.trajectory import Trajectory
 
 
 def bench_simulation(repeats: int) -> None:
@@ -36,30 +37,34 @@ def bench_simulation(repeats: int) -> None:
           f"(target >= 200x)")
 
 
-def bench_render() -> None:
+def first_seconds(traj: Trajectory, seconds: float) -> Trajectory:
+    """The first ``seconds`` of a trajectory."""
+    n = int(round(seconds * traj.rate_hz)) + 1
+    if len(traj.t) < n:
+        raise SystemExit(f"the run lasts {traj.duration:.1f} s, shorter than {seconds} s")
+    data = traj.to_dict()
+    data["t"] = data["t"][:n]
+    data["channels"] = {k: v[:n] for k, v in data["channels"].items()}
+    data["people"] = {pid: {k: v[:n] for k, v in rec.items()} for pid, rec in data["people"].items()}
+    return Trajectory.from_dict(data)
+
+
+def bench_render(repeats: int) -> None:
     from genem.sim.render import render
 
-    for robot, behaviour in (("mobile", "attention"), ("quadruped", "attention")):
-        info = BEHAVIOURS[behaviour]
-        result = run_program(oracle_source(robot, behaviour), robot, info["scenario"], name=behaviour)
-        traj = result.trajectory
-        # cut or pad to exactly 10 s
-        n = 10 * traj.rate_hz + 1
-        while len(traj.t) < n:
-            traj.t.append(round(traj.t[-1] + 1 / traj.rate_hz, 4))
-            for values in traj.channels.values():
-                values.append(values[-1])
-            for person in traj.people.values():
-                for values in person.values():
-                    values.append(values[-1])
-        traj.t = traj.t[:n]
-        traj.channels = {k: v[:n] for k, v in traj.channels.items()}
-        traj.people = {p: {k: v[:n] for k, v in d.items()} for p, d in traj.people.items()}
+    behaviour = "teach"  # a person, speech captions, lights and motion: the busiest clip
+    for robot in ("mobile", "quadruped"):
+        result = run_program(oracle_source(robot, behaviour), robot, BEHAVIOURS[behaviour]["scenario"],
+                             name=behaviour)
+        traj = first_seconds(result.trajectory, 10.0)
+        times = []
         with tempfile.TemporaryDirectory() as tmp:
-            start = time.perf_counter()
-            render(traj, Path(tmp), {"mp4"}, width=320, height=240, fps=30)
-            elapsed = time.perf_counter() - start
-        print(f"render {robot:10} 10 s clip, 320x240 @ 30 fps (mp4): {elapsed:.2f} s (target <= 3 s)")
+            for _ in range(repeats):
+                start = time.perf_counter()
+                render(traj, Path(tmp), {"mp4"}, width=320, height=240, fps=30)
+                times.append(time.perf_counter() - start)
+        print(f"render {robot:10} 10 s clip, 320x240 @ 30 fps (mp4): best {min(times):.2f} s, "
+              f"median {statistics.median(times):.2f} s (target <= 3 s)")
 
 
 def main() -> None:
@@ -70,7 +75,7 @@ def main() -> None:
     print(f"machine: {os.cpu_count()} cores")
     bench_simulation(args.repeats)
     if not args.no_render:
-        bench_render()
+        bench_render(min(args.repeats, 3))
 
 
 if __name__ == "__main__":
