@@ -61,9 +61,12 @@ def _write_json(path: Path, data: object) -> None:
 
 
 def write_run(result: RunResult, out: Path, formats: set[str] | None = None, *, width: int = 320,
-              height: int = 240, fps: int = 30) -> dict[str, Path]:
-    """Write trajectory.json, trajectory.csv, trace.json, program.py and the requested clips into ``out``."""
+              height: int = 240, fps: int = 30, extra: dict[str, str] | None = None) -> dict[str, Path]:
+    """Write trajectory.json, trajectory.csv, trace.json, program.py, the requested clips and any ``extra``
+    text files (name -> content) into ``out``."""
     with atomic_dir(out) as tmp:
+        for name, text in (extra or {}).items():
+            (tmp / name).write_text(text, encoding="utf-8")
         result.trajectory.save(tmp / "trajectory.json")
         result.trajectory.save_csv(tmp / "trajectory.csv")
         _write_json(tmp / "trace.json", result.trace_dict())

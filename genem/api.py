@@ -1,0 +1,28 @@
+"""The Python API: ``GenEM(robot="mobile").generate("Nod your head")`` returns a :class:`Behaviour`."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from genem.llm import LLM, make_backend
+from genem.pipeline.behaviour import Behaviour
+from genem.pipeline.session import Session
+
+
+def default_strategy(backend: str) -> str:
+    """Copy-and-adapt for the small embedded model (and replays of it); whole programs for remote models."""
+    return "write" if backend == "openai" else "adapt"
+
+
+class GenEM:
+    def __init__(self, robot: str = "mobile", *, backend: str | LLM = "local", model: str | None = None,
+                 mode: str = "modular", strategy: str | None = None, samples: int = 1, max_repairs: int = 3,
+                 base_url: str | None = None, api_key: str | None = None, replay: str | Path | None = None,
+                 record: str | Path | None = None, constrained: bool = True):
+        self.llm = backend if not isinstance(backend, str) else make_backend(
+            backend, model=model, base_url=base_url, api_key=api_key, replay=replay, record=record)
+        self.session = Session(robot, self.llm, mode=mode, strategy=strategy or default_strategy(self.llm.name),
+                               samples=samples, max_repairs=max_repairs, constrained=constrained)
+
+    def generate(self, instruction: str, scenario: str | None = None, on_stage=None) -> Behaviour:
+        return self.session.generate(instruction, scenario, on_stage)

@@ -1,0 +1,170 @@
+"""Agent 3, code generation: (l_in, h_exp, r_exp, skills, examples) -> parametrized code c.
+
+Two strategies, because correctness must not rest on model size:
+
+* ``write``: the model writes the whole program under a grammar derived from the robot description,
+  with the closest worked examples as few-shot turns (for capable models, local or remote).
+* ``adapt``: copy-and-adapt. The closest example's program is copied and the model chooses the values
+  of its parameters, as a JSON object under a grammar with exactly those keys (and, where a parameter
+  feeds a skill argument with fixed choices, only those choices). A 135M model cannot write sound
+  programs, but it can do this; the program's structure then comes from a careful example.
+"""
+
+from __future__ import annotations
+
+import ast
+import json
+from dataclasses import dataclass
+from typing import Any, Callable
+
+from genem.execution.validator import validate
+from genem.llm.base import Message
+from genem.pipeline.examples import Example
+from genem.pipeline.grammars import code_grammar
+from genem.pipeline.parsing import HumanExpression, RobotProcedure, extract_code, parse_params
+from genem.pipeline.prompts import fill, prompt
+from genem.robots.description import RobotDescription, Skill
+
+STRATEGIES = ("adapt", "write")
+
+
+@dataclass
+class CodeTask:
+    """One code-generation request: the session asks it, checks the code and, on errors, asks again."""
+
+    agent: str
+    messages: list[Message]
+    grammar: str | None
+    parse: Callable[[str], Any]
+    to_code: Callable[[Any], str]
+    max_tokens: int
+    example: str | None = None  # the worked example adapted, if any
+
+
+def _question(instruction: str, h_exp: str | None, r_exp: str | None) -> str:
+    parts = [f"Instruction: {instruction}"]
+    if h_exp:
+        parts.append(f"Human expression: {h_exp}")
+    if r_exp:
+        parts.append(f"Procedure:\n{r_exp}")
+    return "\n".join(parts)
+
+
+# --- write ------------------------------------------------------------------------------------------------------
+
+
+def write_messages(instruction: str, human: HumanExpression | None, procedure: RobotProcedure | None,
+                   robot: RobotDescription, examples: list[Example], system: str = "codegen",
+                   api: str | None = None) -> list[Message]:
+    convo = [Message(role="system", content=fill(system, api=api or robot.api_listing()))]
+    for e in reversed(examples):
+        r = e.robots[robot.name]
+        convo.append(Message(role="user", content=_question(e.instruction, human and e.h_exp,
+                                                            procedure and r.r_exp)))
+        convo.append(Message(role="assistant", content=r.code))
+    convo.append(Message(role="user", content=_question(instruction, human and human.h_exp,
+                                                        procedure and procedure.r_exp)))
+    return convo
+
+
+def write_task(messages: list[Message], robot: RobotDescription, *, learned: list[Skill] | None = None,
+               constrained: bool = True, agent: str = "codegen") -> CodeTask:
+    return CodeTask(agent=agent, messages=messages, grammar=code_grammar(robot, learned) if constrained else None,
+                    parse=extract_code, to_code=lambda code: code, max_tokens=900)
+
+
+# --- adapt ------------------------------------------------------------------------------------------------------
+
+
+def example_parameters(code: str, robot: RobotDescription, name: str) -> tuple[dict, dict[str, list[str]]]:
+    """The behaviour function's defaults, and for each parameter passed straight to a skill argument with
+    fixed choices, those choices."""
+    program = validate(code, robot, name=name)
+    skills = {s.name: s for s in robot.skills}
+    choices: dict[str, list[str]] = {}
+    for node in ast.walk(program.tree):
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in skills:
+            for kw in node.keywords:
+                param = skills[node.func.id].param(kw.arg or "")
+                if param and param.choices and isinstance(kw.value, ast.Name) and kw.value.id in program.params:
+                    choices[kw.value.id] = list(param.choices)
+    return program.params, choices
+
+
+def params_grammar(defaults: dict, choices: dict[str, list[str]]) -> str:
+    """A JSON object with exactly these keys, in order, each with a value of its default's type."""
+    pairs = []
+    for key, default in defaults.items():
+        if key in choices:
+            value = "(" + " | ".join('"\\"' + c + '\\""' for c in choices[key]) + ")"
+        elif isinstance(default, bool):
+            value = '("true" | "false")'
+        elif isinstance(default, int):
+            value = "int"
+        elif isinstance(default, float):
+            value = "num"
+        elif isinstance(default, str):
+            value = "str"
+        else:
+            value = '("null" | num | str)'
+        pairs.append(f'"\\"{key}\\": " {value}')
+    body = ' ", " '.join(pairs) if pairs else '""'
+    return "\n".join([f'root ::= "{{" {body} "}}"', r'int ::= "-"? [0-9]+', r'num ::= "-"? [0-9]+ ("." [0-9]+)?',
+                      r'str ::= "\"" [^"\\\n]* "\""', ""])
+
+
+def apply_parameters(code: str, name: str, values: dict) -> str:
+    """``code`` with the behaviour function's defaults replaced by ``values`` (formatting and comments kept)."""
+    tree = ast.parse(code)
+    fn = next(n for n in tree.body if isinstance(n, ast.FunctionDef) and n.name == name)
+    args = fn.args.args[len(fn.args.args) - len(fn.args.defaults):] + fn.args.kwonlyargs
+    defaults = list(fn.args.defaults) + list(fn.args.kw_defaults)
+    lines = code.splitlines(keepends=True)
+    offsets = [0]
+    for line in lines:
+        offsets.append(offsets[-1] + len(line.encode("utf-8")))
+    data = code.encode("utf-8")
+    edits = []
+    for arg, node in zip(args, defaults):
+        if node is None or arg.arg not in values:
+            continue
+        start = offsets[node.lineno - 1] + node.col_offset
+        end = offsets[node.end_lineno - 1] + node.end_col_offset
+        edits.append((start, end, repr(values[arg.arg]).encode("utf-8")))
+    for start, end, text in sorted(edits, reverse=True):
+        data = data[:start] + text + data[end:]
+    return data.decode("utf-8")
+
+
+def signature(code: str, name: str) -> str:
+    """The behaviour function's ``def`` line and docstring: all the adapt prompt needs to show."""
+    tree = ast.parse(code)
+    fn = next(n for n in tree.body if isinstance(n, ast.FunctionDef) and n.name == name)
+    head = code.splitlines()[fn.lineno - 1: fn.body[0].lineno - 1]
+    return "\n".join([*head, f'    """{ast.get_docstring(fn) or ""}"""'])
+
+
+def adapt_messages(instruction: str, procedure: RobotProcedure | None, example: Example, robot: RobotDescription,
+                   defaults: dict) -> list[Message]:
+    r = example.robots[robot.name]
+    shown = fill("adapt_example", example_instruction=example.instruction, procedure=r.r_exp,
+                 example_code=signature(r.code, example.name), defaults=json.dumps(defaults))
+    question = fill("adapt_question", instruction=instruction, procedure=procedure.r_exp if procedure else "(none)")
+    return [Message(role="system", content=prompt("adapt")), Message(role="user", content=shown),
+            Message(role="assistant", content=json.dumps(defaults)), Message(role="user", content=question)]
+
+
+def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Example, robot: RobotDescription, *,
+               constrained: bool = True, agent: str = "codegen") -> CodeTask:
+    code = example.robots[robot.name].code
+    defaults, choices = example_parameters(code, robot, example.name)
+
+    def to_code(values: dict) -> str:
+        typed = {k: (float(v) if isinstance(defaults.get(k), float) and isinstance(v, int) else v)
+                 for k, v in values.items()}
+        return apply_parameters(code, example.name, typed)
+
+    return CodeTask(agent=agent, messages=adapt_messages(instruction, procedure, example, robot, defaults),
+                    grammar=params_grammar(defaults, choices) if constrained else None,
+                    parse=lambda text: parse_params(text, defaults), to_code=to_code, max_tokens=200,
+                    example=example.name)

@@ -1,0 +1,123 @@
+"""The bank of worked examples: retrieved few-shot examples for the pipeline's prompts.
+
+Each ``<name>.toml`` in this package is one social situation worked through the whole GenEM chain:
+the instruction ``l_in`` and the scenario it is performed in, the human expressive motion
+``h = [h_cot, h_exp]``, and per robot the robot expressive motion ``r = [r_cot, r_exp]`` and the
+parametrised behaviour program (its function is named after the example). For the paper's twelve
+benchmark behaviours a robot table names its ``oracle`` program instead of carrying ``code``; the
+loader fills the code from :func:`genem.oracle.oracle_source`.
+
+``paraphrases.toml`` holds labelled rewordings of every example's instruction (``[[case]]`` tables with
+``text`` and ``expected``), used to measure how well a retriever finds the right example.
+
+The files are read with :mod:`importlib.resources`, so they ship inside a wheel.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from functools import cache
+from importlib import resources
+
+from pydantic import BaseModel, ConfigDict
+
+from genem.oracle import oracle_source
+from genem.robots import ROBOTS
+
+PARAPHRASES_FILE = "paraphrases.toml"
+_TOP_FIELDS = ("name", "instruction", "scenario", "h_cot", "h_exp")
+_ROBOT_FIELDS = ("r_cot", "r_exp")
+
+
+class RobotExample(BaseModel):
+    """One robot's half of an example: its reasoning, its numbered procedure and its program."""
+
+    model_config = ConfigDict(frozen=True)
+
+    r_cot: str
+    r_exp: str
+    code: str
+    oracle: str | None = None  # the oracle behaviour the code was taken from, if any
+
+
+class Example(BaseModel):
+    """A worked example: instruction, scenario, human expressive motion and one entry per robot."""
+
+    model_config = ConfigDict(frozen=True)
+
+    name: str
+    instruction: str
+    scenario: str
+    h_cot: str
+    h_exp: str
+    robots: dict[str, RobotExample]
+
+    @property
+    def is_oracle(self) -> bool:
+        """Whether this is one of the paper's benchmark behaviours (its code comes from the oracle animator)."""
+        return any(r.oracle is not None for r in self.robots.values())
+
+
+def _parse_robot(source: str, robot: str, table: dict) -> RobotExample:
+    missing = [f for f in _ROBOT_FIELDS if not str(table.get(f, "")).strip()]
+    if missing:
+        raise ValueError(f"{source}: [{robot}] lacks {', '.join(missing)}")
+    has_code, has_oracle = "code" in table, "oracle" in table
+    if has_code == has_oracle:
+        raise ValueError(f"{source}: [{robot}] needs exactly one of 'code' and 'oracle'")
+    unknown = sorted(set(table) - {*_ROBOT_FIELDS, "code", "oracle"})
+    if unknown:
+        raise ValueError(f"{source}: [{robot}] has unknown keys {', '.join(unknown)}")
+    oracle = table.get("oracle")
+    code = oracle_source(robot, oracle) if oracle is not None else table["code"]
+    return RobotExample(r_cot=table["r_cot"].strip(), r_exp=table["r_exp"].strip(), code=code.strip() + "\n",
+                        oracle=oracle)
+
+
+def _parse_example(stem: str, data: dict) -> Example:
+    source = f"{stem}.toml"
+    missing = [f for f in _TOP_FIELDS if not str(data.get(f, "")).strip()]
+    if missing:
+        raise ValueError(f"{source}: lacks {', '.join(missing)}")
+    if data["name"] != stem:
+        raise ValueError(f"{source}: name {data['name']!r} differs from the file name")
+    robot_tables = {k: v for k, v in data.items() if isinstance(v, dict)}
+    unknown = sorted(set(robot_tables) - set(ROBOTS))
+    if unknown:
+        raise ValueError(f"{source}: unknown robots {', '.join(unknown)}; choose from {', '.join(ROBOTS)}")
+    if not robot_tables:
+        raise ValueError(f"{source}: no robot tables")
+    robots = {robot: _parse_robot(source, robot, robot_tables[robot]) for robot in ROBOTS if robot in robot_tables}
+    return Example(name=stem, instruction=data["instruction"].strip(), scenario=data["scenario"].strip(),
+                   h_cot=data["h_cot"].strip(), h_exp=data["h_exp"].strip(), robots=robots)
+
+
+@cache
+def _examples() -> tuple[Example, ...]:
+    files = sorted((f for f in resources.files(__name__).iterdir()
+                    if f.name.endswith(".toml") and f.name != PARAPHRASES_FILE), key=lambda f: f.name)
+    return tuple(_parse_example(f.name[: -len(".toml")], tomllib.loads(f.read_text(encoding="utf-8")))
+                 for f in files)
+
+
+def load_examples() -> list[Example]:
+    """Every worked example, sorted by name (read once, then cached)."""
+    return list(_examples())
+
+
+@cache
+def _paraphrases() -> tuple[tuple[str, str], ...]:
+    text = resources.files(__name__).joinpath(PARAPHRASES_FILE).read_text(encoding="utf-8")
+    cases = tomllib.loads(text).get("case", [])
+    for i, case in enumerate(cases):
+        if not str(case.get("text", "")).strip() or not str(case.get("expected", "")).strip():
+            raise ValueError(f"{PARAPHRASES_FILE}: case {i + 1} needs 'text' and 'expected'")
+    return tuple((case["text"].strip(), case["expected"].strip()) for case in cases)
+
+
+def load_paraphrases() -> list[tuple[str, str]]:
+    """The labelled paraphrases as ``(text, expected example name)`` pairs, in file order (cached)."""
+    return list(_paraphrases())
+
+
+__all__ = ["Example", "RobotExample", "load_examples", "load_paraphrases"]

@@ -1,0 +1,60 @@
+"""Ranking worked examples by relevance to an instruction (lexical BM25, no model needed).
+
+Why BM25: it needs nothing beyond numpy, is instant on a laptop, and on the labelled paraphrase set it
+is measured against the alternative by ``scripts/bench_retrieval.py``. The text of an example that is
+indexed is its instruction plus the human expression (and, for the procedure and code stages, the
+robot procedure), so a query that shares no word with the instruction can still meet its reasoning.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Iterable, Sequence
+
+from rank_bm25 import BM25Okapi
+
+from genem.pipeline.examples import Example
+
+_STOP = set("""a an the and or but of to in on at by for with from as is are was were be been being it its this that
+these those you your i me my we our they them their he she his her do does did not no can cannot can't will would
+should could just so if then than there here when while what which who whom how into over under up down out off
+again very too also only own same such each other some any all both few more most s t""".split())
+_WORD = re.compile(r"[a-z]+")
+
+
+def _stem(word: str) -> str:
+    for suffix in ("ing", "ed", "es", "s", "ly"):
+        if word.endswith(suffix) and len(word) - len(suffix) >= 3:
+            return word[: -len(suffix)]
+    return word
+
+
+def tokenize(text: str) -> list[str]:
+    return [_stem(w) for w in _WORD.findall(text.lower()) if w not in _STOP]
+
+
+class ExampleIndex:
+    """BM25 over the examples; ``fields`` picks what text of each example is indexed."""
+
+    def __init__(self, examples: Sequence[Example], robot: str | None = None, with_procedure: bool = False):
+        self.examples = [e for e in examples if robot is None or robot in e.robots]
+        docs = []
+        for e in self.examples:
+            text = f"{e.name.replace('_', ' ')} {e.instruction} {e.h_exp}"
+            if with_procedure and robot is not None:
+                text += " " + e.robots[robot].r_exp
+            docs.append(tokenize(text) or ["_"])
+        self.bm25 = BM25Okapi(docs)
+
+    def rank(self, query: str | list[tuple[str, float]], k: int = 3, exclude: Iterable[str] = ()) -> list[Example]:
+        """The ``k`` best examples for ``query``: a text, or weighted texts whose normalised scores are summed
+        (so the instruction can count more than a model's own, possibly rambling, reasoning)."""
+        skip = set(exclude)
+        parts = [(query, 1.0)] if isinstance(query, str) else query
+        scores = [0.0] * len(self.examples)
+        for text, weight in parts:
+            raw = self.bm25.get_scores(tokenize(text) or ["_"])
+            top = max(raw) if len(raw) and max(raw) > 0 else 1.0
+            scores = [s + weight * r / top for s, r in zip(scores, raw)]
+        order = sorted(range(len(self.examples)), key=lambda i: (-scores[i], i))
+        return [self.examples[i] for i in order if self.examples[i].name not in skip][:k]

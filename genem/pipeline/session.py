@@ -1,0 +1,189 @@
+"""The session: chains the agents, checks and dry-runs the code, repairs it, keeps the best candidate.
+
+Modular mode (the paper's GenEM): instruction agent -> procedure agent -> code agent. End-to-end mode (the
+paper's ablation): one call from instruction to code with the same examples. Each candidate program is
+validated and run in the simulator; validation or run errors go back to the code agent (at most
+``max_repairs`` times); with ``samples`` > 1 the critic's best candidate is kept.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+from genem.execution import Limits, ProgramRejected, run_program
+from genem.execution.errors import ProgramError
+from genem.execution.runner import RunResult
+from genem.llm.base import LLM, Message
+from genem.pipeline import codegen, end_to_end, instruction, procedure
+from genem.pipeline.agent import StageFailed, ask
+from genem.pipeline.behaviour import Behaviour, BehaviourRecord, Candidate, CodeAttempt, Round
+from genem.pipeline.codegen import CodeTask
+from genem.pipeline.critic import critique
+from genem.pipeline.examples import Example, load_examples
+from genem.pipeline.parsing import procedure_skills
+from genem.pipeline.prompts import fill
+from genem.pipeline.retrieval import ExampleIndex
+from genem.robots import load_robot
+from genem.sim.scenarios import SCENARIOS
+
+MODES = ("modular", "end-to-end")
+MAX_INSTRUCTION_CHARS = 2000
+REASONING_WEIGHT = 0.3  # how much the model's own h_exp / r_exp count in retrieval, next to the instruction
+
+
+class BadInstruction(ValueError):
+    pass
+
+
+def check_instruction(text: str) -> str:
+    text = (text or "").strip()
+    if not text:
+        raise BadInstruction("the instruction is empty")
+    if len(text) > MAX_INSTRUCTION_CHARS:
+        raise BadInstruction(f"the instruction is {len(text)} characters long; at most {MAX_INSTRUCTION_CHARS}")
+    return text
+
+
+@dataclass
+class Session:
+    robot_name: str
+    llm: LLM
+    mode: str = "modular"
+    strategy: str = "adapt"
+    samples: int = 1
+    max_repairs: int = 3
+    k: int = 3
+    constrained: bool = True
+    exclude: tuple[str, ...] = ()  # example names to leave out (leave-one-out benchmarks)
+    limits: Limits = field(default_factory=Limits)
+    examples: list[Example] | None = None
+
+    def __post_init__(self) -> None:
+        if self.mode not in MODES:
+            raise ValueError(f"unknown mode {self.mode!r}; choose one of: {', '.join(MODES)}")
+        if self.strategy not in codegen.STRATEGIES:
+            raise ValueError(f"unknown code strategy {self.strategy!r}; choose one of: {', '.join(codegen.STRATEGIES)}")
+        self.robot = load_robot(self.robot_name)
+        bank = [e for e in (self.examples or load_examples()) if self.robot.name in e.robots]
+        self.by_instruction = ExampleIndex(bank)
+        self.by_robot = ExampleIndex(bank, robot=self.robot.name, with_procedure=True)
+
+    # --- public --------------------------------------------------------------------------------------------
+
+    def generate(self, text: str, scenario: str | None = None, on_stage=None) -> Behaviour:
+        """Run the pipeline on an instruction; always returns a Behaviour (check ``.ok`` and ``.error``)."""
+        record = BehaviourRecord(instruction=text or "", robot=self.robot.name, scenario=scenario, mode=self.mode,
+                                 strategy=self.strategy, backend=self.llm.name, model=self.llm.model)
+        rnd = Round(index=0, text=text or "")
+        record.rounds.append(rnd)
+        started = time.perf_counter()
+        result = None
+        try:
+            text = check_instruction(text)
+            if scenario is not None and scenario not in SCENARIOS:
+                raise BadInstruction(f"unknown scenario {scenario!r}; choose one of: {', '.join(SCENARIOS)}")
+            result = self._round(rnd, text, scenario, record, on_stage or (lambda *a: None))
+        except BadInstruction as e:
+            rnd.error, rnd.error_kind = str(e), "input"
+        except StageFailed as e:
+            rnd.stages[e.record.agent] = e.record
+            rnd.error, rnd.error_kind = str(e), "llm"
+        rnd.seconds = round(time.perf_counter() - started, 3)
+        return Behaviour(record, result)
+
+    # --- stages --------------------------------------------------------------------------------------------
+
+    def _round(self, rnd: Round, text: str, scenario: str | None, record: BehaviourRecord, on_stage):
+        exclude = set(self.exclude)
+        h = r = None
+        if self.mode == "modular":
+            ex = self.by_instruction.rank(text, self.k, exclude)
+            rnd.retrieved["instruction"] = [e.name for e in ex]
+            h, rnd.stages["instruction"] = instruction.run(self.llm, text, ex, constrained=self.constrained)
+            rnd.h = h.model_dump()
+            on_stage("instruction", rnd)
+            ex = self.by_robot.rank([(text, 1.0), (h.h_exp, REASONING_WEIGHT)], self.k, exclude)
+            rnd.retrieved["procedure"] = [e.name for e in ex]
+            r, rnd.stages["procedure"] = procedure.run(self.llm, text, h, self.robot, ex,
+                                                       constrained=self.constrained)
+            rnd.r = r.model_dump()
+            on_stage("procedure", rnd)
+            query = [(text, 1.0), (h.h_exp, REASONING_WEIGHT), (r.r_exp, REASONING_WEIGHT)]
+        else:
+            query = [(text, 1.0)]
+        pool = max(self.samples, 2)
+        code_examples = self.by_robot.rank(query, pool, exclude) if self.mode == "modular" else \
+            self.by_instruction.rank(query, pool, exclude)
+        rnd.retrieved["codegen"] = [e.name for e in code_examples]
+        scenario = scenario or code_examples[0].scenario
+        record.scenario = scenario
+        wanted = r.skills if r is not None else []
+        best: tuple[float, int, RunResult | None] | None = None
+        for i in range(self.samples):
+            task = self._task(text, h, r, code_examples, i)
+            try:
+                cand, result = self._candidate(i, task, scenario, seed=i)
+            except StageFailed as e:  # this candidate's answers were unusable; others may still work
+                cand, result = Candidate(index=i, example=task.example,
+                                         attempts=[CodeAttempt(code=None, stage=e.record)]), None
+            cand.critique = critique(result, wanted)
+            rnd.candidates.append(cand)
+            if best is None or cand.critique.score > best[0]:
+                best = (cand.critique.score, i, result)
+        assert best is not None
+        rnd.chosen = best[1]
+        chosen = rnd.candidates[best[1]]
+        rnd.code, rnd.ok = chosen.code, chosen.ok
+        if chosen.attempts:
+            rnd.stages[chosen.attempts[-1].stage.agent] = chosen.attempts[-1].stage
+        on_stage("code", rnd)
+        if not chosen.ok:
+            last = chosen.attempts[-1] if chosen.attempts else None
+            rnd.error_kind = "code"
+            rnd.error = "no candidate program passed the checks" + (
+                f": {'; '.join(str(e) for e in last.errors)}" if last and last.errors else "")
+        result = best[2]
+        if result is not None:
+            rnd.run = {"ok": result.ok, "duration_s": result.trajectory.duration, "calls": len(result.trace),
+                       "interventions": len(result.interventions)}
+        return result
+
+    def _task(self, text, h, r, examples: list[Example], i: int) -> CodeTask:
+        if self.mode == "end-to-end":
+            ordered = examples[i % len(examples):] + examples[:i % len(examples)]
+            return end_to_end.task(text, self.robot, ordered, self.strategy, constrained=self.constrained)
+        if self.strategy == "adapt":
+            return codegen.adapt_task(text, r, examples[i % len(examples)], self.robot, constrained=self.constrained)
+        messages = codegen.write_messages(text, h, r, self.robot, examples[:2])
+        return codegen.write_task(messages, self.robot, constrained=self.constrained)
+
+    def _candidate(self, index: int, task: CodeTask, scenario: str, seed: int) -> tuple[Candidate, RunResult | None]:
+        cand = Candidate(index=index, example=task.example)
+        messages = list(task.messages)
+        result = None
+        for attempt in range(self.max_repairs + 1):
+            value, stage = ask(self.llm, task.agent, messages, task.parse, grammar=task.grammar,
+                               max_tokens=task.max_tokens, seed=seed * 100 + attempt,
+                               temperature=0.0 if index == 0 else 0.7)
+            code = task.to_code(value)
+            errors, result = self._check(code, scenario)
+            cand.attempts.append(CodeAttempt(code=code, stage=stage, errors=errors))
+            cand.code = code
+            if not errors:
+                cand.ok = True
+                return cand, result
+            messages = [*messages, Message(role="assistant", content=stage.attempts[-1].raw),
+                        Message(role="user", content=fill("repair", errors="\n".join(f"- {e}" for e in errors)))]
+        return cand, result
+
+    def _check(self, code: str, scenario: str) -> tuple[list[ProgramError], RunResult | None]:
+        """Validate and dry-run; the errors (if any) are what the repair loop sends back."""
+        try:
+            result = run_program(code, self.robot.name, scenario, limits=self.limits)
+        except ProgramRejected as e:
+            return e.errors, None
+        return ([result.error] if result.error else []), result
+
+
+__all__ = ["Session", "BadInstruction", "MODES", "procedure_skills"]
