@@ -24,5 +24,5 @@ class GenEM:
         self.session = Session(robot, self.llm, mode=mode, strategy=strategy or default_strategy(self.llm.name),
                                samples=samples, max_repairs=max_repairs, constrained=constrained)
 
-    def generate(self, instruction: str, scenario: str | None = None, on_stage=None) -> Behaviour:
-        return self.session.generate(instruction, scenario, on_stage)
+    def generate(self, instruction: str, scenario: str | None = None, on_stage=None, seed: int = 0) -> Behaviour:
+        return self.session.generate(instruction, scenario, on_stage, seed)

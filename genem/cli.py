@@ -175,6 +175,97 @@ def run(
         raise typer.Exit(EXIT_FAILED_RUN)
 
 
+@app.command()
+def generate(
+    instruction: str = typer.Argument(..., help="What the robot should express, or the social situation."),
+    robot: str = typer.Option("mobile", "--robot", "-r", help="mobile or quadruped."),
+    scenario: Optional[str] = typer.Option(None, "--scenario", "-s", help="Scenario (default: the one that fits)."),
+    backend: str = typer.Option("local", "--backend", "-b", help="local, openai or replay."),
+    model: Optional[str] = typer.Option(None, "--model", "-m", help="GGUF path (local) or model name (openai)."),
+    base_url: Optional[str] = typer.Option(None, "--base-url", help="OpenAI-compatible server (or OPENAI_BASE_URL)."),
+    api_key: Optional[str] = typer.Option(None, "--api-key", help="API key (or OPENAI_API_KEY)."),
+    replay: Optional[Path] = typer.Option(None, "--replay", help="Transcript to play back (backend replay)."),
+    record: Optional[Path] = typer.Option(None, "--record", help="Write every LLM call to this transcript."),
+    mode: str = typer.Option("modular", "--mode", help="modular (the four agents) or end-to-end (one call)."),
+    strategy: Optional[str] = typer.Option(None, "--strategy", help="adapt (copy-and-adapt) or write (whole "
+                                           "programs); default: adapt for local, write for openai."),
+    samples: int = typer.Option(1, "--samples", "-n", help="Candidates to generate; the critic keeps the best."),
+    max_repairs: int = typer.Option(3, "--max-repairs", help="Repair attempts after a rejected program."),
+    out: Path = typer.Option(Path("out/behaviour"), "--out", "-o", help="Folder for the results."),
+    render: str = typer.Option("", "--render", help="Comma-separated clips: mp4,gif,html,png."),
+    as_json: bool = typer.Option(False, "--json", help="Print a JSON summary instead of the stages."),
+) -> None:
+    """Generate an expressive behaviour from language, run it in the simulator and save everything.
+
+    Exit 0 on success, 1 if no working program came out, 2 on bad input (the record is still written).
+    """
+    from genem.api import GenEM
+    from genem.execution.artifacts import parse_formats
+    from genem.llm import BACKENDS, LLMError
+    from genem.pipeline.behaviour import Behaviour, BehaviourRecord, Round
+    from genem.pipeline.session import MODES
+    from genem.robots import ROBOTS
+
+    def give_up(message: str) -> None:
+        rec = BehaviourRecord(instruction=instruction, robot=robot, scenario=scenario, mode=mode,
+                              strategy=strategy or "", backend=backend, model=model or "")
+        rec.rounds.append(Round(index=0, text=instruction, error=message, error_kind="input"))
+        if not (out.exists() and not out.is_dir()):
+            Behaviour(rec, None).save(out)
+        fail(message)
+
+    if robot not in ROBOTS:
+        give_up(f"unknown robot {robot!r}; choose one of: {', '.join(ROBOTS)}")
+    if backend not in BACKENDS:
+        give_up(f"unknown backend {backend!r}; choose one of: {', '.join(BACKENDS)}")
+    if mode not in MODES:
+        give_up(f"unknown mode {mode!r}; choose one of: {', '.join(MODES)}")
+    if samples < 1 or max_repairs < 0:
+        give_up("--samples must be at least 1 and --max-repairs not negative")
+    try:
+        formats = parse_formats(render)
+    except ValueError as e:
+        give_up(str(e))
+    try:
+        engine = GenEM(robot, backend=backend, model=model, mode=mode, strategy=strategy, samples=samples,
+                       max_repairs=max_repairs, base_url=base_url, api_key=api_key, replay=replay, record=record)
+    except (LLMError, ValueError) as e:
+        give_up(str(e))
+    behaviour = engine.generate(instruction, scenario, on_stage=None if as_json else _show_stage)
+    files = behaviour.save(out, formats if behaviour.result is not None else None)
+    rnd = behaviour.record.last
+    if as_json:
+        out_console.print_json(json.dumps({
+            "ok": behaviour.ok, "error": behaviour.error, "robot": robot, "scenario": behaviour.record.scenario,
+            "mode": mode, "strategy": behaviour.record.strategy, "backend": engine.llm.name,
+            "model": engine.llm.model, "h": rnd.h, "r": rnd.r, "code": behaviour.code, "seconds": rnd.seconds,
+            "files": {k: str(v) for k, v in files.items()}}))
+    else:
+        if behaviour.result is not None:
+            _report(behaviour.result, files, False)
+        out_console.print(f"generated in {rnd.seconds:.1f} s with {engine.llm.name} ({engine.llm.model})",
+                          highlight=False)
+    if not behaviour.ok:
+        err_console.print(f"[bold red]error:[/] {behaviour.error}", highlight=False, soft_wrap=True)
+        raise typer.Exit(EXIT_BAD_INPUT if rnd.error_kind == "input" else EXIT_FAILED_RUN)
+
+
+def _show_stage(stage: str, rnd) -> None:
+    if stage == "instruction" and rnd.h:
+        out_console.rule("[bold]1 · how a person would express it")
+        out_console.print(f"[dim]{rnd.h['h_cot']}[/]", highlight=False)
+        out_console.print(rnd.h["h_exp"], highlight=False)
+    elif stage == "procedure" and rnd.r:
+        out_console.rule("[bold]2 · what the robot will do")
+        out_console.print(f"[dim]{rnd.r['r_cot']}[/]", highlight=False)
+        out_console.print(rnd.r["r_exp"], highlight=False)
+    elif stage == "code" and rnd.code:
+        chosen = rnd.candidates[rnd.chosen] if rnd.chosen is not None else None
+        title = f"3 · code (adapted from example '{chosen.example}')" if chosen and chosen.example else "3 · code"
+        out_console.rule(f"[bold]{title}")
+        out_console.print(Syntax(rnd.code, "python", theme="ansi_dark", line_numbers=True))
+
+
 def _report(result, files: dict[str, Path], as_json: bool) -> None:
     if as_json:
         summary = {"ok": result.ok, "behaviour": result.program.entry, "robot": result.robot,

@@ -39,6 +39,7 @@ class CodeTask:
     to_code: Callable[[Any], str]
     max_tokens: int
     example: str | None = None  # the worked example adapted, if any
+    fallbacks: Callable[[Any], list[Any]] | None = None  # known-safer answers to try when repairs fail
 
 
 def _question(instruction: str, h_exp: str | None, r_exp: str | None) -> str:
@@ -164,7 +165,14 @@ def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Exam
                  for k, v in values.items()}
         return apply_parameters(code, example.name, typed)
 
+    def fallbacks(values: dict | None) -> list[dict]:
+        """Undo the model's changes one at a time, then all of them: the example's own defaults work."""
+        if values is None:  # no usable answer at all
+            return [dict(defaults)]
+        changed = [k for k in defaults if values.get(k) != defaults[k]]
+        return [{**values, k: defaults[k]} for k in changed] + ([dict(defaults)] if len(changed) > 1 else [])
+
     return CodeTask(agent=agent, messages=adapt_messages(instruction, procedure, example, robot, defaults),
                     grammar=params_grammar(defaults, choices) if constrained else None,
                     parse=lambda text: parse_params(text, defaults), to_code=to_code, max_tokens=200,
-                    example=example.name)
+                    example=example.name, fallbacks=fallbacks)

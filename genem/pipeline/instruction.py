@@ -20,6 +20,6 @@ def messages(instruction: str, examples: list[Example]) -> list[Message]:
 
 
 def run(llm: LLM, instruction: str, examples: list[Example], *, constrained: bool = True,
-        seed: int = 0) -> tuple[HumanExpression, StageRecord]:
+        seed: int = 0, temperature: float = 0.0) -> tuple[HumanExpression, StageRecord]:
     return ask(llm, "instruction", messages(instruction, examples), parse_human,
-               grammar=instruction_grammar() if constrained else None, max_tokens=120, seed=seed)
+               grammar=instruction_grammar() if constrained else None, max_tokens=120, seed=seed, temperature=temperature)

@@ -8,6 +8,9 @@ import re
 from pydantic import BaseModel
 
 
+PLAUSIBLE_SCALE = 3.0  # an adapted number may move this many times its default (plus 1) away from it
+
+
 class AnswerError(ValueError):
     """The model's answer could not be used; the message says why (and is shown to the model on retry)."""
 
@@ -98,4 +101,12 @@ def parse_params(text: str, defaults: dict) -> dict:
     unknown = [k for k in values if k not in defaults]
     if unknown:
         raise AnswerError(f"unknown parameters: {', '.join(unknown)}; the program has: {', '.join(defaults)}")
+    for key, value in values.items():
+        default = defaults[key]
+        numeric = isinstance(default, (int, float)) and not isinstance(default, bool)
+        if numeric and (isinstance(value, bool) or not isinstance(value, (int, float))):
+            raise AnswerError(f"{key} must be a number like its default {default!r}")
+        if numeric and abs(value - default) > PLAUSIBLE_SCALE * abs(default) + 1.0:
+            raise AnswerError(f"{key}={value!r} is far from its default {default!r}; keep values near the defaults "
+                              "unless the instruction asks for more or less")
     return {**defaults, **values}

@@ -16,7 +16,7 @@ from genem.execution.errors import ProgramError
 from genem.execution.runner import RunResult
 from genem.llm.base import LLM, Message
 from genem.pipeline import codegen, end_to_end, instruction, procedure
-from genem.pipeline.agent import StageFailed, ask
+from genem.pipeline.agent import StageFailed, StageRecord, ask
 from genem.pipeline.behaviour import Behaviour, BehaviourRecord, Candidate, CodeAttempt, Round
 from genem.pipeline.codegen import CodeTask
 from genem.pipeline.critic import critique
@@ -29,7 +29,11 @@ from genem.sim.scenarios import SCENARIOS
 
 MODES = ("modular", "end-to-end")
 MAX_INSTRUCTION_CHARS = 2000
-REASONING_WEIGHT = 0.3  # how much the model's own h_exp / r_exp count in retrieval, next to the instruction
+# How much the model's own h_exp and r_exp count in retrieval next to the instruction (1.0): a small model's
+# reasoning rambles, so it only breaks ties between examples the instruction ranks alike.
+H_WEIGHT = 0.25
+R_WEIGHT = 0.1
+SAMPLE_TEMPERATURE = 0.7  # for every sample but the first, which is greedy
 
 
 class BadInstruction(ValueError):
@@ -71,8 +75,12 @@ class Session:
 
     # --- public --------------------------------------------------------------------------------------------
 
-    def generate(self, text: str, scenario: str | None = None, on_stage=None) -> Behaviour:
-        """Run the pipeline on an instruction; always returns a Behaviour (check ``.ok`` and ``.error``)."""
+    def generate(self, text: str, scenario: str | None = None, on_stage=None, seed: int = 0) -> Behaviour:
+        """Run the pipeline on an instruction; always returns a Behaviour (check ``.ok`` and ``.error``).
+
+        ``seed`` 0 decodes greedily (repeatable); another seed samples at SAMPLE_TEMPERATURE."""
+        self._seed = seed
+        self._temperature = 0.0 if seed == 0 else SAMPLE_TEMPERATURE
         record = BehaviourRecord(instruction=text or "", robot=self.robot.name, scenario=scenario, mode=self.mode,
                                  strategy=self.strategy, backend=self.llm.name, model=self.llm.model)
         rnd = Round(index=0, text=text or "")
@@ -100,16 +108,18 @@ class Session:
         if self.mode == "modular":
             ex = self.by_instruction.rank(text, self.k, exclude)
             rnd.retrieved["instruction"] = [e.name for e in ex]
-            h, rnd.stages["instruction"] = instruction.run(self.llm, text, ex, constrained=self.constrained)
+            h, rnd.stages["instruction"] = instruction.run(self.llm, text, ex, constrained=self.constrained,
+                                                          seed=self._seed, temperature=self._temperature)
             rnd.h = h.model_dump()
             on_stage("instruction", rnd)
-            ex = self.by_robot.rank([(text, 1.0), (h.h_exp, REASONING_WEIGHT)], self.k, exclude)
+            ex = self.by_robot.rank([(text, 1.0), (h.h_exp, H_WEIGHT)], self.k, exclude)
             rnd.retrieved["procedure"] = [e.name for e in ex]
             r, rnd.stages["procedure"] = procedure.run(self.llm, text, h, self.robot, ex,
-                                                       constrained=self.constrained)
+                                                       constrained=self.constrained, seed=self._seed,
+                                                       temperature=self._temperature)
             rnd.r = r.model_dump()
             on_stage("procedure", rnd)
-            query = [(text, 1.0), (h.h_exp, REASONING_WEIGHT), (r.r_exp, REASONING_WEIGHT)]
+            query = [(text, 1.0), (h.h_exp, H_WEIGHT), (r.r_exp, R_WEIGHT)]
         else:
             query = [(text, 1.0)]
         pool = max(self.samples, 2)
@@ -123,7 +133,7 @@ class Session:
         for i in range(self.samples):
             task = self._task(text, h, r, code_examples, i)
             try:
-                cand, result = self._candidate(i, task, scenario, seed=i)
+                cand, result = self._candidate(i, task, scenario, seed=self._seed * 1000 + i)
             except StageFailed as e:  # this candidate's answers were unusable; others may still work
                 cand, result = Candidate(index=i, example=task.example,
                                          attempts=[CodeAttempt(code=None, stage=e.record)]), None
@@ -159,23 +169,41 @@ class Session:
         return codegen.write_task(messages, self.robot, constrained=self.constrained)
 
     def _candidate(self, index: int, task: CodeTask, scenario: str, seed: int) -> tuple[Candidate, RunResult | None]:
+        """Ask, check, and repair: the errors go back to the model; if its repairs fail and the task knows
+        safer answers (copy-and-adapt: the example's own defaults), those are tried, without the model."""
         cand = Candidate(index=index, example=task.example)
         messages = list(task.messages)
         result = None
+        value = None
         for attempt in range(self.max_repairs + 1):
-            value, stage = ask(self.llm, task.agent, messages, task.parse, grammar=task.grammar,
-                               max_tokens=task.max_tokens, seed=seed * 100 + attempt,
-                               temperature=0.0 if index == 0 else 0.7)
-            code = task.to_code(value)
-            errors, result = self._check(code, scenario)
-            cand.attempts.append(CodeAttempt(code=code, stage=stage, errors=errors))
-            cand.code = code
-            if not errors:
-                cand.ok = True
-                return cand, result
+            try:
+                value, stage = ask(self.llm, task.agent, messages, task.parse, grammar=task.grammar,
+                                   max_tokens=task.max_tokens, seed=seed * 100 + attempt,
+                                   temperature=self._temperature if index == 0 and attempt == 0 else
+                                   SAMPLE_TEMPERATURE)
+            except StageFailed as e:
+                cand.attempts.append(CodeAttempt(code=None, stage=e.record))
+                if task.fallbacks is None:
+                    raise
+                break
+            if self._try(cand, task, value, stage, scenario):
+                return cand, self._last_result
+            errors = cand.attempts[-1].errors
             messages = [*messages, Message(role="assistant", content=stage.attempts[-1].raw),
                         Message(role="user", content=fill("repair", errors="\n".join(f"- {e}" for e in errors)))]
-        return cand, result
+        for safer in (task.fallbacks(value) if task.fallbacks else []):
+            stage = StageRecord(agent="fallback", messages=[], parsed={"value": safer})
+            if self._try(cand, task, safer, stage, scenario):
+                return cand, self._last_result
+        return cand, self._last_result
+
+    def _try(self, cand: Candidate, task: CodeTask, value, stage: StageRecord, scenario: str) -> bool:
+        code = task.to_code(value)
+        errors, self._last_result = self._check(code, scenario)
+        cand.attempts.append(CodeAttempt(code=code, stage=stage, errors=errors))
+        cand.code = code
+        cand.ok = not errors
+        return cand.ok
 
     def _check(self, code: str, scenario: str) -> tuple[list[ProgramError], RunResult | None]:
         """Validate and dry-run; the errors (if any) are what the repair loop sends back."""
