@@ -36,6 +36,13 @@ def embedded_model_path() -> Path:
     return path
 
 
+def default_threads() -> int:
+    """One core fewer than the machine has (at least one). llama.cpp's workers spin while they wait, so using
+    every core makes a generation many times slower as soon as anything else runs (measured here: 9 s alone,
+    590 s beside another busy process, on 2 cores)."""
+    return max(1, (os.cpu_count() or 2) - 1)
+
+
 def resolve_model_path(model: str | os.PathLike | None) -> Path:
     chosen = model or os.environ.get("GENEM_MODEL")
     if not chosen:
@@ -61,8 +68,9 @@ class LocalBackend:
         self.path = resolve_model_path(model)
         self.model = self.path.name
         try:
-            self.llm = llama_cpp.Llama(model_path=str(self.path), n_ctx=n_ctx, n_threads=n_threads or os.cpu_count(),
-                                       seed=seed, verbose=False)
+            threads = n_threads or int(os.environ.get("GENEM_THREADS", "0")) or default_threads()
+            self.llm = llama_cpp.Llama(model_path=str(self.path), n_ctx=n_ctx, n_threads=threads, seed=seed,
+                                       verbose=False)
         except (ValueError, RuntimeError) as e:
             raise LLMError(f"cannot load model {self.path}: {e}") from e
         self.llm.set_cache(llama_cpp.LlamaRAMCache(capacity_bytes=CACHE_BYTES))

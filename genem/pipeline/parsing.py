@@ -91,7 +91,8 @@ def parse_params(text: str, defaults: dict) -> dict:
     """A JSON object of parameter values; unknown keys are an error, missing keys keep their defaults."""
     m = re.search(r"\{.*\}", text, re.S)
     if not m:
-        raise AnswerError("the answer contains no JSON object")
+        raise AnswerError("the JSON object is truncated (no closing brace)" if "{" in text
+                          else "the answer contains no JSON object")
     try:
         values = json.loads(m.group(0))
     except json.JSONDecodeError as e:

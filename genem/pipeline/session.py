@@ -145,8 +145,9 @@ class Session:
         rnd.chosen = best[1]
         chosen = rnd.candidates[best[1]]
         rnd.code, rnd.ok = chosen.code, chosen.ok
-        if chosen.attempts:
-            rnd.stages[chosen.attempts[-1].stage.agent] = chosen.attempts[-1].stage
+        asked = [a.stage for a in chosen.attempts if a.stage.agent != "fallback"]
+        if asked:
+            rnd.stages[asked[-1].agent] = asked[-1]
         on_stage("code", rnd)
         if not chosen.ok:
             last = chosen.attempts[-1] if chosen.attempts else None

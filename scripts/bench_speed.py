@@ -1,0 +1,75 @@
+"""Speed benchmark of the pipeline on the local backend: per stage latency and tokens/s, cold and warm,
+constrained (grammar) and unconstrained, and a full `generate` and a code-only round.
+
+Targets (issue 3): a full generate at most 20 s warm on 2 cores; a code-only round at most 8 s.
+Run alone (other CPU load slows llama.cpp's spinning threads down badly):
+
+    .venv/bin/python scripts/bench_speed.py [--model PATH] [--instruction TEXT]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+
+from genem.api import GenEM
+from genem.llm.local import LocalBackend
+from genem.pipeline.session import Session
+
+
+def stage_rows(behaviour) -> list[tuple[str, float, int, int]]:
+    rnd = behaviour.record.last
+    rows = []
+    for name in ("instruction", "procedure", "codegen", "end_to_end"):
+        stage = rnd.stages.get(name)
+        if stage is not None:
+            prompt = stage.attempts[0].prompt_tokens if stage.attempts else 0
+            rows.append((name, stage.seconds, prompt, stage.completion_tokens))
+    return rows
+
+
+def show(label: str, behaviour, total: float) -> None:
+    print(f"{label}: total {total:.2f} s, ok={behaviour.ok}")
+    for name, seconds, prompt, completion in stage_rows(behaviour):
+        rate = completion / seconds if seconds else 0.0
+        print(f"    {name:12} {seconds:6.2f} s   prompt {prompt:5d} tok   completion {completion:4d} tok   "
+              f"{rate:5.1f} tok/s (incl. prompt)")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--model", default=None)
+    ap.add_argument("--instruction", default="A person walking by waves at you. You cannot speak.")
+    args = ap.parse_args()
+    print(f"machine: {os.cpu_count()} cores")
+    start = time.perf_counter()
+    llm = LocalBackend(args.model)
+    print(f"model load: {time.perf_counter() - start:.2f} s ({llm.model})")
+    for constrained in (True, False):
+        engine = GenEM("mobile", backend=llm, constrained=constrained)
+        label = "constrained" if constrained else "unconstrained"
+        for run in ("cold", "warm"):
+            t = time.perf_counter()
+            b = engine.generate(args.instruction)
+            show(f"{label:13} {run} generate", b, time.perf_counter() - t)
+    # a code-only round: the code agent alone, given the stages' results (what a feedback round that redoes code runs)
+    engine = GenEM("mobile", backend=llm)
+    b = engine.generate(args.instruction)
+    session: Session = engine.session
+    rnd = b.record.last
+    from genem.pipeline import codegen
+    from genem.pipeline.parsing import RobotProcedure
+
+    procedure = RobotProcedure(**rnd.r)
+    examples = session.by_robot.rank(args.instruction, 2)
+    for run in ("warm", "again"):
+        t = time.perf_counter()
+        task = codegen.adapt_task(args.instruction, procedure, examples[0], session.robot)
+        session._seed, session._temperature = 0, 0.0
+        cand, _ = session._candidate(0, task, examples[0].scenario, seed=0)
+        print(f"code-only round ({run}): {time.perf_counter() - t:.2f} s, ok={cand.ok}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,85 @@
+"""Parsing of malformed, truncated and empty model answers."""
+
+import pytest
+
+from genem.pipeline.parsing import (AnswerError, extract_code, parse_human, parse_params, parse_procedure,
+                                    procedure_skills)
+from genem.robots import MOBILE
+
+SKILLS = MOBILE.skill_names
+
+
+def test_human_expression_parsed():
+    h = parse_human("Reasoning: People wave to greet.\nHuman expression: Wave back and smile.\n")
+    assert h.h_cot == "People wave to greet." and h.h_exp == "Wave back and smile."
+
+
+@pytest.mark.parametrize("text", ["", "   ", "Reasoning: only reasoning, the answer was cut", "Wave back."])
+def test_human_expression_missing(text):
+    with pytest.raises(AnswerError):
+        parse_human(text)
+
+
+def test_human_expression_tolerates_markdown_labels_and_trailing_text():
+    h = parse_human("**Reasoning**: greet\n**Human expression**: nod twice\nExtra chatter")
+    assert h.h_exp == "nod twice"
+
+
+def test_procedure_parsed_in_order():
+    text = ("Reasoning: use the head.\nProcedure:\n1. Look at them (`look_at_person`).\n"
+            "2. Nod (`tilt_head`, `tilt_head`).\n3. Glow (`set_light`).")
+    r = parse_procedure(text, SKILLS)
+    assert r.skills == ["look_at_person", "tilt_head", "tilt_head", "set_light"]
+    assert r.r_exp.count("\n") == 2
+
+
+def test_procedure_truncated_mid_step_keeps_complete_steps():
+    text = "Reasoning: x\nProcedure:\n1. Look (`look_at_person`).\n2. Nod (`tilt_h"
+    r = parse_procedure(text, SKILLS)
+    assert r.skills == ["look_at_person"]
+
+
+@pytest.mark.parametrize("text,why", [
+    ("", "empty"),
+    ("Reasoning: x", "no 'Procedure:'"),
+    ("Reasoning: x\nProcedure:\nlook at them", "no numbered steps"),
+    ("Reasoning: x\nProcedure:\n1. Fly (`fly_away`).", "fly_away"),
+])
+def test_procedure_errors(text, why):
+    with pytest.raises(AnswerError, match=why):
+        parse_procedure(text, SKILLS)
+
+
+def test_procedure_skills_helper():
+    assert procedure_skills("1. a (`x`), `y_z`") == ["x", "y_z"]
+
+
+def test_code_from_fence_or_bare():
+    fenced = "Here it is:\n```python\ndef nod():\n    \"\"\"N.\"\"\"\n    tilt_head(angle=0.3)\n```\nEnjoy"
+    assert extract_code(fenced).startswith("def nod():") and "Enjoy" not in extract_code(fenced)
+    bare = "Sure.\ndef nod():\n    \"\"\"N.\"\"\"\n    tilt_head(angle=0.3)\n"
+    assert extract_code(bare).startswith("def nod():")
+
+
+@pytest.mark.parametrize("text", ["", "I cannot do that.", "```python\nprint(1)\n```"])
+def test_answer_with_no_code(text):
+    with pytest.raises(AnswerError, match="no program"):
+        extract_code(text)
+
+
+def test_params_parsed_typed_and_bounded():
+    defaults = {"times": 2, "depth": 0.3, "color": "green"}
+    assert parse_params('{"times": 3}', defaults) == {"times": 3, "depth": 0.3, "color": "green"}
+    assert parse_params('Answer: {"times": 3, "depth": 0.4, "color": "red"} done', defaults)["color"] == "red"
+    with pytest.raises(AnswerError, match="no JSON"):
+        parse_params("times three", defaults)
+    with pytest.raises(AnswerError, match="truncated"):
+        parse_params('{"times": 3,', defaults)
+    with pytest.raises(AnswerError, match="malformed"):
+        parse_params('{"times": 3,}', defaults)
+    with pytest.raises(AnswerError, match="unknown parameters: speed"):
+        parse_params('{"speed": 3}', defaults)
+    with pytest.raises(AnswerError, match="far from its default"):
+        parse_params('{"depth": 5.7}', defaults)
+    with pytest.raises(AnswerError, match="must be a number"):
+        parse_params('{"times": "many"}', defaults)

@@ -1,0 +1,139 @@
+"""The pipeline end to end on the replay backend, with transcripts recorded from the real embedded model
+(`genem generate ... --record tests/fixtures/NAME.json`), and one live run of the embedded model."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from genem import GenEM
+from genem.bench.checks import run_check
+
+FIXTURES = Path(__file__).parent / "fixtures"
+
+
+def replay(name: str, robot: str, **kw) -> GenEM:
+    return GenEM(robot, backend="replay", replay=FIXTURES / f"{name}.json", **kw)
+
+
+def recorded_instruction(name: str) -> str:
+    calls = json.loads((FIXTURES / f"{name}.json").read_text())["calls"]
+    return calls[0]["request"]["messages"][-1]["content"].split("Instruction: ", 1)[-1].split("\n")[0]
+
+
+def test_modular_nod_on_mobile_replays_exactly():
+    engine = replay("mobile_nod_modular", "mobile")
+    b = engine.generate("Nod your head.")
+    assert b.ok, b.error
+    assert engine.llm.loose == 0, "every request matched its recorded prompt"
+    rnd = b.record.last
+    assert set(rnd.stages) >= {"instruction", "procedure", "codegen"}
+    assert rnd.h["h_exp"] and rnd.r["skills"]
+    assert rnd.candidates[rnd.chosen].example == "nod"
+    assert b.record.scenario == "empty"
+    assert run_check("nod", b.result).passed
+
+
+def test_modular_come_here_on_quadruped():
+    engine = replay("quadruped_come_here_modular", "quadruped")
+    b = engine.generate('Respond to a person saying, "Come here. You cannot speak."')
+    assert b.ok, b.error
+    assert engine.llm.loose == 0
+    assert b.record.scenario == "come_here"
+    assert run_check("approach", b.result).passed
+    assert "say(" not in b.code
+
+
+def test_end_to_end_makes_a_single_call():
+    engine = replay("mobile_shake_end_to_end", "mobile", mode="end-to-end")
+    b = engine.generate("Shake your head.")
+    assert b.ok, b.error
+    assert list(b.record.last.stages) == ["end_to_end"]
+    assert b.record.last.candidates[0].example == "shake"  # retrieved by the instruction alone
+    # (whether the small model's parameter choice still passes the shake check is the quality benchmark's job)
+
+
+def test_write_strategy_record_replays():
+    engine = replay("mobile_nod_write", "mobile", strategy="write", max_repairs=1)
+    b = engine.generate("Nod your head.")
+    rnd = b.record.last
+    attempts = rnd.candidates[0].attempts
+    assert attempts, "the code agent answered"
+    assert engine.llm.loose == 0
+    # whatever the small model wrote, each attempt was validated and errors were fed back
+    for a in attempts[:-1]:
+        assert a.errors
+    assert b.ok == (not attempts[-1].errors)
+
+
+def test_behaviour_json_holds_enough_to_replay(tmp_path):
+    b = replay("mobile_nod_modular", "mobile").generate("Nod your head.")
+    files = b.save(tmp_path / "out")
+    data = json.loads(files["behaviour.json"].read_text())
+    rnd = data["rounds"][0]
+    for agent in ("instruction", "procedure", "codegen"):
+        stage = rnd["stages"][agent]
+        assert stage["messages"] and stage["attempts"][0]["raw"]
+    assert data["backend"] == "replay" and data["robot"] == "mobile"
+    assert (tmp_path / "out" / "trajectory.json").exists() and (tmp_path / "out" / "trace.json").exists()
+
+
+def test_cli_generate_on_replay(tmp_path):
+    out = tmp_path / "out"
+    r = subprocess.run([sys.executable, "-m", "genem.cli", "generate", "Nod your head.", "--backend", "replay",
+                        "--replay", str(FIXTURES / "mobile_nod_modular.json"), "--out", str(out), "--json"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    summary = json.loads(r.stdout)
+    assert summary["ok"] and summary["scenario"] == "empty" and "def nod" in summary["code"]
+
+
+@pytest.mark.parametrize("args,fragment", [
+    (["", "--backend", "replay", "--replay", "X"], "empty"),
+    (["Nod.", "--backend", "telepathy"], "unknown backend 'telepathy'"),
+    (["Nod.", "--model", "/nonexistent/model.gguf"], "model file not found"),
+    (["Nod.", "--backend", "replay", "--replay", "/nonexistent.json"], "transcript not found"),
+    (["Nod.", "--robot", "hexapod"], "unknown robot"),
+])
+def test_cli_generate_bad_input(args, fragment, tmp_path):
+    if args[0] == "" and args[-1] == "X":
+        args[-1] = str(FIXTURES / "mobile_nod_modular.json")
+    out = tmp_path / "out"
+    r = subprocess.run([sys.executable, "-m", "genem.cli", "generate", *args, "--out", str(out)],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2
+    assert fragment in r.stderr
+    record = json.loads((out / "behaviour.json").read_text())
+    assert fragment in record["rounds"][0]["error"]
+
+
+def test_cli_generate_huge_instruction(tmp_path):
+    big = tmp_path / "big.txt"
+    out = tmp_path / "out"
+    r = subprocess.run([sys.executable, "-m", "genem.cli", "generate", "x" * 100_000, "--backend", "replay",
+                        "--replay", str(FIXTURES / "mobile_nod_modular.json"), "--out", str(out)],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "characters long" in r.stderr
+    assert json.loads((out / "behaviour.json").read_text())["rounds"][0]["error_kind"] == "input"
+    assert not big.exists()
+
+
+def test_cli_generate_unreachable_server(tmp_path):
+    out = tmp_path / "out"
+    r = subprocess.run([sys.executable, "-m", "genem.cli", "generate", "Nod your head.", "--backend", "openai",
+                        "--base-url", "http://127.0.0.1:9/v1", "--model", "m", "--api-key", "k", "--out", str(out)],
+                       capture_output=True, text=True, timeout=180)
+    assert r.returncode != 0
+    assert "127.0.0.1:9" in r.stderr
+    record = json.loads((out / "behaviour.json").read_text())
+    assert "127.0.0.1:9" in record["rounds"][0]["error"]
+
+
+def test_live_embedded_model_end_to_end():
+    """The real embedded model, in process, on one instruction (about 20 s on 2 cores)."""
+    b = GenEM("mobile").generate("Nod your head.")
+    assert b.ok, b.error
+    assert b.record.model.startswith("SmolLM2-135M")
+    assert run_check("nod", b.result).passed
