@@ -83,3 +83,34 @@ def test_params_parsed_typed_and_bounded():
         parse_params('{"depth": 5.7}', defaults)
     with pytest.raises(AnswerError, match="must be a number"):
         parse_params('{"times": "many"}', defaults)
+
+
+def test_grammars_derive_from_the_robot_description():
+    from genem.pipeline.grammars import code_grammar, procedure_grammar
+    from genem.robots import QUADRUPED
+
+    proc = procedure_grammar(QUADRUPED.skill_names)
+    assert '"wave_front_leg"' in proc and '"say"' not in proc
+    code = code_grammar(MOBILE)
+    assert 'sk-tilt-head ::= "tilt_head(" sk-tilt-head-s0 ")"' in code
+    assert '"set_light"' not in code_grammar(QUADRUPED) and '"set_leds(" ' in code_grammar(QUADRUPED)
+    assert code_grammar(MOBILE) == code, "deterministic (transcript keys depend on it)"
+
+
+def test_every_grammar_is_accepted_by_llama_cpp():
+    from genem.llm.local import LocalBackend
+    from genem.pipeline.codegen import example_parameters, params_grammar
+    from genem.pipeline.examples import load_examples
+    from genem.pipeline.grammars import code_grammar, instruction_grammar, procedure_grammar
+    from genem.robots import QUADRUPED
+
+    llm = LocalBackend()
+    for robot in (MOBILE, QUADRUPED):
+        for text in (instruction_grammar(), procedure_grammar(robot.skill_names), code_grammar(robot)):
+            llm.check_grammar(text)
+        for example in load_examples():
+            defaults, choices = example_parameters(example.robots[robot.name].code, robot, example.name)
+            llm.check_grammar(params_grammar(defaults, choices))
+    from genem.llm.base import LLMError
+    with pytest.raises(LLMError, match="malformed grammar"):
+        llm.check_grammar('root ::= "a" | (')

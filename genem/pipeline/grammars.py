@@ -133,7 +133,7 @@ def _code_grammar(skills: tuple[Skill, ...], person_fields: tuple[str, ...]) -> 
     skill_rules = [rule for s in skills for rule in _skill_rules(s)]
     names = " | ".join(_rule_name(s) for s in skills)
     field = " | ".join(_lit(f) for f in person_fields)
-    math_names = " | ".join(_lit(n) for n in sorted(MATH_NAMES, key=len, reverse=True))
+    math_names = " | ".join(_lit(n) for n in sorted(MATH_NAMES, key=lambda n: (-len(n), n)))  # stable order
     return "\n".join([*head, f"skillcall ::= {names}", *skill_rules, _statements(), _EXPRESSIONS.strip(),
                       f"field ::= {field}", f"mathname ::= {math_names}", ""])
 

@@ -21,6 +21,7 @@ from genem.pipeline.behaviour import Behaviour, BehaviourRecord, Candidate, Code
 from genem.pipeline.codegen import CodeTask
 from genem.pipeline.critic import critique
 from genem.pipeline.examples import Example, load_examples
+from genem.pipeline.grammars import code_grammar, instruction_grammar, procedure_grammar
 from genem.pipeline.parsing import procedure_skills
 from genem.pipeline.prompts import fill
 from genem.pipeline.retrieval import ExampleIndex
@@ -69,6 +70,11 @@ class Session:
         if self.strategy not in codegen.STRATEGIES:
             raise ValueError(f"unknown code strategy {self.strategy!r}; choose one of: {', '.join(codegen.STRATEGIES)}")
         self.robot = load_robot(self.robot_name)
+        check = getattr(self.llm, "check_grammar", None)
+        if check is not None and self.constrained:
+            # a malformed grammar would only fail inside the first generation: check them all now
+            for text in (instruction_grammar(), procedure_grammar(self.robot.skill_names), code_grammar(self.robot)):
+                check(text)
         bank = [e for e in (self.examples or load_examples()) if self.robot.name in e.robots]
         self.by_instruction = ExampleIndex(bank)
         self.by_robot = ExampleIndex(bank, robot=self.robot.name, with_procedure=True)
