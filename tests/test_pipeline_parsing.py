@@ -114,3 +114,24 @@ def test_every_grammar_is_accepted_by_llama_cpp():
     from genem.llm.base import LLMError
     with pytest.raises(LLMError, match="malformed grammar"):
         llm.check_grammar('root ::= "a" | (')
+
+
+def test_feedback_plan_parsed():
+    from genem.pipeline.feedback import parse_feedback
+
+    plan = parse_feedback("Reasoning: they want a nod first.\nChange: Nod before moving.\nRedo: procedure\n")
+    assert plan.redo == "procedure" and plan.f_hat == "Nod before moving."
+    assert parse_feedback("Change: slower\nRedo: Code.").redo == "code"
+    with pytest.raises(AnswerError, match="Change"):
+        parse_feedback("Reasoning: hmm")
+    with pytest.raises(AnswerError, match="procedure or code"):
+        parse_feedback("Change: slower\nRedo: everything")
+    with pytest.raises(AnswerError, match="empty"):
+        parse_feedback("")
+
+
+def test_feedback_grammar_is_accepted_by_llama_cpp():
+    from genem.llm.local import LocalBackend
+    from genem.pipeline.feedback import GRAMMAR
+
+    LocalBackend().check_grammar(GRAMMAR)
