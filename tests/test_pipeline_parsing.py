@@ -135,3 +135,17 @@ def test_feedback_grammar_is_accepted_by_llama_cpp():
     from genem.pipeline.feedback import GRAMMAR
 
     LocalBackend().check_grammar(GRAMMAR)
+
+
+def test_retrieval_finds_each_paper_behaviour_and_keeps_negation():
+    from genem.oracle import BEHAVIOURS
+    from genem.pipeline.examples import load_examples
+    from genem.pipeline.retrieval import ExampleIndex, tokenize
+
+    index = ExampleIndex(load_examples())
+    for name, info in BEHAVIOURS.items():
+        assert index.rank(info["instruction"], 1)[0].name == name
+    assert "not" in tokenize("You cannot recover") and "not" not in tokenize("You can recover")
+    assert index.rank("Do something", 2, exclude=["nod"])[0].name != "nod"
+    weighted = index.rank([("Nod your head.", 1.0), ("corridor blocked excuse", 0.1)], 1)
+    assert weighted[0].name == "nod"

@@ -16,21 +16,24 @@ from rank_bm25 import BM25Okapi
 from genem.pipeline.examples import Example
 
 _STOP = set("""a an the and or but of to in on at by for with from as is are was were be been being it its this that
-these those you your i me my we our they them their he she his her do does did not no can cannot can't will would
+these those you your i me my we our they them their he she his her do does did can will would
 should could just so if then than there here when while what which who whom how into over under up down out off
 again very too also only own same such each other some any all both few more most s t""".split())
-_WORD = re.compile(r"[a-z]+")
+_WORD = re.compile(r"[a-z]+(?:'t)?")
+# Negation is meaning ("you can recover" vs "you cannot recover"): every form of it becomes one token.
+_NEGATIONS = {"not", "no", "cannot", "can't", "never", "unable", "don't", "won't", "isn't", "without", "t"}
 
 
 def _stem(word: str) -> str:
-    for suffix in ("ing", "ed", "es", "s", "ly"):
+    for suffix in ("able", "ing", "ed", "es", "s", "ly"):
         if word.endswith(suffix) and len(word) - len(suffix) >= 3:
             return word[: -len(suffix)]
     return word
 
 
 def tokenize(text: str) -> list[str]:
-    return [_stem(w) for w in _WORD.findall(text.lower()) if w not in _STOP]
+    words = _WORD.findall(text.lower().replace("\u2019", "'"))
+    return ["not" if w in _NEGATIONS else _stem(w) for w in words if w not in _STOP or w in _NEGATIONS]
 
 
 class ExampleIndex:
