@@ -22,7 +22,6 @@ from genem.pipeline.codegen import CodeTask
 from genem.pipeline.critic import critique
 from genem.pipeline.examples import Example, load_examples
 from genem.pipeline.grammars import code_grammar, instruction_grammar, procedure_grammar
-from genem.pipeline.parsing import procedure_skills
 from genem.pipeline.prompts import fill
 from genem.pipeline.retrieval import ExampleIndex
 from genem.robots import load_robot
@@ -180,8 +179,7 @@ class Session:
         safer answers (copy-and-adapt: the example's own defaults), those are tried, without the model."""
         cand = Candidate(index=index, example=task.example)
         messages = list(task.messages)
-        result = None
-        value = None
+        result = value = None
         for attempt in range(self.max_repairs + 1):
             try:
                 value, stage = ask(self.llm, task.agent, messages, task.parse, grammar=task.grammar,
@@ -193,24 +191,27 @@ class Session:
                 if task.fallbacks is None:
                     raise
                 break
-            if self._try(cand, task, value, stage, scenario):
-                return cand, self._last_result
+            result = self._try(cand, task, value, stage, scenario)
+            if cand.ok:
+                return cand, result
             errors = cand.attempts[-1].errors
             messages = [*messages, Message(role="assistant", content=stage.attempts[-1].raw),
                         Message(role="user", content=fill("repair", errors="\n".join(f"- {e}" for e in errors)))]
         for safer in (task.fallbacks(value) if task.fallbacks else []):
             stage = StageRecord(agent="fallback", messages=[], parsed={"value": safer})
-            if self._try(cand, task, safer, stage, scenario):
-                return cand, self._last_result
-        return cand, self._last_result
+            result = self._try(cand, task, safer, stage, scenario)
+            if cand.ok:
+                break
+        return cand, result
 
-    def _try(self, cand: Candidate, task: CodeTask, value, stage: StageRecord, scenario: str) -> bool:
+    def _try(self, cand: Candidate, task: CodeTask, value, stage: StageRecord, scenario: str) -> RunResult | None:
+        """Turn an answer into code, check it and record the attempt on the candidate."""
         code = task.to_code(value)
-        errors, self._last_result = self._check(code, scenario)
+        errors, result = self._check(code, scenario)
         cand.attempts.append(CodeAttempt(code=code, stage=stage, errors=errors))
         cand.code = code
         cand.ok = not errors
-        return cand.ok
+        return result
 
     def _check(self, code: str, scenario: str) -> tuple[list[ProgramError], RunResult | None]:
         """Validate and dry-run; the errors (if any) are what the repair loop sends back."""
@@ -221,4 +222,4 @@ class Session:
         return ([result.error] if result.error else []), result
 
 
-__all__ = ["Session", "BadInstruction", "MODES", "procedure_skills"]
+__all__ = ["Session", "BadInstruction", "MODES"]
