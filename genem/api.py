@@ -26,3 +26,7 @@ class GenEM:
 
     def generate(self, instruction: str, scenario: str | None = None, on_stage=None, seed: int = 0) -> Behaviour:
         return self.session.generate(instruction, scenario, on_stage, seed)
+
+    def feedback(self, behaviour: Behaviour, text: str, seed: int = 0) -> Behaviour:
+        """A feedback round on ``behaviour`` (the paper's f_i); returns it with the round appended."""
+        return self.session.feedback(behaviour, text, seed)

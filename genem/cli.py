@@ -250,6 +250,106 @@ def generate(
         raise typer.Exit(EXIT_BAD_INPUT if rnd.error_kind == "input" else EXIT_FAILED_RUN)
 
 
+def _load_behaviour(folder: Path):
+    from genem.pipeline.behaviour import Behaviour, BehaviourError
+
+    try:
+        return Behaviour.load(folder)
+    except BehaviourError as e:
+        fail(str(e))
+
+
+@app.command()
+def feedback(
+    folder: Path = typer.Argument(..., help="A folder written by `genem generate`."),
+    text: Optional[str] = typer.Argument(None, help="What to change, e.g. \"When you first see the person, nod\"."),
+    undo: bool = typer.Option(False, "--undo", help="Take back the last feedback or tune round instead."),
+    backend: str = typer.Option("local", "--backend", "-b", help="local, openai or replay."),
+    model: Optional[str] = typer.Option(None, "--model", "-m"),
+    base_url: Optional[str] = typer.Option(None, "--base-url"),
+    api_key: Optional[str] = typer.Option(None, "--api-key"),
+    replay: Optional[Path] = typer.Option(None, "--replay"),
+    record: Optional[Path] = typer.Option(None, "--record"),
+    render: str = typer.Option("", "--render", help="Comma-separated clips: mp4,gif,html,png."),
+    as_json: bool = typer.Option(False, "--json"),
+) -> None:
+    """Improve a behaviour from feedback (up to 10 rounds), or --undo the last round. The folder is rewritten whole."""
+    from genem.api import GenEM
+    from genem.execution.artifacts import parse_formats
+    from genem.llm import LLMError
+    from genem.pipeline.behaviour import BehaviourError
+
+    try:
+        formats = parse_formats(render)
+    except ValueError as e:
+        fail(str(e))
+    behaviour = _load_behaviour(folder)
+    if undo:
+        if text:
+            fail("give feedback text or --undo, not both")
+        try:
+            taken = behaviour.undo()
+        except BehaviourError as e:
+            fail(str(e))
+        behaviour.save(folder, formats)
+        out_console.print(f"undid round {taken.index} ({taken.kind}: {taken.text})", highlight=False)
+        return
+    if not text or not text.strip():
+        fail("the feedback is empty")
+    rec = behaviour.record
+    try:
+        engine = GenEM(rec.robot, backend=backend, model=model, mode=rec.mode, strategy=rec.strategy,
+                       base_url=base_url, api_key=api_key, replay=replay, record=record)
+    except (LLMError, ValueError) as e:
+        fail(str(e))
+    behaviour = engine.feedback(behaviour, text)
+    if behaviour.failed is not None:
+        fail(behaviour.failed.error)
+    behaviour.save(folder, formats if behaviour.result is not None else None)
+    rnd = behaviour.record.last
+    if as_json:
+        out_console.print_json(json.dumps({"ok": behaviour.ok, "round": rnd.index, "plan": rnd.plan, "r": rnd.r,
+                                           "diff": rnd.diff, "error": rnd.error}))
+    else:
+        if rnd.plan:
+            out_console.rule(f"[bold]feedback round {rnd.index}: redo {rnd.plan['redo']}")
+            out_console.print(f"[dim]{rnd.plan['f_cot']}[/]\n{rnd.plan['f_hat']}", highlight=False)
+        if rnd.diff:
+            out_console.print(Syntax(rnd.diff, "diff", theme="ansi_dark"))
+    if not behaviour.ok:
+        err_console.print(f"[bold red]error:[/] {behaviour.error}", highlight=False, soft_wrap=True)
+        raise typer.Exit(EXIT_FAILED_RUN)
+
+
+@app.command()
+def tune(
+    folder: Path = typer.Argument(..., help="A folder written by `genem generate`."),
+    set_: list[str] = typer.Option([], "--set", help="NAME=VALUE for a behaviour parameter (repeatable)."),
+    render: str = typer.Option("", "--render", help="Comma-separated clips: mp4,gif,html,png."),
+) -> None:
+    """Change the behaviour function's parameters, with no LLM call; the folder is rewritten whole."""
+    from genem.execution import ParameterRejected
+    from genem.execution.artifacts import parse_formats
+
+    if not set_:
+        fail("nothing to tune: give --set NAME=VALUE")
+    try:
+        formats = parse_formats(render)
+    except ValueError as e:
+        fail(str(e))
+    params = parse_sets(set_)
+    behaviour = _load_behaviour(folder)
+    try:
+        rnd = behaviour.tune(params)
+    except ParameterRejected as e:
+        fail("; ".join(err.message for err in e.errors))
+    behaviour.save(folder, formats)
+    out_console.print(Syntax(rnd.diff or "(no change)", "diff", theme="ansi_dark"))
+    if not rnd.ok:
+        err_console.print(f"[bold red]run stopped:[/] {rnd.error}", highlight=False)
+        raise typer.Exit(EXIT_FAILED_RUN)
+
+
 def _show_stage(stage: str, rnd) -> None:
     if stage == "instruction" and rnd.h:
         out_console.rule("[bold]1 · how a person would express it")

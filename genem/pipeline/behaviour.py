@@ -47,6 +47,8 @@ class Round(BaseModel):
     error_kind: str | None = None  # "input", "llm", "code"
     seconds: float = 0.0
     run: dict | None = None  # trace summary of the final run
+    plan: dict | None = None  # feedback rounds: f_cot, f_hat, redo
+    diff: str | None = None  # feedback and tune rounds: the code change
 
 
 class BehaviourRecord(BaseModel):
@@ -60,6 +62,7 @@ class BehaviourRecord(BaseModel):
     model: str
     created: str = Field(default_factory=lambda: datetime.now(timezone.utc).isoformat(timespec="seconds"))
     rounds: list[Round] = Field(default_factory=list)
+    undone: list[Round] = Field(default_factory=list)  # rounds taken back with --undo, newest last
 
     @property
     def last(self) -> Round:
@@ -69,17 +72,25 @@ class BehaviourRecord(BaseModel):
 class Behaviour:
     """What :meth:`GenEM.generate` returns: the record, the code and the last simulated run."""
 
-    def __init__(self, record: BehaviourRecord, result: RunResult | None):
+    def __init__(self, record: BehaviourRecord, result: RunResult | None, failed: Round | None = None):
         self.record = record
         self.result = result
+        self.failed = failed  # a feedback request refused before it became a round
+        self.session = None  # set by the session that returns it
 
     @property
     def ok(self) -> bool:
-        return bool(self.record.rounds) and self.record.last.ok
+        return self.failed is None and bool(self.record.rounds) and self.record.last.ok
 
     @property
     def code(self) -> str | None:
         return self.record.last.code if self.record.rounds else None
+
+    def feedback(self, text: str, seed: int = 0) -> "Behaviour":
+        """A feedback round (needs the session that made or loaded this behaviour: see GenEM.feedback)."""
+        if self.session is None:
+            raise BehaviourError("this behaviour has no session; use GenEM(...).feedback(behaviour, text)")
+        return self.session.feedback(self, text, seed)
 
     @property
     def human(self) -> dict | None:
@@ -91,6 +102,8 @@ class Behaviour:
 
     @property
     def error(self) -> str | None:
+        if self.failed is not None:
+            return self.failed.error
         return self.record.last.error if self.record.rounds else None
 
     def to_json(self) -> str:
@@ -112,3 +125,70 @@ class Behaviour:
     @classmethod
     def load_record(cls, path: str | Path) -> BehaviourRecord:
         return BehaviourRecord.model_validate_json(Path(path).read_text(encoding="utf-8"))
+
+    # --- rounds without the model -------------------------------------------------------------------------
+
+    @classmethod
+    def load(cls, folder: str | Path) -> "Behaviour":
+        """A saved behaviour, its current program run again in the simulator (runs are deterministic)."""
+        path = Path(folder) / "behaviour.json"
+        if not path.is_file():
+            raise BehaviourError(f"no behaviour.json in {folder}")
+        try:
+            record = cls.load_record(path)
+        except (ValueError, OSError) as e:
+            raise BehaviourError(f"{path} is not a readable behaviour record: {str(e).splitlines()[0]}") from None
+        behaviour = cls(record, None)
+        behaviour.result = behaviour._run_current()
+        return behaviour
+
+    def _current(self) -> Round:
+        current = next((r for r in reversed(self.record.rounds) if r.ok and r.code), None)
+        if current is None:
+            raise BehaviourError("the behaviour has no working program")
+        return current
+
+    def _run_current(self) -> RunResult | None:
+        if not any(r.ok and r.code for r in self.record.rounds):
+            return None
+        from genem.execution import run_program
+
+        return run_program(self._current().code, self.record.robot, self.record.scenario or "empty")
+
+    def undo(self) -> Round:
+        """Take back the last feedback or tune round (kept in ``record.undone``)."""
+        if len(self.record.rounds) < 2:
+            raise BehaviourError("nothing to undo: the behaviour has only its first round")
+        taken = self.record.rounds.pop()
+        self.record.undone.append(taken)
+        self.result = self._run_current()
+        return taken
+
+    def tune(self, params: dict) -> Round:
+        """Change the behaviour function's parameters without any LLM call; a new round if the result runs."""
+        from genem.execution import validate
+        from genem.execution.runner import check_params, run_program
+        from genem.pipeline.codegen import apply_parameters
+        from genem.robots import load_robot
+
+        current = self._current()
+        program = validate(current.code, load_robot(self.record.robot))
+        check_params(program, params)  # raises ParameterRejected naming what was wrong
+        code = apply_parameters(current.code, program.entry, params)
+        result = run_program(code, self.record.robot, self.record.scenario or "empty")
+        rnd = Round(index=len(self.record.rounds), kind="tune", text=", ".join(f"{k}={v!r}" for k, v in params.items()),
+                    h=current.h, r=current.r, code=code, ok=result.ok,
+                    error=str(result.error) if result.error else None, error_kind="code" if result.error else None,
+                    run={"ok": result.ok, "duration_s": result.trajectory.duration, "calls": len(result.trace),
+                         "interventions": len(result.interventions)})
+        import difflib
+
+        rnd.diff = "".join(difflib.unified_diff(current.code.splitlines(keepends=True), code.splitlines(keepends=True),
+                                                fromfile=f"round {current.index}", tofile=f"round {rnd.index}"))
+        self.record.rounds.append(rnd)
+        self.result = result
+        return rnd
+
+
+class BehaviourError(ValueError):
+    """A behaviour folder or record that cannot be used as asked (missing, corrupt, nothing to undo)."""

@@ -56,15 +56,17 @@ def _question(instruction: str, h_exp: str | None, r_exp: str | None) -> str:
 
 def write_messages(instruction: str, human: HumanExpression | None, procedure: RobotProcedure | None,
                    robot: RobotDescription, examples: list[Example], system: str = "codegen",
-                   api: str | None = None) -> list[Message]:
+                   api: str | None = None, revise: tuple[str, str] | None = None) -> list[Message]:
     convo = [Message(role="system", content=fill(system, api=api or robot.api_listing()))]
     for e in reversed(examples):
         r = e.robots[robot.name]
         convo.append(Message(role="user", content=_question(e.instruction, human and e.h_exp,
                                                             procedure and r.r_exp)))
         convo.append(Message(role="assistant", content=r.code))
-    convo.append(Message(role="user", content=_question(instruction, human and human.h_exp,
-                                                        procedure and procedure.r_exp)))
+    question = _question(instruction, human and human.h_exp, procedure and procedure.r_exp)
+    if revise is not None:  # a feedback round: (the current program, the change to make)
+        question += f"\nCurrent program:\n```python\n{revise[0].strip()}\n```\nChange to make: {revise[1]}"
+    convo.append(Message(role="user", content=question))
     return convo
 
 
@@ -146,19 +148,25 @@ def signature(code: str, name: str) -> str:
 
 
 def adapt_messages(instruction: str, procedure: RobotProcedure | None, example: Example, robot: RobotDescription,
-                   defaults: dict) -> list[Message]:
+                   defaults: dict, revise: tuple[dict, str] | None = None) -> list[Message]:
     r = example.robots[robot.name]
     shown = fill("adapt_example", example_instruction=example.instruction, procedure=r.r_exp,
                  example_code=signature(r.code, example.name), defaults=json.dumps(defaults))
     question = fill("adapt_question", instruction=instruction, procedure=procedure.r_exp if procedure else "(none)")
+    if revise is not None:  # a feedback round: (the current values, the change to make)
+        question = fill("adapt_revise", values=json.dumps(revise[0]), change=revise[1]) + question
     return [Message(role="system", content=prompt("adapt")), Message(role="user", content=shown),
             Message(role="assistant", content=json.dumps(defaults)), Message(role="user", content=question)]
 
 
 def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Example, robot: RobotDescription, *,
-               constrained: bool = True, agent: str = "codegen") -> CodeTask:
+               constrained: bool = True, agent: str = "codegen", revise: tuple[dict, str] | None = None) -> CodeTask:
+    """``revise`` = (current values, change): a feedback round starts from the values in use, and they are
+    also what the plausibility check and the fallbacks compare with."""
     code = example.robots[robot.name].code
     defaults, choices = example_parameters(code, robot, example.name)
+    if revise is not None:
+        defaults = {**defaults, **{k: v for k, v in revise[0].items() if k in defaults}}
 
     def to_code(values: dict) -> str:
         typed = {k: (float(v) if isinstance(defaults.get(k), float) and isinstance(v, int) else v)
@@ -172,7 +180,7 @@ def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Exam
         changed = [k for k in defaults if values.get(k) != defaults[k]]
         return [{**values, k: defaults[k]} for k in changed] + ([dict(defaults)] if len(changed) > 1 else [])
 
-    return CodeTask(agent=agent, messages=adapt_messages(instruction, procedure, example, robot, defaults),
+    return CodeTask(agent=agent, messages=adapt_messages(instruction, procedure, example, robot, defaults, revise),
                     grammar=params_grammar(defaults, choices) if constrained else None,
                     parse=lambda text: parse_params(text, defaults), to_code=to_code, max_tokens=200,
                     example=example.name, fallbacks=fallbacks)

@@ -16,20 +16,23 @@ def _question(instruction: str, h_exp: str) -> str:
 
 
 def messages(instruction: str, human: HumanExpression, robot: RobotDescription, examples: list[Example],
-             capabilities: str | None = None) -> list[Message]:
+             capabilities: str | None = None, revise: tuple[str, str] | None = None) -> list[Message]:
     convo = [Message(role="system", content=fill("procedure", capabilities=capabilities or robot.capability_text()))]
     for e in reversed(examples):
         r = e.robots[robot.name]
         convo.append(Message(role="user", content=_question(e.instruction, e.h_exp)))
         convo.append(Message(role="assistant", content=f"Reasoning: {r.r_cot}\nProcedure:\n{r.r_exp}"))
-    convo.append(Message(role="user", content=_question(instruction, human.h_exp)))
+    question = _question(instruction, human.h_exp)
+    if revise is not None:  # a feedback round: (the current procedure, the change to make)
+        question += f"\nCurrent procedure:\n{revise[0]}\nChange to make: {revise[1]}"
+    convo.append(Message(role="user", content=question))
     return convo
 
 
 def run(llm: LLM, instruction: str, human: HumanExpression, robot: RobotDescription, examples: list[Example], *,
-        skill_names: list[str] | None = None, constrained: bool = True,
+        skill_names: list[str] | None = None, constrained: bool = True, revise: tuple[str, str] | None = None,
         seed: int = 0, temperature: float = 0.0) -> tuple[RobotProcedure, StageRecord]:
     names = skill_names or robot.skill_names
-    return ask(llm, "procedure", messages(instruction, human, robot, examples),
+    return ask(llm, "procedure", messages(instruction, human, robot, examples, revise=revise),
                lambda text: parse_procedure(text, names),
                grammar=procedure_grammar(names) if constrained else None, max_tokens=180, seed=seed, temperature=temperature)

@@ -8,26 +8,30 @@ validated and run in the simulator; validation or run errors go back to the code
 
 from __future__ import annotations
 
+import difflib
 import time
 from dataclasses import dataclass, field
 
-from genem.execution import Limits, ProgramRejected, run_program
+from genem.execution import Limits, ProgramRejected, run_program, validate
 from genem.execution.errors import ProgramError
 from genem.execution.runner import RunResult
 from genem.llm.base import LLM, Message
 from genem.pipeline import codegen, end_to_end, instruction, procedure
+from genem.pipeline import feedback as feedback_agent
 from genem.pipeline.agent import StageFailed, StageRecord, ask
 from genem.pipeline.behaviour import Behaviour, BehaviourRecord, Candidate, CodeAttempt, Round
 from genem.pipeline.codegen import CodeTask
 from genem.pipeline.critic import critique
 from genem.pipeline.examples import Example, load_examples
 from genem.pipeline.grammars import code_grammar, instruction_grammar, procedure_grammar
+from genem.pipeline.parsing import HumanExpression, RobotProcedure
 from genem.pipeline.prompts import fill
 from genem.pipeline.retrieval import ExampleIndex
 from genem.robots import load_robot
 from genem.sim.scenarios import SCENARIOS
 
 MODES = ("modular", "end-to-end")
+MAX_FEEDBACK_ROUNDS = 10
 MAX_INSTRUCTION_CHARS = 2000
 # How much the model's own h_exp and r_exp count in retrieval next to the instruction (1.0): a small model's
 # reasoning rambles, so it only breaks ties between examples the instruction ranks alike.
@@ -38,6 +42,16 @@ SAMPLE_TEMPERATURE = 0.7  # for every sample but the first, which is greedy
 
 class BadInstruction(ValueError):
     pass
+
+
+def current_round(record: BehaviourRecord) -> Round | None:
+    """The round whose program is the behaviour now: the last one that produced a working program."""
+    return next((r for r in reversed(record.rounds) if r.ok and r.code), None)
+
+
+def code_diff(old: str, new: str, index: int) -> str:
+    return "".join(difflib.unified_diff(old.splitlines(keepends=True), new.splitlines(keepends=True),
+                                        fromfile=f"round {index - 1}", tofile=f"round {index}"))
 
 
 def check_instruction(text: str) -> str:
@@ -103,7 +117,75 @@ class Session:
             rnd.stages[e.record.agent] = e.record
             rnd.error, rnd.error_kind = str(e), "llm"
         rnd.seconds = round(time.perf_counter() - started, 3)
-        return Behaviour(record, result)
+        return self._own(Behaviour(record, result))
+
+    def _own(self, behaviour: Behaviour) -> Behaviour:
+        behaviour.session = self
+        return behaviour
+
+    def feedback(self, behaviour: Behaviour, text: str, seed: int = 0) -> Behaviour:
+        """One feedback round: the feedback agent decides whether to redo the procedure and the code or the code
+        alone; those stages rerun, the code is checked and run, and the round is appended to the record."""
+        self._seed, self._temperature = seed, (0.0 if seed == 0 else SAMPLE_TEMPERATURE)
+        record = behaviour.record
+        prev = current_round(record)
+        rnd = Round(index=len(record.rounds), kind="feedback", text=text or "")
+        started = time.perf_counter()
+        result = None
+        try:
+            text = check_instruction(text)
+            if sum(r.kind == "feedback" for r in record.rounds) >= MAX_FEEDBACK_ROUNDS:
+                raise BadInstruction(f"at most {MAX_FEEDBACK_ROUNDS} feedback rounds; undo one or start anew")
+            if prev is None or prev.code is None:
+                raise BadInstruction("the behaviour has no working program to give feedback on")
+            record.rounds.append(rnd)
+            result = self._feedback_round(rnd, prev, record, text)
+        except BadInstruction as e:
+            rnd.error, rnd.error_kind = str(e), "input"
+            return self._own(Behaviour(record, behaviour.result, failed=rnd))
+        except StageFailed as e:
+            rnd.stages[e.record.agent] = e.record
+            rnd.error, rnd.error_kind = str(e), "llm"
+        rnd.seconds = round(time.perf_counter() - started, 3)
+        return self._own(Behaviour(record, result if result is not None else behaviour.result))
+
+    def _feedback_round(self, rnd: Round, prev: Round, record: BehaviourRecord, text: str) -> RunResult | None:
+        r_exp = (prev.r or {}).get("r_exp", "")
+        plan, rnd.stages["feedback"] = feedback_agent.run(self.llm, record.instruction, r_exp, prev.code, text,
+                                                          constrained=self.constrained, seed=self._seed)
+        rnd.plan = plan.model_dump()
+        change = plan.f_hat
+        r = RobotProcedure(**prev.r) if prev.r else None
+        if plan.redo == "procedure" and self.mode == "modular" and prev.h:
+            h = HumanExpression(**prev.h)
+            ex = self.by_robot.rank([(record.instruction, 1.0), (text, 1.0)], self.k, set(self.exclude))
+            r, rnd.stages["procedure"] = procedure.run(self.llm, record.instruction, h, self.robot, ex,
+                                                       constrained=self.constrained, revise=(r_exp, change),
+                                                       seed=self._seed, temperature=self._temperature)
+        rnd.h, rnd.r = prev.h, (r.model_dump() if r else None)
+        chosen = prev.candidates[prev.chosen] if prev.chosen is not None else None
+        if self.strategy == "adapt" and chosen is not None and chosen.example:
+            example = next(e for e in self.by_robot.examples if e.name == chosen.example)
+            current = validate(prev.code, self.robot, name=example.name).params
+            task = codegen.adapt_task(f"{record.instruction} ({text})", r, example, self.robot,
+                                      constrained=self.constrained, revise=(current, change))
+        else:
+            examples = self.by_robot.rank([(record.instruction, 1.0), (text, 1.0)], 2, set(self.exclude))
+            messages = codegen.write_messages(record.instruction, HumanExpression(**prev.h) if prev.h else None, r,
+                                              self.robot, examples, revise=(prev.code, change))
+            task = codegen.write_task(messages, self.robot, constrained=self.constrained)
+        cand, result = self._candidate(0, task, record.scenario or "empty", seed=self._seed * 1000)
+        cand.critique = critique(result, r.skills if r else [])
+        rnd.candidates, rnd.chosen = [cand], 0
+        rnd.stages[cand.attempts[-1].stage.agent if cand.attempts else "codegen"] = cand.attempts[-1].stage
+        rnd.code, rnd.ok = cand.code, cand.ok
+        rnd.diff = code_diff(prev.code, cand.code or "", rnd.index)
+        if not cand.ok:
+            rnd.error, rnd.error_kind = "the changed program did not pass the checks", "code"
+        if result is not None:
+            rnd.run = {"ok": result.ok, "duration_s": result.trajectory.duration, "calls": len(result.trace),
+                       "interventions": len(result.interventions)}
+        return result
 
     # --- stages --------------------------------------------------------------------------------------------
 

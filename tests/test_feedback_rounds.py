@@ -1,0 +1,124 @@
+"""Feedback rounds, undo and tune (issue 4, part 1), with a scripted stand-in for the model."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from genem.pipeline.behaviour import Behaviour, BehaviourError
+from genem.pipeline.session import MAX_FEEDBACK_ROUNDS, Session
+from tests.test_pipeline_session import GOOD, HUMAN, PROC, Scripted
+
+NOD_PARAMS = '{"nod_depth": 0.3, "nod_speed": 1.2, "times": 2, "decay": 0.8, "pause": 0.1}'
+THREE = '{"nod_depth": 0.3, "nod_speed": 1.2, "times": 3, "decay": 0.8, "pause": 0.1}'
+PLAN_CODE = "Reasoning: they want more nods.\nChange: Nod three times.\nRedo: code\n"
+PLAN_PROC = "Reasoning: they want light first.\nChange: Blink green before nodding.\nRedo: procedure\n"
+PROC2 = ("Reasoning: light then nod.\nProcedure:\n1. Blink green (`set_light`).\n"
+         "2. Nod (`tilt_head`, `tilt_head`).\n")
+GREEN = ('def nod(depth: float = 0.3):\n    """Blink green, then nod."""\n    set_light(color="green", pattern="blink",'
+         ' duration=2.0)\n    tilt_head(angle=depth)\n    tilt_head(angle=0.0)\n')
+
+
+def adapted_nod(extra_codegen=()):
+    llm = Scripted({"instruction": [HUMAN], "procedure": [PROC], "codegen": [NOD_PARAMS, *extra_codegen],
+                    "feedback": [PLAN_CODE] * 12})
+    session = Session("mobile", llm, strategy="adapt")
+    return session, session.generate("Nod your head.", scenario="empty"), llm
+
+
+def test_code_only_round_changes_parameters_and_records_a_diff():
+    session, b, llm = adapted_nod([THREE])
+    assert b.ok
+    b2 = b.feedback("Nod three times")
+    assert b2.ok, b2.error
+    rnd = b2.record.last
+    assert rnd.kind == "feedback" and rnd.plan["redo"] == "code"
+    assert "procedure" not in rnd.stages, "code-only feedback does not redo the procedure"
+    assert "times: int = 3" in rnd.diff
+    assert "times: int = 3" in b2.code
+    feedback_request = [r for r in llm.requests if r.agent == "feedback"][0]
+    assert "Feedback: Nod three times" in feedback_request.messages[-1].content
+    adapt_request = [r for r in llm.requests if r.agent == "codegen"][-1]
+    assert "A person asked for this change: Nod three times." in adapt_request.messages[-1].content
+    assert len(b2.result.called("tilt_head")) >= 6
+
+
+def test_procedure_round_reruns_procedure_and_code():
+    llm = Scripted({"instruction": [HUMAN], "procedure": [PROC, PROC2], "codegen": [GOOD, GREEN],
+                    "feedback": [PLAN_PROC]})
+    session = Session("mobile", llm, strategy="write")
+    b = session.generate("Nod your head.", scenario="empty")
+    b2 = session.feedback(b, "Blink green before you nod")
+    assert b2.ok, b2.error
+    rnd = b2.record.last
+    assert set(rnd.stages) >= {"feedback", "procedure", "codegen"}
+    assert rnd.r["skills"][0] == "set_light"
+    calls = [c["skill"] for c in b2.result.trace]
+    assert calls.index("set_light") < calls.index("tilt_head")
+    proc_request = [r for r in llm.requests if r.agent == "procedure"][-1]
+    assert "Change to make: Blink green before nodding." in proc_request.messages[-1].content
+
+
+def test_eleventh_round_is_refused_and_nothing_is_lost():
+    session, b, _ = adapted_nod([NOD_PARAMS] * 12)
+    for _ in range(MAX_FEEDBACK_ROUNDS):
+        b = b.feedback("Nod three times")
+        assert b.ok, b.error
+    rounds = len(b.record.rounds)
+    refused = b.feedback("Once more")
+    assert not refused.ok and "at most 10 feedback rounds" in refused.error
+    assert len(refused.record.rounds) == rounds
+
+
+def test_undo_and_tune_and_folder_round_trip(tmp_path):
+    session, b, _ = adapted_nod([THREE])
+    b = b.feedback("Nod three times")
+    folder = tmp_path / "nod"
+    b.save(folder)
+    loaded = Behaviour.load(folder)
+    assert "times: int = 3" in loaded.result.program.source
+    taken = loaded.undo()
+    assert taken.kind == "feedback" and len(loaded.record.undone) == 1
+    assert "times: int = 2" in loaded.result.program.source
+    rnd = loaded.tune({"nod_depth": 0.5})
+    assert rnd.kind == "tune" and rnd.ok and "nod_depth: float = 0.5" in rnd.code
+    assert loaded.result.trajectory.channel("head_tilt").max() == pytest.approx(0.5)
+    loaded.save(folder)
+    again = Behaviour.load(folder)
+    assert [r.kind for r in again.record.rounds] == ["generate", "tune"]
+    with pytest.raises(Exception, match="no parameter 'depth'"):
+        again.tune({"depth": 0.5})
+
+
+def test_undo_with_nothing_to_undo():
+    _, b, _ = adapted_nod()
+    with pytest.raises(BehaviourError, match="nothing to undo"):
+        b.undo()
+
+
+def run_cli(*args):
+    return subprocess.run([sys.executable, "-m", "genem.cli", *args], capture_output=True, text=True, timeout=120)
+
+
+def test_cli_tune_and_bad_folders(tmp_path):
+    _, b, _ = adapted_nod()
+    folder = tmp_path / "nod"
+    b.save(folder)
+    r = run_cli("tune", str(folder), "--set", "times=3")
+    assert r.returncode == 0, r.stderr
+    record = json.loads((folder / "behaviour.json").read_text())
+    assert record["rounds"][-1]["kind"] == "tune" and "times: int = 3" in (folder / "program.py").read_text()
+    r = run_cli("tune", str(folder), "--set", "speed=3")
+    assert r.returncode == 2 and "no parameter 'speed'" in r.stderr
+    assert json.loads((folder / "behaviour.json").read_text()) == record, "nothing changed or lost"
+    assert run_cli("feedback", str(folder), "--undo").returncode == 0
+    assert "times: int = 2" in (folder / "program.py").read_text()
+    missing = run_cli("feedback", str(tmp_path / "nowhere"), "nod more")
+    assert missing.returncode == 2 and "no behaviour.json" in missing.stderr
+    corrupt = tmp_path / "corrupt"
+    corrupt.mkdir()
+    (corrupt / "behaviour.json").write_text("{not json")
+    bad = run_cli("feedback", str(corrupt), "nod more")
+    assert bad.returncode == 2 and "not a readable behaviour record" in bad.stderr
+    assert (corrupt / "behaviour.json").read_text() == "{not json"
