@@ -350,6 +350,103 @@ def tune(
         raise typer.Exit(EXIT_FAILED_RUN)
 
 
+skills_app = typer.Typer(no_args_is_help=True, help="The learned-skill library (GENEM_HOME or --library).")
+app.add_typer(skills_app, name="skills")
+LIBRARY_OPTION = typer.Option(None, "--library", help="Library folder (default: GENEM_HOME or the user data folder).")
+
+
+def _library(path: Optional[Path]):
+    from genem.skills import SkillLibrary
+
+    try:
+        return SkillLibrary(path)
+    except OSError as e:
+        fail(f"cannot open the skill library at {path}: {e}")
+
+
+def _skill_call(fn, *args, **kwargs):
+    from genem.skills import SkillError
+
+    try:
+        return fn(*args, **kwargs)
+    except SkillError as e:
+        fail(str(e))
+
+
+@skills_app.command("save")
+def skills_save(folder: Path = typer.Argument(..., help="A folder written by `genem generate`."),
+                name: str = typer.Option(..., "--name", help="The skill's name (an identifier)."),
+                library: Optional[Path] = LIBRARY_OPTION) -> None:
+    """Save a generated behaviour as a learned skill (a new version if the name exists)."""
+    behaviour = _load_behaviour(folder)
+    rec = behaviour.record
+    current = next((r for r in reversed(rec.rounds) if r.ok and r.code), None)
+    if current is None:
+        fail(f"the behaviour in {folder} has no working program to save")
+    feedback = [r.text for r in rec.rounds if r.kind == "feedback" and r.ok]
+    skill = _skill_call(_library(library).save, name, current.code, rec.robot, instruction=rec.instruction,
+                        feedback=feedback)
+    out_console.print(f"saved {skill.name} v{skill.version} for {', '.join(skill.robots)}", highlight=False)
+
+
+@skills_app.command("list")
+def skills_list(robot: Optional[str] = typer.Option(None, "--robot"), library: Optional[Path] = LIBRARY_OPTION) -> None:
+    """List the learned skills (newest versions)."""
+    table = Table("skill", "version", "robots", "parameters", "calls", "description")
+    for s in _library(library).list(robot):
+        table.add_row(s.name, str(s.version), ", ".join(s.robots), ", ".join(f"{k}={v!r}" for k, v in s.params.items()),
+                      ", ".join(s.calls), s.doc)
+    out_console.print(table)
+
+
+@skills_app.command("show")
+def skills_show(name: str, version: Optional[int] = typer.Option(None, "--version"),
+                library: Optional[Path] = LIBRARY_OPTION) -> None:
+    """Show one skill: its source, signature, origin and versions."""
+    lib = _library(library)
+    s = _skill_call(lib.get, name, version)
+    out_console.print(f"[bold]{s.name}[/] v{s.version} (versions {lib.versions(name)}) for {', '.join(s.robots)}; "
+                      f"saved {s.created}", highlight=False)
+    if s.instruction:
+        out_console.print(f"instruction: {s.instruction}", highlight=False)
+    for f in s.feedback:
+        out_console.print(f"feedback: {f}", highlight=False)
+    out_console.print(Syntax(s.source, "python", theme="ansi_dark", line_numbers=True))
+
+
+@skills_app.command("rm")
+def skills_rm(name: str, library: Optional[Path] = LIBRARY_OPTION) -> None:
+    """Remove a skill (all its versions)."""
+    n = _skill_call(_library(library).remove, name)
+    out_console.print(f"removed {name} ({n} version(s))", highlight=False)
+
+
+@skills_app.command("rename")
+def skills_rename(old: str, new: str, library: Optional[Path] = LIBRARY_OPTION) -> None:
+    """Rename a skill (all its versions)."""
+    _skill_call(_library(library).rename, old, new)
+    out_console.print(f"renamed {old} to {new}", highlight=False)
+
+
+@skills_app.command("export")
+def skills_export(target: Path = typer.Argument(..., help="A folder, or a file ending in .zip."),
+                  name: list[str] = typer.Option([], "--name", help="Only these skills (repeatable)."),
+                  library: Optional[Path] = LIBRARY_OPTION) -> None:
+    """Export skills (sources and metadata) to a folder or a zip."""
+    path = _skill_call(_library(library).export, target, name or None)
+    out_console.print(f"exported to {path}", highlight=False)
+
+
+@skills_app.command("import")
+def skills_import(source: Path = typer.Argument(..., help="A folder or zip written by `genem skills export`."),
+                  library: Optional[Path] = LIBRARY_OPTION) -> None:
+    """Import skills; every one is validated before any is saved."""
+    if not source.exists():
+        fail(f"not found: {source}")
+    saved = _skill_call(_library(library).import_, source)
+    out_console.print(f"imported {', '.join(f'{s.name} v{s.version}' for s in saved) or 'nothing'}", highlight=False)
+
+
 def _show_stage(stage: str, rnd) -> None:
     if stage == "instruction" and rnd.h:
         out_console.rule("[bold]1 · how a person would express it")

@@ -2,19 +2,29 @@
 
 from __future__ import annotations
 
+import ast
 from dataclasses import dataclass, field
 from typing import Any
 
-from genem.execution.errors import ParameterRejected, ProgramError, RunStopped
+from genem.execution.errors import ParameterRejected, ProgramError, ProgramRejected, RunStopped
 from genem.execution.safety import DEFAULT_MIN_PERSON_DISTANCE, SafetyLayer
 from genem.execution.sandbox import Limits, Sandbox, runtime_error
 from genem.execution.signatures import describe
-from genem.execution.validator import Program, validate
+from genem.execution.validator import Program, parse, validate
 from genem.robots import robot_class
 from genem.robots.description import Skill
 from genem.sim.scenarios import get_scenario
 from genem.sim.simulator import PersonView, SimTimeExceeded, Simulator
 from genem.sim.trajectory import Trajectory
+
+@dataclass(frozen=True)
+class LearnedCode:
+    """A learned skill as the executor needs it: its name, its validated source and its typed signature."""
+
+    name: str
+    source: str
+    signature: Skill
+
 
 SETTLE_S = 5.0  # how long background activities may play on after the program returns
 TAIL_S = 0.5
@@ -56,6 +66,14 @@ def _jsonable(value: Any) -> Any:
     return describe(value)
 
 
+def defined_functions(source: str) -> set[str]:
+    try:
+        tree = parse(source)
+    except ProgramRejected:
+        return set()  # validate() reports it
+    return {n.name for n in tree.body if isinstance(n, ast.FunctionDef)}
+
+
 def check_params(program: Program, params: dict[str, Any] | None) -> dict[str, Any]:
     """The behaviour function's defaults with ``params`` applied; each override must match its default's type."""
     merged = dict(program.params)
@@ -86,14 +104,20 @@ def check_params(program: Program, params: dict[str, Any] | None) -> dict[str, A
 
 def run_program(source: str, robot: str = "mobile", scenario: str = "empty", *, name: str | None = None,
                 params: dict[str, Any] | None = None, limits: Limits | None = None,
-                min_person_distance: float = DEFAULT_MIN_PERSON_DISTANCE, learned: dict[str, Skill] | None = None,
+                min_person_distance: float = DEFAULT_MIN_PERSON_DISTANCE, learned: list[LearnedCode] | None = None,
                 rate_hz: int = 30) -> RunResult:
     """Validate and run ``source``. Raises :class:`ProgramRejected` if it does not pass the checks;
-    a problem while running ends the run and is returned in ``RunResult.error``."""
+    a problem while running ends the run and is returned in ``RunResult.error``.
+
+    ``learned`` skills (dependencies first) may be called by the program and by each other; each runs in its
+    own closed namespace, under the same budgets, and its calls appear in the trace."""
     body_cls = robot_class(robot)
     world = get_scenario(scenario)
     description = body_cls.description
-    program = validate(source, description, name=name, learned=learned)
+    own = defined_functions(source)  # a program's own function shadows a learned skill of the same name
+    learned = [lc for lc in learned or [] if lc.name not in own]
+    signatures = {lc.name: lc.signature for lc in learned}
+    program = validate(source, description, name=name, learned=signatures)
     merged = check_params(program, params)
     limits = limits or Limits()
     safety = SafetyLayer(description, min_person_distance)
@@ -101,14 +125,17 @@ def run_program(source: str, robot: str = "mobile", scenario: str = "empty", *, 
     body = body_cls(sim)
     trace: list[dict] = []
     skills = {s.name: s for s in description.skills}
+    impls: dict[str, Any] = {}
 
     def call_skill(skill: Skill, bound: dict, line: int | None) -> Any:
         entry = {"i": len(trace), "skill": skill.name, "line": line, "args": _jsonable(bound),
                  "t_start": round(sim.t, 4)}
+        if skill.name in impls:
+            entry["learned"] = True
         trace.append(entry)
         before = len(safety.interventions)
         try:
-            result = getattr(body, skill.name)(**bound)
+            result = impls[skill.name](**bound) if skill.name in impls else getattr(body, skill.name)(**bound)
         finally:
             entry["t_end"] = round(sim.t, 4)
             entry["interventions"] = [dict(x) for x in safety.interventions[before:]]
@@ -117,8 +144,14 @@ def run_program(source: str, robot: str = "mobile", scenario: str = "empty", *, 
 
     result = RunResult(robot=robot, scenario=scenario, program=program, params=merged, trajectory=sim.trajectory,
                        trace=trace, interventions=safety.interventions)
-    sandbox = Sandbox(program, skills, call_skill, limits)
+    sandbox = Sandbox(program, {**skills, **signatures}, call_skill, limits)
     try:
+        known: dict[str, Skill] = {}
+        for lc in learned:  # dependencies first; each sees the robot's skills and the learned skills before it
+            inner = validate(lc.source, description, name=lc.name, learned=known)
+            impls[lc.name] = Sandbox(inner, {**skills, **known}, call_skill, limits, counters=sandbox.counters,
+                                     filename=f"<skill:{lc.name}>").define()
+            known[lc.name] = lc.signature
         sandbox.run(merged)
     except SimTimeExceeded as e:
         result.error = ProgramError(code="budget-time", message=str(e), line=runtime_error(e).line)

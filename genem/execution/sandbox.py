@@ -115,12 +115,13 @@ class Sandbox:
     """Executes one program against a robot, turning every skill call into a checked, traced call."""
 
     def __init__(self, program: Program, skills: dict[str, Skill], call_skill: Callable[[Skill, dict, int | None], Any],
-                 limits: Limits):
+                 limits: Limits, counters: Counters | None = None, filename: str = FILENAME):
         self.program = program
         self.skills = skills
         self.call_skill = call_skill
         self.limits = limits
-        self.counters = Counters()
+        self.counters = counters or Counters()  # shared with the learned skills' sandboxes: one budget per run
+        self.filename = filename
 
     # --- guards -------------------------------------------------------------------------------------------
 
@@ -206,15 +207,19 @@ class Sandbox:
         return ns
 
     def compile(self):
-        tree = _Instrument().visit(ast.parse(self.program.source, filename=FILENAME))
+        tree = _Instrument().visit(ast.parse(self.program.source, filename=self.filename))
         ast.fix_missing_locations(tree)
-        return compile(tree, FILENAME, "exec")
+        return compile(tree, self.filename, "exec")
+
+    def define(self) -> Callable[..., Any]:
+        """Define the program's functions in a closed namespace; return the behaviour function."""
+        ns = self.namespace()
+        exec(self.compile(), ns)  # noqa: S102 - validated, instrumented, empty builtins
+        return ns[self.program.entry]
 
     def run(self, params: dict[str, Any]) -> Any:
         """Define the program's functions and call the behaviour function with ``params``."""
-        ns = self.namespace()
-        exec(self.compile(), ns)  # noqa: S102 - validated, instrumented, empty builtins
-        return ns[self.program.entry](**params)
+        return self.define()(**params)
 
 
 def runtime_error(exc: BaseException) -> ProgramError:
