@@ -7,6 +7,16 @@ from pathlib import Path
 from genem.llm import LLM, make_backend
 from genem.pipeline.behaviour import Behaviour
 from genem.pipeline.session import Session
+from genem.skills import SkillLibrary
+
+
+def open_library(library: SkillLibrary | str | Path | bool | None) -> SkillLibrary | None:
+    """True: the user's library (GENEM_HOME or the user data folder); a path: that one; None/False: none."""
+    if library is None or library is False:
+        return None
+    if isinstance(library, SkillLibrary):
+        return library
+    return SkillLibrary(None if library is True else library)
 
 
 def default_strategy(backend: str) -> str:
@@ -18,11 +28,13 @@ class GenEM:
     def __init__(self, robot: str = "mobile", *, backend: str | LLM = "local", model: str | None = None,
                  mode: str = "modular", strategy: str | None = None, samples: int = 1, max_repairs: int = 3,
                  base_url: str | None = None, api_key: str | None = None, replay: str | Path | None = None,
-                 record: str | Path | None = None, constrained: bool = True):
+                 record: str | Path | None = None, constrained: bool = True,
+                 library: SkillLibrary | str | Path | bool | None = True):
         self.llm = backend if not isinstance(backend, str) else make_backend(
             backend, model=model, base_url=base_url, api_key=api_key, replay=replay, record=record)
         self.session = Session(robot, self.llm, mode=mode, strategy=strategy or default_strategy(self.llm.name),
-                               samples=samples, max_repairs=max_repairs, constrained=constrained)
+                               samples=samples, max_repairs=max_repairs, constrained=constrained,
+                               library=open_library(library))
 
     def generate(self, instruction: str, scenario: str | None = None, on_stage=None, seed: int = 0) -> Behaviour:
         return self.session.generate(instruction, scenario, on_stage, seed)

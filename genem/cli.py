@@ -18,6 +18,7 @@ err_console = Console(stderr=True)
 
 EXIT_FAILED_RUN = 1
 EXIT_BAD_INPUT = 2
+LIBRARY_OPTION = typer.Option(None, "--library", help="Library folder (default: GENEM_HOME or the user data folder).")
 
 
 def fail(message: str) -> None:
@@ -194,6 +195,8 @@ def generate(
     out: Path = typer.Option(Path("out/behaviour"), "--out", "-o", help="Folder for the results."),
     render: str = typer.Option("", "--render", help="Comma-separated clips: mp4,gif,html,png."),
     as_json: bool = typer.Option(False, "--json", help="Print a JSON summary instead of the stages."),
+    library: Optional[Path] = typer.Option(None, "--library", help="Learned-skill library (default: GENEM_HOME or "
+                                           "the user data folder)."),
 ) -> None:
     """Generate an expressive behaviour from language, run it in the simulator and save everything.
 
@@ -228,7 +231,8 @@ def generate(
         give_up(str(e))
     try:
         engine = GenEM(robot, backend=backend, model=model, mode=mode, strategy=strategy, samples=samples,
-                       max_repairs=max_repairs, base_url=base_url, api_key=api_key, replay=replay, record=record)
+                       max_repairs=max_repairs, base_url=base_url, api_key=api_key, replay=replay, record=record,
+                       library=library or True)
     except (LLMError, ValueError) as e:
         give_up(str(e))
     behaviour = engine.generate(instruction, scenario, on_stage=None if as_json else _show_stage)
@@ -272,6 +276,7 @@ def feedback(
     record: Optional[Path] = typer.Option(None, "--record"),
     render: str = typer.Option("", "--render", help="Comma-separated clips: mp4,gif,html,png."),
     as_json: bool = typer.Option(False, "--json"),
+    library: Optional[Path] = LIBRARY_OPTION,
 ) -> None:
     """Improve a behaviour from feedback (up to 10 rounds), or --undo the last round. The folder is rewritten whole."""
     from genem.api import GenEM
@@ -299,7 +304,7 @@ def feedback(
     rec = behaviour.record
     try:
         engine = GenEM(rec.robot, backend=backend, model=model, mode=rec.mode, strategy=rec.strategy,
-                       base_url=base_url, api_key=api_key, replay=replay, record=record)
+                       base_url=base_url, api_key=api_key, replay=replay, record=record, library=library or True)
     except (LLMError, ValueError) as e:
         fail(str(e))
     behaviour = engine.feedback(behaviour, text)
@@ -352,7 +357,6 @@ def tune(
 
 skills_app = typer.Typer(no_args_is_help=True, help="The learned-skill library (GENEM_HOME or --library).")
 app.add_typer(skills_app, name="skills")
-LIBRARY_OPTION = typer.Option(None, "--library", help="Library folder (default: GENEM_HOME or the user data folder).")
 
 
 def _library(path: Optional[Path]):

@@ -10,6 +10,12 @@ def behaviour(body: str, name: str = "behaviour", params: str = "") -> str:
     return f"def {name}({params}):\n    \"\"\"Test behaviour.\"\"\"\n" + textwrap.indent(textwrap.dedent(body), "    ")
 
 
+@pytest.fixture(autouse=True)
+def private_library(tmp_path_factory, monkeypatch):
+    """Every test (and the CLI processes it starts) gets an empty learned-skill library of its own."""
+    monkeypatch.setenv("GENEM_HOME", str(tmp_path_factory.mktemp("genem_home")))
+
+
 @pytest.fixture
 def run():
     def _run(body: str, robot: str = "mobile", scenario: str = "empty", **kw):

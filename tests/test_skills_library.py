@@ -176,3 +176,33 @@ def test_cli_skills(tmp_path):
     assert cli("rm", "bob").returncode == 2
     assert cli("import", str(tmp_path / "x.zip")).returncode == 0
     assert "bob" in cli("list").stdout
+
+
+def test_pipeline_offers_and_calls_learned_skills(lib):
+    from genem.pipeline.session import Session
+    from tests.test_pipeline_session import HUMAN, Scripted
+
+    lib.save("nod_head", NOD, "mobile", instruction="Nod your head.")
+    proc = "Reasoning: reuse the nod.\nProcedure:\n1. Blink (`set_light`).\n2. Nod (`nod_head`).\n"
+    code = ('def greet(depth: float = 0.25):\n    """Blink, then the learned nod."""\n'
+            '    set_light(color="green", pattern="blink", duration=1.0)\n    nod_head(depth=depth, times=1)\n')
+    llm = Scripted({"instruction": [HUMAN], "procedure": [proc], "codegen": [code]})
+    b = Session("mobile", llm, strategy="write", library=lib).generate("Greet with a nod.", scenario="empty")
+    assert b.ok, b.error
+    assert b.record.last.r["skills"] == ["set_light", "nod_head"]
+    assert [c["skill"] for c in b.result.trace if c.get("learned")] == ["nod_head"]
+    procedure_prompt = [r for r in llm.requests if r.agent == "procedure"][0].messages[0].content
+    assert "Learned skills" in procedure_prompt and "nod_head: Nod." in procedure_prompt
+    code_prompt = [r for r in llm.requests if r.agent == "codegen"][0].messages[0].content
+    assert "def nod_head(depth: float = 0.3, times: int = 2)" in code_prompt
+    assert "nod_head" in [r for r in llm.requests if r.agent == "codegen"][0].grammar
+
+
+def test_only_the_most_relevant_learned_skills_are_offered(lib):
+    from genem.pipeline.session import LearnedIndex
+
+    for i, doc in enumerate(["Spin around happily.", "Blink the light red.", "Nod yes slowly.", "Back away.",
+                             "Look left and right.", "Beep twice.", "Sit still."]):
+        lib.save(f"skill_{i}", f'def s(t: float = 1.0):\n    """{doc}"""\n    wait(seconds=t)\n', "mobile")
+    offered = LearnedIndex(lib.list("mobile")).rank("please nod slowly to say yes", 3)
+    assert len(offered) == 3 and "skill_2" in [s.name for s in offered]

@@ -30,9 +30,10 @@ def messages(instruction: str, human: HumanExpression, robot: RobotDescription, 
 
 
 def run(llm: LLM, instruction: str, human: HumanExpression, robot: RobotDescription, examples: list[Example], *,
-        skill_names: list[str] | None = None, constrained: bool = True, revise: tuple[str, str] | None = None,
+        skill_names: list[str] | None = None, capabilities: str | None = None, constrained: bool = True,
+        revise: tuple[str, str] | None = None,
         seed: int = 0, temperature: float = 0.0) -> tuple[RobotProcedure, StageRecord]:
     names = skill_names or robot.skill_names
-    return ask(llm, "procedure", messages(instruction, human, robot, examples, revise=revise),
+    return ask(llm, "procedure", messages(instruction, human, robot, examples, capabilities, revise=revise),
                lambda text: parse_procedure(text, names),
                grammar=procedure_grammar(names) if constrained else None, max_tokens=180, seed=seed, temperature=temperature)

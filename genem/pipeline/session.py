@@ -12,6 +12,8 @@ import difflib
 import time
 from dataclasses import dataclass, field
 
+from rank_bm25 import BM25Okapi
+
 from genem.execution import Limits, ProgramRejected, run_program, validate
 from genem.execution.errors import ProgramError
 from genem.execution.runner import RunResult
@@ -26,7 +28,9 @@ from genem.pipeline.examples import Example, load_examples
 from genem.pipeline.grammars import code_grammar, instruction_grammar, procedure_grammar
 from genem.pipeline.parsing import HumanExpression, RobotProcedure
 from genem.pipeline.prompts import fill
-from genem.pipeline.retrieval import ExampleIndex
+from genem.pipeline.retrieval import ExampleIndex, tokenize
+from genem.robots.description import RobotDescription
+from genem.skills import LearnedSkill, SkillLibrary
 from genem.robots import load_robot
 from genem.sim.scenarios import SCENARIOS
 
@@ -42,6 +46,39 @@ SAMPLE_TEMPERATURE = 0.7  # for every sample but the first, which is greedy
 
 class BadInstruction(ValueError):
     pass
+
+
+def capabilities(robot: RobotDescription, learned: list[LearnedSkill]) -> str:
+    """The procedure agent's capability text: the robot's own skills, then the learned ones offered."""
+    text = robot.capability_text()
+    if learned:
+        text += "Learned skills (behaviours made before, callable like skills):\n" + "".join(
+            f"- {s.name}: {s.doc}\n" for s in learned)
+    return text
+
+
+def api_listing(robot: RobotDescription, learned: list[LearnedSkill]) -> str:
+    """The code agent's API: the robot's skills, then the learned skills offered, as typed stubs."""
+    text = robot.api_listing()
+    if learned:
+        text += "\n# --- learned skills ---\n" + "\n\n".join(s.as_skill().listing() for s in learned) + "\n"
+    return text
+
+
+class LearnedIndex:
+    """Ranks learned skills by relevance (as the examples are ranked) when there are more than a prompt holds."""
+
+    def __init__(self, skills: list[LearnedSkill]):
+        self.skills = skills
+        self.bm25 = BM25Okapi([tokenize(f"{s.name.replace('_', ' ')} {s.doc} {s.instruction}") or ["_"]
+                               for s in skills]) if skills else None
+
+    def rank(self, query: str, k: int) -> list[LearnedSkill]:
+        if len(self.skills) <= k or self.bm25 is None:
+            return list(self.skills)
+        scores = self.bm25.get_scores(tokenize(query) or ["_"])
+        order = sorted(range(len(self.skills)), key=lambda i: (-scores[i], i))[:k]
+        return [self.skills[i] for i in sorted(order)]
 
 
 def current_round(record: BehaviourRecord) -> Round | None:
@@ -76,6 +113,8 @@ class Session:
     exclude: tuple[str, ...] = ()  # example names to leave out (leave-one-out benchmarks)
     limits: Limits = field(default_factory=Limits)
     examples: list[Example] | None = None
+    library: SkillLibrary | None = None  # learned skills offered to the agents and callable by the code
+    skill_budget: int = 5  # at most this many learned skills in a prompt: the most relevant ones
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -88,6 +127,9 @@ class Session:
             # a malformed grammar would only fail inside the first generation: check them all now
             for text in (instruction_grammar(), procedure_grammar(self.robot.skill_names), code_grammar(self.robot)):
                 check(text)
+        self.learned = self.library.list(self.robot.name) if self.library else []
+        self.learned_code = self.library.executable(self.robot.name) if self.library else []
+        self.learned_index = LearnedIndex(self.learned)
         bank = [e for e in (self.examples or load_examples()) if self.robot.name in e.robots]
         self.by_instruction = ExampleIndex(bank)
         self.by_robot = ExampleIndex(bank, robot=self.robot.name, with_procedure=True)
@@ -159,7 +201,10 @@ class Session:
         if plan.redo == "procedure" and self.mode == "modular" and prev.h:
             h = HumanExpression(**prev.h)
             ex = self.by_robot.rank([(record.instruction, 1.0), (text, 1.0)], self.k, set(self.exclude))
+            offered = self.learned_index.rank(f"{record.instruction} {text}", self.skill_budget)
             r, rnd.stages["procedure"] = procedure.run(self.llm, record.instruction, h, self.robot, ex,
+                                                       skill_names=self.robot.skill_names + [s.name for s in offered],
+                                                       capabilities=capabilities(self.robot, offered),
                                                        constrained=self.constrained, revise=(r_exp, change),
                                                        seed=self._seed, temperature=self._temperature)
         rnd.h, rnd.r = prev.h, (r.model_dump() if r else None)
@@ -171,9 +216,12 @@ class Session:
                                       constrained=self.constrained, revise=(current, change))
         else:
             examples = self.by_robot.rank([(record.instruction, 1.0), (text, 1.0)], 2, set(self.exclude))
+            offered = self.learned_index.rank(f"{record.instruction} {text}", self.skill_budget)
             messages = codegen.write_messages(record.instruction, HumanExpression(**prev.h) if prev.h else None, r,
-                                              self.robot, examples, revise=(prev.code, change))
-            task = codegen.write_task(messages, self.robot, constrained=self.constrained)
+                                              self.robot, examples, api=api_listing(self.robot, offered),
+                                              revise=(prev.code, change))
+            task = codegen.write_task(messages, self.robot, learned=[s.as_skill() for s in offered],
+                                      constrained=self.constrained)
         cand, result = self._candidate(0, task, record.scenario or "empty", seed=self._seed * 1000)
         cand.critique = critique(result, r.skills if r else [])
         rnd.candidates, rnd.chosen = [cand], 0
@@ -201,7 +249,11 @@ class Session:
             on_stage("instruction", rnd)
             ex = self.by_robot.rank([(text, 1.0), (h.h_exp, H_WEIGHT)], self.k, exclude)
             rnd.retrieved["procedure"] = [e.name for e in ex]
+            offered = self.learned_index.rank(f"{text} {h.h_exp}", self.skill_budget)
+            rnd.retrieved["learned"] = [s.name for s in offered]
             r, rnd.stages["procedure"] = procedure.run(self.llm, text, h, self.robot, ex,
+                                                       skill_names=self.robot.skill_names + [s.name for s in offered],
+                                                       capabilities=capabilities(self.robot, offered),
                                                        constrained=self.constrained, seed=self._seed,
                                                        temperature=self._temperature)
             rnd.r = r.model_dump()
@@ -253,8 +305,10 @@ class Session:
             return end_to_end.task(text, self.robot, ordered, self.strategy, constrained=self.constrained)
         if self.strategy == "adapt":
             return codegen.adapt_task(text, r, examples[i % len(examples)], self.robot, constrained=self.constrained)
-        messages = codegen.write_messages(text, h, r, self.robot, examples[:2])
-        return codegen.write_task(messages, self.robot, constrained=self.constrained)
+        offered = self.learned_index.rank(f"{text} {h.h_exp if h else ''} {r.r_exp if r else ''}", self.skill_budget)
+        messages = codegen.write_messages(text, h, r, self.robot, examples[:2], api=api_listing(self.robot, offered))
+        return codegen.write_task(messages, self.robot, learned=[s.as_skill() for s in offered],
+                                  constrained=self.constrained)
 
     def _candidate(self, index: int, task: CodeTask, scenario: str, seed: int) -> tuple[Candidate, RunResult | None]:
         """Ask, check, and repair: the errors go back to the model; if its repairs fail and the task knows
@@ -298,7 +352,7 @@ class Session:
     def _check(self, code: str, scenario: str) -> tuple[list[ProgramError], RunResult | None]:
         """Validate and dry-run; the errors (if any) are what the repair loop sends back."""
         try:
-            result = run_program(code, self.robot.name, scenario, limits=self.limits)
+            result = run_program(code, self.robot.name, scenario, limits=self.limits, learned=self.learned_code)
         except ProgramRejected as e:
             return e.errors, None
         return ([result.error] if result.error else []), result
