@@ -8,6 +8,7 @@ from genem.llm import LLM, make_backend
 from genem.pipeline.behaviour import Behaviour
 from genem.pipeline.session import Session
 from genem.skills import SkillLibrary
+from genem.skills.preferences import Preferences
 
 
 def open_library(library: SkillLibrary | str | Path | bool | None) -> SkillLibrary | None:
@@ -29,12 +30,13 @@ class GenEM:
                  mode: str = "modular", strategy: str | None = None, samples: int = 1, max_repairs: int = 3,
                  base_url: str | None = None, api_key: str | None = None, replay: str | Path | None = None,
                  record: str | Path | None = None, constrained: bool = True,
-                 library: SkillLibrary | str | Path | bool | None = True):
+                 library: SkillLibrary | str | Path | bool | None = True, user: str | None = None):
         self.llm = backend if not isinstance(backend, str) else make_backend(
             backend, model=model, base_url=base_url, api_key=api_key, replay=replay, record=record)
         self.session = Session(robot, self.llm, mode=mode, strategy=strategy or default_strategy(self.llm.name),
                                samples=samples, max_repairs=max_repairs, constrained=constrained,
-                               library=open_library(library))
+                               library=(lib := open_library(library)),
+                               preferences=Preferences(lib, user) if lib is not None else None)
 
     def generate(self, instruction: str, scenario: str | None = None, on_stage=None, seed: int = 0) -> Behaviour:
         return self.session.generate(instruction, scenario, on_stage, seed)

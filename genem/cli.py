@@ -451,6 +451,40 @@ def skills_import(source: Path = typer.Argument(..., help="A folder or zip writt
     out_console.print(f"imported {', '.join(f'{s.name} v{s.version}' for s in saved) or 'nothing'}", highlight=False)
 
 
+prefs_app = typer.Typer(no_args_is_help=True, help="Preferences remembered from repeated feedback, per user.")
+app.add_typer(prefs_app, name="prefs")
+USER_OPTION = typer.Option(None, "--user", help="Whose preferences (default: the login name).")
+
+
+def _prefs(library: Optional[Path], user: Optional[str]):
+    from genem.skills.preferences import Preferences
+
+    return Preferences(_library(library), user)
+
+
+@prefs_app.command("list")
+def prefs_list(user: Optional[str] = USER_OPTION, library: Optional[Path] = LIBRARY_OPTION) -> None:
+    """List the preference notes that later prompts are told."""
+    table = Table("id", "note", "times asked")
+    for p in _prefs(library, user).list():
+        table.add_row(str(p.id), p.note, str(p.count))
+    out_console.print(table)
+
+
+@prefs_app.command("rm")
+def prefs_rm(pid: int, user: Optional[str] = USER_OPTION, library: Optional[Path] = LIBRARY_OPTION) -> None:
+    """Forget one preference note."""
+    _skill_call(_prefs(library, user).remove, pid)
+    out_console.print(f"removed preference {pid}")
+
+
+@prefs_app.command("clear")
+def prefs_clear(user: Optional[str] = USER_OPTION, library: Optional[Path] = LIBRARY_OPTION) -> None:
+    """Forget every preference note and the feedback history they came from."""
+    n = _prefs(library, user).clear()
+    out_console.print(f"cleared {n} preference(s)")
+
+
 def _show_stage(stage: str, rnd) -> None:
     if stage == "instruction" and rnd.h:
         out_console.rule("[bold]1 · how a person would express it")

@@ -49,6 +49,7 @@ class Round(BaseModel):
     run: dict | None = None  # trace summary of the final run
     plan: dict | None = None  # feedback rounds: f_cot, f_hat, redo
     diff: str | None = None  # feedback and tune rounds: the code change
+    preference: str | None = None  # a preference note this feedback created or strengthened
 
 
 class BehaviourRecord(BaseModel):

@@ -10,8 +10,8 @@ from genem.pipeline.parsing import HumanExpression, parse_human
 from genem.pipeline.prompts import prompt
 
 
-def messages(instruction: str, examples: list[Example]) -> list[Message]:
-    convo = [Message(role="system", content=prompt("instruction"))]
+def messages(instruction: str, examples: list[Example], notes: str = "") -> list[Message]:
+    convo = [Message(role="system", content=prompt("instruction") + notes)]
     for e in reversed(examples):  # the most relevant example last, closest to the question
         convo.append(Message(role="user", content=f"Instruction: {e.instruction}"))
         convo.append(Message(role="assistant", content=f"Reasoning: {e.h_cot}\nHuman expression: {e.h_exp}"))
@@ -19,7 +19,7 @@ def messages(instruction: str, examples: list[Example]) -> list[Message]:
     return convo
 
 
-def run(llm: LLM, instruction: str, examples: list[Example], *, constrained: bool = True,
+def run(llm: LLM, instruction: str, examples: list[Example], *, constrained: bool = True, notes: str = "",
         seed: int = 0, temperature: float = 0.0) -> tuple[HumanExpression, StageRecord]:
-    return ask(llm, "instruction", messages(instruction, examples), parse_human,
+    return ask(llm, "instruction", messages(instruction, examples, notes), parse_human,
                grammar=instruction_grammar() if constrained else None, max_tokens=120, seed=seed, temperature=temperature)

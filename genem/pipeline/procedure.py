@@ -16,8 +16,10 @@ def _question(instruction: str, h_exp: str) -> str:
 
 
 def messages(instruction: str, human: HumanExpression, robot: RobotDescription, examples: list[Example],
-             capabilities: str | None = None, revise: tuple[str, str] | None = None) -> list[Message]:
-    convo = [Message(role="system", content=fill("procedure", capabilities=capabilities or robot.capability_text()))]
+             capabilities: str | None = None, revise: tuple[str, str] | None = None,
+             notes: str = "") -> list[Message]:
+    system = fill("procedure", capabilities=capabilities or robot.capability_text()) + notes
+    convo = [Message(role="system", content=system)]
     for e in reversed(examples):
         r = e.robots[robot.name]
         convo.append(Message(role="user", content=_question(e.instruction, e.h_exp)))
@@ -31,9 +33,9 @@ def messages(instruction: str, human: HumanExpression, robot: RobotDescription, 
 
 def run(llm: LLM, instruction: str, human: HumanExpression, robot: RobotDescription, examples: list[Example], *,
         skill_names: list[str] | None = None, capabilities: str | None = None, constrained: bool = True,
-        revise: tuple[str, str] | None = None,
+        revise: tuple[str, str] | None = None, notes: str = "",
         seed: int = 0, temperature: float = 0.0) -> tuple[RobotProcedure, StageRecord]:
     names = skill_names or robot.skill_names
-    return ask(llm, "procedure", messages(instruction, human, robot, examples, capabilities, revise=revise),
+    return ask(llm, "procedure", messages(instruction, human, robot, examples, capabilities, revise=revise, notes=notes),
                lambda text: parse_procedure(text, names),
                grammar=procedure_grammar(names) if constrained else None, max_tokens=180, seed=seed, temperature=temperature)

@@ -31,6 +31,7 @@ from genem.pipeline.prompts import fill
 from genem.pipeline.retrieval import ExampleIndex, tokenize
 from genem.robots.description import RobotDescription
 from genem.skills import LearnedSkill, SkillLibrary
+from genem.skills.preferences import Preferences
 from genem.robots import load_robot
 from genem.sim.scenarios import SCENARIOS
 
@@ -115,6 +116,7 @@ class Session:
     examples: list[Example] | None = None
     library: SkillLibrary | None = None  # learned skills offered to the agents and callable by the code
     skill_budget: int = 5  # at most this many learned skills in a prompt: the most relevant ones
+    preferences: Preferences | None = None  # the user's remembered preferences, told to every agent
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -130,6 +132,7 @@ class Session:
         self.learned = self.library.list(self.robot.name) if self.library else []
         self.learned_code = self.library.executable(self.robot.name) if self.library else []
         self.learned_index = LearnedIndex(self.learned)
+        self.notes = ("\n" + self.preferences.prompt_text()) if self.preferences and self.preferences.list() else ""
         bank = [e for e in (self.examples or load_examples()) if self.robot.name in e.robots]
         self.by_instruction = ExampleIndex(bank)
         self.by_robot = ExampleIndex(bank, robot=self.robot.name, with_procedure=True)
@@ -182,6 +185,9 @@ class Session:
                 raise BadInstruction("the behaviour has no working program to give feedback on")
             record.rounds.append(rnd)
             result = self._feedback_round(rnd, prev, record, text)
+            if rnd.ok and self.preferences is not None:
+                learned = self.preferences.record(text, self.robot.name)
+                rnd.preference = learned.note if learned else None
         except BadInstruction as e:
             rnd.error, rnd.error_kind = str(e), "input"
             return self._own(Behaviour(record, behaviour.result, failed=rnd))
@@ -206,7 +212,8 @@ class Session:
                                                        skill_names=self.robot.skill_names + [s.name for s in offered],
                                                        capabilities=capabilities(self.robot, offered),
                                                        constrained=self.constrained, revise=(r_exp, change),
-                                                       seed=self._seed, temperature=self._temperature)
+                                                       notes=self.notes, seed=self._seed,
+                                                       temperature=self._temperature)
         rnd.h, rnd.r = prev.h, (r.model_dump() if r else None)
         chosen = prev.candidates[prev.chosen] if prev.chosen is not None else None
         if self.strategy == "adapt" and chosen is not None and chosen.example:
@@ -244,7 +251,8 @@ class Session:
             ex = self.by_instruction.rank(text, self.k, exclude)
             rnd.retrieved["instruction"] = [e.name for e in ex]
             h, rnd.stages["instruction"] = instruction.run(self.llm, text, ex, constrained=self.constrained,
-                                                          seed=self._seed, temperature=self._temperature)
+                                                          notes=self.notes, seed=self._seed,
+                                                          temperature=self._temperature)
             rnd.h = h.model_dump()
             on_stage("instruction", rnd)
             ex = self.by_robot.rank([(text, 1.0), (h.h_exp, H_WEIGHT)], self.k, exclude)
@@ -254,8 +262,8 @@ class Session:
             r, rnd.stages["procedure"] = procedure.run(self.llm, text, h, self.robot, ex,
                                                        skill_names=self.robot.skill_names + [s.name for s in offered],
                                                        capabilities=capabilities(self.robot, offered),
-                                                       constrained=self.constrained, seed=self._seed,
-                                                       temperature=self._temperature)
+                                                       constrained=self.constrained, notes=self.notes,
+                                                       seed=self._seed, temperature=self._temperature)
             rnd.r = r.model_dump()
             on_stage("procedure", rnd)
             query = [(text, 1.0), (h.h_exp, H_WEIGHT), (r.r_exp, R_WEIGHT)]
@@ -315,6 +323,8 @@ class Session:
         safer answers (copy-and-adapt: the example's own defaults), those are tried, without the model."""
         cand = Candidate(index=index, example=task.example)
         messages = list(task.messages)
+        if self.notes:
+            messages[0] = Message(role="system", content=messages[0].content + self.notes)
         result = value = None
         for attempt in range(self.max_repairs + 1):
             try:
