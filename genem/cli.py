@@ -279,6 +279,13 @@ def feedback(
     library: Optional[Path] = LIBRARY_OPTION,
 ) -> None:
     """Improve a behaviour from feedback (up to 10 rounds), or --undo the last round. The folder is rewritten whole."""
+    from genem.execution.artifacts import folder_lock
+
+    with folder_lock(folder):
+        _feedback(folder, text, undo, backend, model, base_url, api_key, replay, record, render, as_json, library)
+
+
+def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, record, render, as_json, library):
     from genem.api import GenEM
     from genem.execution.artifacts import parse_formats
     from genem.llm import LLMError
@@ -333,6 +340,13 @@ def tune(
     render: str = typer.Option("", "--render", help="Comma-separated clips: mp4,gif,html,png."),
 ) -> None:
     """Change the behaviour function's parameters, with no LLM call; the folder is rewritten whole."""
+    from genem.execution.artifacts import folder_lock
+
+    with folder_lock(folder):
+        _tune(folder, set_, render)
+
+
+def _tune(folder: Path, set_: list[str], render: str) -> None:
     from genem.execution import ParameterRejected
     from genem.execution.artifacts import parse_formats
 

@@ -122,3 +122,14 @@ def test_cli_tune_and_bad_folders(tmp_path):
     bad = run_cli("feedback", str(corrupt), "nod more")
     assert bad.returncode == 2 and "not a readable behaviour record" in bad.stderr
     assert (corrupt / "behaviour.json").read_text() == "{not json"
+
+
+def test_two_tunes_at_once_keep_both_rounds(tmp_path):
+    _, b, _ = adapted_nod()
+    folder = tmp_path / "nod"
+    b.save(folder)
+    procs = [subprocess.Popen([sys.executable, "-m", "genem.cli", "tune", str(folder), "--set", f"times={n}"],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE) for n in (3, 4)]
+    assert all(p.wait(120) == 0 for p in procs)
+    kinds = [r["kind"] for r in json.loads((folder / "behaviour.json").read_text())["rounds"]]
+    assert kinds == ["generate", "tune", "tune"]

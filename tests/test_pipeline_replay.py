@@ -137,3 +137,25 @@ def test_live_embedded_model_end_to_end():
     assert b.ok, b.error
     assert b.record.model.startswith("SmolLM2-135M")
     assert run_check("nod", b.result).passed
+
+
+@pytest.mark.parametrize("fixture,text", [("mobile_nod_feedback_slower", "Nod more slowly."),
+                                          ("mobile_nod_feedback_green", "Blink the light green before you nod.")])
+def test_feedback_round_replays_from_the_real_model(fixture, text, tmp_path):
+    """Recorded with `genem feedback DIR TEXT --record ...` on the behaviour of mobile_nod_modular."""
+    b = replay("mobile_nod_modular", "mobile").generate("Nod your head.")
+    folder = tmp_path / "nod"
+    b.save(folder)
+    if fixture.endswith("green"):  # recorded as the second round, after the slower one
+        first = replay("mobile_nod_feedback_slower", "mobile").feedback(b, "Nod more slowly.")
+        assert first.ok
+        b = first
+    engine = replay(fixture, "mobile")
+    after = engine.feedback(b, text)
+    assert engine.llm.loose == 0, "the feedback prompts are the recorded ones"
+    rnd = after.record.last
+    assert rnd.kind == "feedback" and rnd.text == text
+    assert rnd.plan["redo"] in ("procedure", "code") and rnd.plan["f_hat"]
+    assert "feedback" in rnd.stages and rnd.ok == after.ok
+    after.save(folder)
+    assert json.loads((folder / "behaviour.json").read_text())["rounds"][-1]["kind"] == "feedback"

@@ -56,6 +56,23 @@ def atomic_dir(out: Path) -> Iterator[Path]:
         raise
 
 
+@contextmanager
+def folder_lock(out: Path) -> Iterator[None]:
+    """Hold an exclusive lock on an output folder across read-modify-write (two `genem feedback` at once on the
+    same folder run one after the other instead of one losing the other's round). The lock file sits beside
+    the folder, since the folder itself is replaced whole."""
+    import fcntl
+
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with open(out.parent / f".{out.name}.lock", "w") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
+
+
 def _write_json(path: Path, data: object) -> None:
     path.write_text(json.dumps(data, indent=1, ensure_ascii=False), encoding="utf-8")
 
