@@ -67,24 +67,26 @@ def table4(samples: int) -> None:
     with tempfile.TemporaryDirectory() as home:
         engine = GenEM("mobile", library=SkillLibrary(home))
         print(f"Table 4 (mobile, {samples} samples): feedback applied, read from the trace")
-        print(f"{'behaviour':18} {'insert':>8} {'swap':>8} {'loop':>8} {'remove':>8}")
+        print(f"{'behaviour':18} {'insert':>8} {'swap':>8} {'loop':>8} {'remove':>8}   "
+              "(passed/samples; [k] = in k of them the behaviour already met it before the feedback)")
         total = n = 0
         for behaviour, kinds in cases.items():
             info = BEHAVIOURS[behaviour]
             row = []
             for kind in ("insert", "swap", "loop", "remove"):
-                passed = 0
+                passed = already = 0
                 for seed in range(samples):
                     b = engine.generate(info["instruction"], scenario=info["scenario"], seed=seed)
                     if not b.ok:
                         continue
+                    already += _passes(kinds[kind], b.result.trace)
                     after = engine.feedback(b, kinds[kind]["feedback"], seed=seed)
                     passed += bool(after.ok and after.result is not None and after.result.ok
                                    and _passes(kinds[kind], after.result.trace))
-                row.append(passed)
+                row.append(f"{passed}/{samples}[{already}]")
                 total += passed
                 n += samples
-            print(f"{behaviour:18} " + " ".join(f"{x:>6}/{samples}" for x in row), flush=True)
+            print(f"{behaviour:18} " + " ".join(f"{x:>8}" for x in row), flush=True)
         print(f"TOTAL {total}/{n} (paper, GPT-4: 54/60)")
 
 
