@@ -15,7 +15,6 @@ import time
 
 from genem.api import GenEM
 from genem.llm.local import LocalBackend
-from genem.pipeline.session import Session
 
 
 def stage_rows(behaviour) -> list[tuple[str, float, int, int]]:
@@ -53,22 +52,17 @@ def main() -> None:
             t = time.perf_counter()
             b = engine.generate(args.instruction)
             show(f"{label:13} {run} generate", b, time.perf_counter() - t)
-    # a code-only round: the code agent alone, given the stages' results (what a feedback round that redoes code runs)
+    # a code-only round: a feedback round whose change only needs new code (feedback agent + code agent)
     engine = GenEM("mobile", backend=llm)
     b = engine.generate(args.instruction)
-    session: Session = engine.session
-    rnd = b.record.last
-    from genem.pipeline import codegen
-    from genem.pipeline.parsing import RobotProcedure
-
-    procedure = RobotProcedure(**rnd.r)
-    examples = session.by_robot.rank(args.instruction, 2)
-    for run in ("warm", "again"):
+    for run in ("first", "again"):
         t = time.perf_counter()
-        task = codegen.adapt_task(args.instruction, procedure, examples[0], session.robot)
-        session._seed, session._temperature = 0, 0.0
-        cand, _ = session._candidate(0, task, examples[0].scenario, seed=0)
-        print(f"code-only round ({run}): {time.perf_counter() - t:.2f} s, ok={cand.ok}")
+        after = engine.feedback(b, "Do it a little more slowly.")
+        total = time.perf_counter() - t
+        rnd = after.record.last
+        stages = {k: round(v.seconds, 2) for k, v in rnd.stages.items()}
+        redo = rnd.plan["redo"] if rnd.plan else "?"
+        print(f"feedback round ({run}): total {total:.2f} s, redo={redo}, stages {stages}, ok={after.ok}")
 
 
 if __name__ == "__main__":
