@@ -396,9 +396,11 @@ def skills_save(folder: Path = typer.Argument(..., help="A folder written by `ge
                 name: str = typer.Option(..., "--name", help="The skill's name (an identifier)."),
                 library: Optional[Path] = LIBRARY_OPTION) -> None:
     """Save a generated behaviour as a learned skill (a new version if the name exists)."""
+    from genem.pipeline.behaviour import current_round
+
     behaviour = _load_behaviour(folder)
     rec = behaviour.record
-    current = next((r for r in reversed(rec.rounds) if r.ok and r.code), None)
+    current = current_round(rec)
     if current is None:
         fail(f"the behaviour in {folder} has no working program to save")
     feedback = [r.text for r in rec.rounds if r.kind == "feedback" and r.ok]

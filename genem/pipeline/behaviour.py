@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import difflib
 import json
 from datetime import datetime, timezone
 from pathlib import Path
@@ -68,6 +69,21 @@ class BehaviourRecord(BaseModel):
     @property
     def last(self) -> Round:
         return self.rounds[-1]
+
+
+def current_round(record: BehaviourRecord) -> Round | None:
+    """The round whose program is the behaviour now: the last one that produced a working program."""
+    return next((r for r in reversed(record.rounds) if r.ok and r.code), None)
+
+
+def code_diff(old: str, new: str, old_index: int, new_index: int) -> str:
+    return "".join(difflib.unified_diff(old.splitlines(keepends=True), new.splitlines(keepends=True),
+                                        fromfile=f"round {old_index}", tofile=f"round {new_index}"))
+
+
+def run_summary(result: RunResult) -> dict:
+    return {"ok": result.ok, "duration_s": result.trajectory.duration, "calls": len(result.trace),
+            "interventions": len(result.interventions)}
 
 
 class Behaviour:
@@ -144,13 +160,13 @@ class Behaviour:
         return behaviour
 
     def _current(self) -> Round:
-        current = next((r for r in reversed(self.record.rounds) if r.ok and r.code), None)
+        current = current_round(self.record)
         if current is None:
             raise BehaviourError("the behaviour has no working program")
         return current
 
     def _run_current(self) -> RunResult | None:
-        if not any(r.ok and r.code for r in self.record.rounds):
+        if current_round(self.record) is None:
             return None
         from genem.execution import run_program
 
@@ -180,12 +196,8 @@ class Behaviour:
         rnd = Round(index=len(self.record.rounds), kind="tune", text=", ".join(f"{k}={v!r}" for k, v in params.items()),
                     h=current.h, r=current.r, code=code, ok=result.ok,
                     error=str(result.error) if result.error else None, error_kind="code" if result.error else None,
-                    run={"ok": result.ok, "duration_s": result.trajectory.duration, "calls": len(result.trace),
-                         "interventions": len(result.interventions)})
-        import difflib
-
-        rnd.diff = "".join(difflib.unified_diff(current.code.splitlines(keepends=True), code.splitlines(keepends=True),
-                                                fromfile=f"round {current.index}", tofile=f"round {rnd.index}"))
+                    run=run_summary(result))
+        rnd.diff = code_diff(current.code, code, current.index, rnd.index)
         self.record.rounds.append(rnd)
         self.result = result
         return rnd

@@ -8,7 +8,6 @@ validated and run in the simulator; validation or run errors go back to the code
 
 from __future__ import annotations
 
-import difflib
 import time
 from dataclasses import dataclass, field
 
@@ -21,7 +20,8 @@ from genem.llm.base import LLM, Message
 from genem.pipeline import codegen, end_to_end, instruction, procedure
 from genem.pipeline import feedback as feedback_agent
 from genem.pipeline.agent import StageFailed, StageRecord, ask
-from genem.pipeline.behaviour import Behaviour, BehaviourRecord, Candidate, CodeAttempt, Round
+from genem.pipeline.behaviour import (Behaviour, BehaviourRecord, Candidate, CodeAttempt, Round, code_diff,
+                                     current_round, run_summary)
 from genem.pipeline.codegen import CodeTask
 from genem.pipeline.critic import critique
 from genem.pipeline.examples import Example, load_examples
@@ -82,14 +82,7 @@ class LearnedIndex:
         return [self.skills[i] for i in sorted(order)]
 
 
-def current_round(record: BehaviourRecord) -> Round | None:
-    """The round whose program is the behaviour now: the last one that produced a working program."""
-    return next((r for r in reversed(record.rounds) if r.ok and r.code), None)
 
-
-def code_diff(old: str, new: str, index: int) -> str:
-    return "".join(difflib.unified_diff(old.splitlines(keepends=True), new.splitlines(keepends=True),
-                                        fromfile=f"round {index - 1}", tofile=f"round {index}"))
 
 
 def check_instruction(text: str) -> str:
@@ -234,12 +227,11 @@ class Session:
         rnd.candidates, rnd.chosen = [cand], 0
         rnd.stages[cand.attempts[-1].stage.agent if cand.attempts else "codegen"] = cand.attempts[-1].stage
         rnd.code, rnd.ok = cand.code, cand.ok
-        rnd.diff = code_diff(prev.code, cand.code or "", rnd.index)
+        rnd.diff = code_diff(prev.code, cand.code or "", prev.index, rnd.index)
         if not cand.ok:
             rnd.error, rnd.error_kind = "the changed program did not pass the checks", "code"
         if result is not None:
-            rnd.run = {"ok": result.ok, "duration_s": result.trajectory.duration, "calls": len(result.trace),
-                       "interventions": len(result.interventions)}
+            rnd.run = run_summary(result)
         return result
 
     # --- stages --------------------------------------------------------------------------------------------
@@ -303,8 +295,7 @@ class Session:
                 f": {'; '.join(str(e) for e in last.errors)}" if last and last.errors else "")
         result = best[2]
         if result is not None:
-            rnd.run = {"ok": result.ok, "duration_s": result.trajectory.duration, "calls": len(result.trace),
-                       "interventions": len(result.interventions)}
+            rnd.run = run_summary(result)
         return result
 
     def _task(self, text, h, r, examples: list[Example], i: int) -> CodeTask:
