@@ -51,6 +51,8 @@ class Round(BaseModel):
     plan: dict | None = None  # feedback rounds: f_cot, f_hat, redo
     diff: str | None = None  # feedback and tune rounds: the code change
     preference: str | None = None  # a preference note this feedback created or strengthened
+    edits: list[str] = Field(default_factory=list)  # feedback rounds: the structural edits applied, if any
+    refused: list[str] = Field(default_factory=list)  # skills feedback ruled out: this and later rounds never call them
 
 
 class BehaviourRecord(BaseModel):

@@ -8,18 +8,25 @@ Two strategies, because correctness must not rest on model size:
   of its parameters, as a JSON object under a grammar with exactly those keys (and, where a parameter
   feeds a skill argument with fixed choices, only those choices). A 135M model cannot write sound
   programs, but it can do this; the program's structure then comes from a careful example.
+
+Feedback that changes the structure of an adapted program (add, reorder, repeat or drop actions) is asked
+for as a few typed edits of the current program (``edit_task``, the language in genem.pipeline.edits).
 """
 
 from __future__ import annotations
 
 import ast
 import json
+import tomllib
 from dataclasses import dataclass
+from functools import cache
+from importlib import resources
 from typing import Any, Callable
 
 from genem.execution.validator import validate
 from genem.llm.base import Message
 from genem.pipeline.examples import Example
+from genem.pipeline.edits import EditPlan, Outline, apply_edits, edit_grammar, learned_uses, parse_edits
 from genem.pipeline.grammars import code_grammar
 from genem.pipeline.parsing import HumanExpression, RobotProcedure, extract_code, parse_params
 from genem.pipeline.prompts import fill, prompt
@@ -79,10 +86,11 @@ def write_task(messages: list[Message], robot: RobotDescription, *, learned: lis
 # --- adapt ------------------------------------------------------------------------------------------------------
 
 
-def example_parameters(code: str, robot: RobotDescription, name: str) -> tuple[dict, dict[str, list[str]]]:
+def example_parameters(code: str, robot: RobotDescription, name: str,
+                       learned: dict[str, Skill] | None = None) -> tuple[dict, dict[str, list[str]]]:
     """The behaviour function's defaults, and for each parameter passed straight to a skill argument with
     fixed choices, those choices."""
-    program = validate(code, robot, name=name)
+    program = validate(code, robot, name=name, learned=learned)
     skills = {s.name: s for s in robot.skills}
     choices: dict[str, list[str]] = {}
     for node in ast.walk(program.tree):
@@ -160,11 +168,14 @@ def adapt_messages(instruction: str, procedure: RobotProcedure | None, example: 
 
 
 def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Example, robot: RobotDescription, *,
-               constrained: bool = True, agent: str = "codegen", revise: tuple[dict, str] | None = None) -> CodeTask:
+               constrained: bool = True, agent: str = "codegen", revise: tuple[dict, str] | None = None,
+               code: str | None = None, learned: dict[str, Skill] | None = None) -> CodeTask:
     """``revise`` = (current values, change): a feedback round starts from the values in use, and they are
-    also what the plausibility check and the fallbacks compare with."""
-    code = example.robots[robot.name].code
-    defaults, choices = example_parameters(code, robot, example.name)
+    also what the plausibility check and the fallbacks compare with. ``code``: the program to set values in,
+    when it is no longer the example's own (a feedback round after structural edits); ``learned``: the
+    signatures of the learned skills it may call."""
+    code = code or example.robots[robot.name].code
+    defaults, choices = example_parameters(code, robot, example.name, learned)
     if revise is not None:
         defaults = {**defaults, **{k: v for k, v in revise[0].items() if k in defaults}}
 
@@ -184,3 +195,52 @@ def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Exam
                     grammar=params_grammar(defaults, choices) if constrained else None,
                     parse=lambda text: parse_params(text, defaults), to_code=to_code, max_tokens=200,
                     example=example.name, fallbacks=fallbacks)
+
+
+# --- edit -------------------------------------------------------------------------------------------------------
+
+
+@cache
+def _edit_shots() -> list[dict]:
+    text = resources.files("genem.pipeline").joinpath("prompts", "edit_examples.toml").read_text(encoding="utf-8")
+    return tomllib.loads(text)["example"]
+
+
+def edit_messages(instruction: str, feedback: str, change: str, outline: Outline) -> list[Message]:
+    """The edit prompt: the worked edits of prompts/edit_examples.toml (other robots' first), then this program."""
+    from genem.pipeline.examples import load_examples
+    from genem.robots import load_robot
+
+    bank = {e.name: e for e in load_examples()}
+    convo = [Message(role="system", content=prompt("edit"))]
+    shots = sorted(_edit_shots(), key=lambda s: s["robot"] == outline.robot.name)
+    for shot in shots:
+        example = bank[shot["example"]]
+        shown = Outline(example.robots[shot["robot"]].code, load_robot(shot["robot"]), example.name, {})
+        convo.append(Message(role="user", content=fill(
+            "edit_question", instruction=example.instruction, actions=", ".join(shown.actions()),
+            capabilities=", ".join(shown.capabilities()), feedback=shot["feedback"], change=shot["change"])))
+        convo.append(Message(role="assistant", content=shot["edits"]))
+    convo.append(Message(role="user", content=fill(
+        "edit_question", instruction=instruction, actions=", ".join(outline.actions()),
+        capabilities=", ".join(outline.capabilities()), feedback=feedback, change=change)))
+    return convo
+
+
+def edit_task(instruction: str, feedback: str, change: str, code: str, entry: str, robot: RobotDescription, *,
+              learned: list | None = None, refused: set[str] | frozenset[str] = frozenset(),
+              constrained: bool = True, agent: str = "codegen") -> CodeTask:
+    """Feedback that changes the structure of a copied-and-adapted program, as edits (see genem.pipeline.edits).
+
+    ``learned`` are the ``LearnedCode`` skills the program may call; ``refused`` skills may not be inserted."""
+    uses = learned_uses(learned or [], robot)
+    outline = Outline(code, robot, entry, uses)
+    signatures = [lc.signature for lc in learned or []]
+
+    def to_code(plan: EditPlan) -> str:
+        return apply_edits(code, plan.edits, robot, entry, uses)[0]
+
+    return CodeTask(agent=agent, messages=edit_messages(instruction, feedback, change, outline),
+                    grammar=edit_grammar(outline, robot, signatures, refused) if constrained else None,
+                    parse=parse_edits, to_code=to_code, max_tokens=120)
+

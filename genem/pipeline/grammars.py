@@ -23,12 +23,12 @@ def instruction_grammar() -> str:
     return _INSTRUCTION
 
 
-def _lit(text: str) -> str:
+def lit(text: str) -> str:
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
 def procedure_grammar(skill_names: list[str]) -> str:
-    names = " | ".join(_lit(n) for n in sorted(skill_names, key=len, reverse=True))
+    names = " | ".join(lit(n) for n in sorted(skill_names, key=len, reverse=True))
     return "\n".join([
         r'root ::= "Reasoning: " line "\nProcedure:\n" step step? step? step? step? step?',
         r'line ::= [^\n]+',
@@ -42,7 +42,7 @@ def procedure_grammar(skill_names: list[str]) -> str:
 
 def _value_rule(p: Param) -> str:
     if p.type == "choice":
-        words = " | ".join(_lit(c) for c in p.choices or [])
+        words = " | ".join(lit(c) for c in p.choices or [])
         return f'("\\"" ({words}) "\\"" | "\'" ({words}) "\'" | name)'
     if p.type == "str":
         return "(string | fstring | name)"
@@ -120,9 +120,20 @@ def _statements() -> str:
     return "\n".join(lines)
 
 
-def _code_grammar(skills: tuple[Skill, ...], person_fields: tuple[str, ...]) -> str:
+def call_rules(skills: tuple[Skill, ...] | list[Skill], person_fields: tuple[str, ...] | list[str]) -> list[str]:
+    """The rules behind ``skillcall`` (one typed rule per skill) and ``expr``: shared by the code grammar and
+    the edit grammar (an inserted call is typed exactly as a call in a written program)."""
     from genem.execution.validator import MATH_NAMES
 
+    skill_rules = [rule for s in skills for rule in _skill_rules(s)]
+    names = " | ".join(_rule_name(s) for s in skills)
+    field = " | ".join(lit(f) for f in person_fields)
+    math_names = " | ".join(lit(n) for n in sorted(MATH_NAMES, key=lambda n: (-len(n), n)))  # stable order
+    return [f"skillcall ::= {names}", *skill_rules, _EXPRESSIONS.strip(), f"field ::= {field}",
+            f"mathname ::= {math_names}"]
+
+
+def _code_grammar(skills: tuple[Skill, ...], person_fields: tuple[str, ...]) -> str:
     head = [
         r'root ::= func ("\n" "\n"? func)?  ("\n" "\n"? func)?',
         r'func ::= "def " name "(" params? "):\n" doc block1',
@@ -130,12 +141,8 @@ def _code_grammar(skills: tuple[Skill, ...], person_fields: tuple[str, ...]) -> 
         r'param ::= name (": " ("float" | "int" | "str" | "bool"))? (" = " ("-"? number | string | "True" | "False" | "None"))?',
         r'doc ::= "    \"\"\"" [^"\n]+ "\"\"\"\n"',
     ]
-    skill_rules = [rule for s in skills for rule in _skill_rules(s)]
-    names = " | ".join(_rule_name(s) for s in skills)
-    field = " | ".join(_lit(f) for f in person_fields)
-    math_names = " | ".join(_lit(n) for n in sorted(MATH_NAMES, key=lambda n: (-len(n), n)))  # stable order
-    return "\n".join([*head, f"skillcall ::= {names}", *skill_rules, _statements(), _EXPRESSIONS.strip(),
-                      f"field ::= {field}", f"mathname ::= {math_names}", ""])
+    rules = call_rules(skills, person_fields)
+    return "\n".join([*head, rules[0], *rules[1:-3], _statements(), *rules[-3:], ""])
 
 
 def code_grammar(robot: RobotDescription, learned: list[Skill] | None = None) -> str:

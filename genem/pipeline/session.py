@@ -8,6 +8,7 @@ validated and run in the simulator; validation or run errors go back to the code
 
 from __future__ import annotations
 
+import ast
 import time
 from dataclasses import dataclass, field
 
@@ -24,6 +25,7 @@ from genem.pipeline.behaviour import (Behaviour, BehaviourRecord, Candidate, Cod
                                      current_round, run_summary)
 from genem.pipeline.codegen import CodeTask
 from genem.pipeline.critic import critique
+from genem.pipeline.edits import EditError, EditPlan
 from genem.pipeline.examples import Example, load_examples
 from genem.pipeline.grammars import code_grammar, instruction_grammar, procedure_grammar
 from genem.pipeline.parsing import HumanExpression, RobotProcedure
@@ -208,12 +210,30 @@ class Session:
                                                        notes=self.notes, seed=self._seed,
                                                        temperature=self._temperature)
         rnd.h, rnd.r = prev.h, (r.model_dump() if r else None)
+        refused = set(prev.refused)
+        scenario = record.scenario or "empty"
+        seed = self._seed * 1000
         chosen = prev.candidates[prev.chosen] if prev.chosen is not None else None
         if self.strategy == "adapt" and chosen is not None and chosen.example:
             example = next(e for e in self.by_robot.examples if e.name == chosen.example)
-            current = validate(prev.code, self.robot, name=example.name).params
-            task = codegen.adapt_task(f"{record.instruction} ({text})", r, example, self.robot,
-                                      constrained=self.constrained, revise=(current, change))
+            signatures = {lc.name: lc.signature for lc in self.learned_code}
+            cand = result = None
+            if plan.redo == "procedure":  # the structure changes: the program is edited, not re-valued
+                task = codegen.edit_task(record.instruction, text, change, prev.code, example.name, self.robot,
+                                         learned=self.learned_code, refused=refused, constrained=self.constrained)
+                cand, result = self._candidate(0, task, scenario, seed=seed, refused=refused)
+                plan_edits = self._edits_of(cand)
+                if plan_edits is not None:
+                    rnd.edits = [e.text() for e in plan_edits.edits]
+                    refused |= plan_edits.refused(self.robot)
+                if cand.ok and cand.code == prev.code:  # "keep": only how things are done changes
+                    cand = None
+            if cand is None:
+                current = validate(prev.code, self.robot, name=example.name, learned=signatures).params
+                task = codegen.adapt_task(f"{record.instruction} ({text})", r, example, self.robot,
+                                          constrained=self.constrained, revise=(current, change), code=prev.code,
+                                          learned=signatures)
+                cand, result = self._candidate(0, task, scenario, seed=seed, refused=refused)
         else:
             examples = self.by_robot.rank([(record.instruction, 1.0), (text, 1.0)], 2, set(self.exclude))
             offered = self.learned_index.rank(f"{record.instruction} {text}", self.skill_budget)
@@ -222,17 +242,26 @@ class Session:
                                               revise=(prev.code, change))
             task = codegen.write_task(messages, self.robot, learned=[s.as_skill() for s in offered],
                                       constrained=self.constrained)
-        cand, result = self._candidate(0, task, record.scenario or "empty", seed=self._seed * 1000)
+            cand, result = self._candidate(0, task, scenario, seed=seed, refused=refused)
         cand.critique = critique(result, r.skills if r else [])
         rnd.candidates, rnd.chosen = [cand], 0
         rnd.stages[cand.attempts[-1].stage.agent if cand.attempts else "codegen"] = cand.attempts[-1].stage
         rnd.code, rnd.ok = cand.code, cand.ok
+        rnd.refused = sorted(refused) if cand.ok else list(prev.refused)
         rnd.diff = code_diff(prev.code, cand.code or "", prev.index, rnd.index)
         if not cand.ok:
             rnd.error, rnd.error_kind = "the changed program did not pass the checks", "code"
         if result is not None:
             rnd.run = run_summary(result)
         return result
+
+    @staticmethod
+    def _edits_of(cand: Candidate) -> EditPlan | None:
+        """The edits of the candidate's last answer that the model gave (not a fallback)."""
+        for attempt in reversed(cand.attempts):
+            if attempt.stage.parsed and "edits" in attempt.stage.parsed:
+                return EditPlan(**attempt.stage.parsed)
+        return None
 
     # --- stages --------------------------------------------------------------------------------------------
 
@@ -309,7 +338,8 @@ class Session:
         return codegen.write_task(messages, self.robot, learned=[s.as_skill() for s in offered],
                                   constrained=self.constrained)
 
-    def _candidate(self, index: int, task: CodeTask, scenario: str, seed: int) -> tuple[Candidate, RunResult | None]:
+    def _candidate(self, index: int, task: CodeTask, scenario: str, seed: int,
+                   refused: set[str] | frozenset[str] = frozenset()) -> tuple[Candidate, RunResult | None]:
         """Ask, check, and repair: the errors go back to the model; if its repairs fail and the task knows
         safer answers (copy-and-adapt: the example's own defaults), those are tried, without the model."""
         cand = Candidate(index=index, example=task.example)
@@ -328,7 +358,7 @@ class Session:
                 if task.fallbacks is None:
                     raise
                 break
-            result = self._try(cand, task, value, stage, scenario)
+            result = self._try(cand, task, value, stage, scenario, refused)
             if cand.ok:
                 return cand, result
             errors = cand.attempts[-1].errors
@@ -336,27 +366,45 @@ class Session:
                         Message(role="user", content=fill("repair", errors="\n".join(f"- {e}" for e in errors)))]
         for safer in (task.fallbacks(value) if task.fallbacks else []):
             stage = StageRecord(agent="fallback", messages=[], parsed={"value": safer})
-            result = self._try(cand, task, safer, stage, scenario)
+            result = self._try(cand, task, safer, stage, scenario, refused)
             if cand.ok:
                 break
         return cand, result
 
-    def _try(self, cand: Candidate, task: CodeTask, value, stage: StageRecord, scenario: str) -> RunResult | None:
+    def _try(self, cand: Candidate, task: CodeTask, value, stage: StageRecord, scenario: str,
+             refused: set[str] | frozenset[str] = frozenset()) -> RunResult | None:
         """Turn an answer into code, check it and record the attempt on the candidate."""
-        code = task.to_code(value)
-        errors, result = self._check(code, scenario)
+        try:
+            code = task.to_code(value)
+        except EditError as e:  # an edit that does not fit the program: the message goes back to the model
+            cand.attempts.append(CodeAttempt(code=None, stage=stage,
+                                             errors=[ProgramError(code="edit", message=str(e))]))
+            cand.ok = False
+            return None
+        errors, result = self._check(code, scenario, refused)
         cand.attempts.append(CodeAttempt(code=code, stage=stage, errors=errors))
         cand.code = code
         cand.ok = not errors
         return result
 
-    def _check(self, code: str, scenario: str) -> tuple[list[ProgramError], RunResult | None]:
-        """Validate and dry-run; the errors (if any) are what the repair loop sends back."""
+    def _check(self, code: str, scenario: str, refused: set[str] | frozenset[str] = frozenset()
+               ) -> tuple[list[ProgramError], RunResult | None]:
+        """Validate and dry-run; the errors (if any) are what the repair loop sends back. ``refused`` skills
+        (ruled out by earlier feedback) may appear neither in the code nor in the run."""
         try:
             result = run_program(code, self.robot.name, scenario, limits=self.limits, learned=self.learned_code)
         except ProgramRejected as e:
             return e.errors, None
-        return ([result.error] if result.error else []), result
-
+        errors = [result.error] if result.error else []
+        if refused:
+            calls = [n for n in ast.walk(result.program.tree) if isinstance(n, ast.Call)
+                     and isinstance(n.func, ast.Name) and n.func.id in refused]
+            errors += [ProgramError(code="refused", line=n.lineno, call=n.func.id, message=f"'{n.func.id}' was "
+                                    "ruled out by the person's feedback; do not call it") for n in calls]
+            inside = [c["skill"] for c in result.trace if c["skill"] in refused]
+            if inside and not calls:
+                errors.append(ProgramError(code="refused", call=inside[0], message=f"the run called '{inside[0]}' "
+                                           "(inside a learned skill), which the person's feedback ruled out"))
+        return errors, result
 
 __all__ = ["Session", "BadInstruction", "MODES"]
