@@ -16,11 +16,12 @@ from __future__ import annotations
 import argparse
 import os
 import tempfile
-import tomllib
 from importlib import resources
 from pathlib import Path
 
 from genem.api import GenEM
+from genem.bench.feedback import KINDS, feedback_cases, feedback_met
+from genem.pipeline.behaviour import Behaviour
 from genem.oracle import BEHAVIOURS
 from genem.skills import SkillLibrary
 
@@ -51,55 +52,55 @@ def table3(samples: int) -> None:
             print(f"{name:18} " + " ".join(f"{used[n]:>13}" for n in LEARNED) + f"   {ok}/{samples}", flush=True)
 
 
-def _passes(case: dict, trace: list[dict]) -> bool:
-    called = [c["skill"] for c in trace]
-    if "never" in case:
-        return not any(s in called for s in case["never"])
-    if "repeat" in case:
-        return called.count(case["repeat"]) >= case["at_least"]
-    firsts = [i for i, s in enumerate(called) if s in case["first"]]
-    thens = [i for i, s in enumerate(called) if s in case["then"]]
-    return bool(firsts and thens) and firsts[0] < thens[0]
-
-
-def table4(samples: int) -> None:
-    cases = tomllib.loads(resources.files("genem.bench").joinpath("feedback_cases.toml").read_text())
+def table4(samples: int, verbose: bool = False) -> None:
+    cases = feedback_cases()
     with tempfile.TemporaryDirectory() as home:
         engine = GenEM("mobile", library=SkillLibrary(home))
         print(f"Table 4 (mobile, {samples} samples): feedback applied, read from the trace")
         print(f"{'behaviour':18} {'insert':>8} {'swap':>8} {'loop':>8} {'remove':>8}   "
               "(passed/samples; [k] = in k of them the behaviour already met it before the feedback)")
         total = n = 0
+        redo = {"procedure": 0, "code": 0}
         for behaviour, kinds in cases.items():
             info = BEHAVIOURS[behaviour]
-            row = []
-            for kind in ("insert", "swap", "loop", "remove"):
-                passed = already = 0
-                for seed in range(samples):
-                    b = engine.generate(info["instruction"], scenario=info["scenario"], seed=seed)
-                    if not b.ok:
-                        continue
-                    already += _passes(kinds[kind], b.result.trace)
-                    after = engine.feedback(b, kinds[kind]["feedback"], seed=seed)
-                    passed += bool(after.ok and after.result is not None and after.result.ok
-                                   and _passes(kinds[kind], after.result.trace))
-                row.append(f"{passed}/{samples}[{already}]")
-                total += passed
-                n += samples
+            passed = {k: 0 for k in KINDS}
+            already = {k: 0 for k in KINDS}
+            for seed in range(samples):
+                first = engine.generate(info["instruction"], scenario=info["scenario"], seed=seed)
+                if not first.ok:
+                    continue
+                for kind in KINDS:
+                    case = kinds[kind]
+                    b = Behaviour(first.record.model_copy(deep=True), first.result)
+                    already[kind] += feedback_met(case, first.result.trace, first.result.trace)
+                    after = engine.feedback(b, case["feedback"], seed=seed)
+                    rnd = after.record.rounds[-1]
+                    ok = bool(after.ok and after.result is not None and after.result.ok
+                              and feedback_met(case, after.result.trace, first.result.trace))
+                    passed[kind] += ok
+                    if rnd.plan:
+                        redo[rnd.plan["redo"]] += 1
+                    if verbose:
+                        print(f"  {behaviour}/{kind}/{seed}: {'PASS' if ok else 'fail'} redo={(rnd.plan or {}).get('redo')}"
+                              f" edits={rnd.edits} error={rnd.error}", flush=True)
+            row = [f"{passed[k]}/{samples}[{already[k]}]" for k in KINDS]
+            total += sum(passed.values())
+            n += samples * len(KINDS)
             print(f"{behaviour:18} " + " ".join(f"{x:>8}" for x in row), flush=True)
-        print(f"TOTAL {total}/{n} (paper, GPT-4: 54/60)")
+        print(f"TOTAL {total}/{n} (paper, GPT-4: 54/60); feedback agent's redo: {redo}")
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--samples", type=int, default=5)
     ap.add_argument("--tables", default="3,4")
+    ap.add_argument("--verbose", action="store_true", help="one line per Table 4 case: redo, edits, error")
     args = ap.parse_args()
     print(f"machine: {os.cpu_count()} cores")
     if "3" in args.tables.split(","):
         table3(args.samples)
     if "4" in args.tables.split(","):
-        table4(args.samples)
+        table4(args.samples, args.verbose)
 
 
 if __name__ == "__main__":

@@ -17,16 +17,14 @@ from __future__ import annotations
 
 import ast
 import json
-import tomllib
 from dataclasses import dataclass
-from functools import cache
-from importlib import resources
 from typing import Any, Callable
 
 from genem.execution.validator import validate
 from genem.llm.base import Message
 from genem.pipeline.examples import Example
 from genem.pipeline.edits import EditPlan, Outline, apply_edits, edit_grammar, learned_uses, parse_edits
+from genem.pipeline.feedback_bank import default_index
 from genem.pipeline.grammars import code_grammar
 from genem.pipeline.parsing import HumanExpression, RobotProcedure, extract_code, parse_params
 from genem.pipeline.prompts import fill, prompt
@@ -200,27 +198,24 @@ def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Exam
 # --- edit -------------------------------------------------------------------------------------------------------
 
 
-@cache
-def _edit_shots() -> list[dict]:
-    text = resources.files("genem.pipeline").joinpath("prompts", "edit_examples.toml").read_text(encoding="utf-8")
-    return tomllib.loads(text)["example"]
+EDIT_SHOTS = 4  # worked feedback shown, the closest to the person's
 
 
 def edit_messages(instruction: str, feedback: str, change: str, outline: Outline) -> list[Message]:
-    """The edit prompt: the worked edits of prompts/edit_examples.toml (other robots' first), then this program."""
+    """The worked edits closest to this feedback (genem.pipeline.feedback_bank), each with the actions of its
+    own program, then this program's actions and the feedback."""
     from genem.pipeline.examples import load_examples
     from genem.robots import load_robot
 
     bank = {e.name: e for e in load_examples()}
     convo = [Message(role="system", content=prompt("edit"))]
-    shots = sorted(_edit_shots(), key=lambda s: s["robot"] == outline.robot.name)
-    for shot in shots:
-        example = bank[shot["example"]]
-        shown = Outline(example.robots[shot["robot"]].code, load_robot(shot["robot"]), example.name, {})
+    for shot in default_index().closest(feedback, EDIT_SHOTS, outline.robot.name):
+        example = bank[shot.example]
+        shown = Outline(example.robots[shot.robot].code, load_robot(shot.robot), example.name, {})
         convo.append(Message(role="user", content=fill(
             "edit_question", instruction=example.instruction, actions=", ".join(shown.actions()),
-            capabilities=", ".join(shown.capabilities()), feedback=shot["feedback"], change=shot["change"])))
-        convo.append(Message(role="assistant", content=shot["edits"]))
+            capabilities=", ".join(shown.capabilities()), feedback=shot.feedback, change=shot.change)))
+        convo.append(Message(role="assistant", content=shot.edits))
     convo.append(Message(role="user", content=fill(
         "edit_question", instruction=instruction, actions=", ".join(outline.actions()),
         capabilities=", ".join(outline.capabilities()), feedback=feedback, change=change)))
@@ -241,6 +236,6 @@ def edit_task(instruction: str, feedback: str, change: str, code: str, entry: st
         return apply_edits(code, plan.edits, robot, entry, uses)[0]
 
     return CodeTask(agent=agent, messages=edit_messages(instruction, feedback, change, outline),
-                    grammar=edit_grammar(outline, robot, signatures, refused) if constrained else None,
+                    grammar=edit_grammar(outline, robot, signatures, refused, feedback) if constrained else None,
                     parse=parse_edits, to_code=to_code, max_tokens=120)
 

@@ -6,7 +6,7 @@ cannot rewrite a whole program soundly. It can name an edit in a small typed lan
 grammar built from the program (the actions it performs) and the robot description (typed skill calls):
 
     insert <call> before <action> | after <action> | at start | at end
-    move <action> before <action>        swap <action> and <action>
+    first <action> then <action>         swap <action> and <action>
     repeat <action> <n> times            remove <capability>
     keep                                 (the structure stays as it is)
 
@@ -25,9 +25,11 @@ from dataclasses import dataclass
 from typing import Literal
 
 from pydantic import BaseModel
+from rank_bm25 import BM25Okapi
 
 from genem.pipeline.grammars import call_rules, lit
 from genem.pipeline.parsing import AnswerError
+from genem.pipeline.retrieval import tokenize
 from genem.robots.description import RobotDescription, Skill
 
 MAX_EDITS = 3
@@ -53,7 +55,7 @@ class Edit(BaseModel):
             place = f"at {self.where}" if self.where in ("start", "end") else f"{self.where} {self.action}"
             return f"insert {self.call} {place}"
         if self.op == "move":
-            return f"move {self.action} before {self.other}"
+            return f"first {self.action} then {self.other}"
         if self.op == "swap":
             return f"swap {self.action} and {self.other}"
         if self.op == "repeat":
@@ -76,7 +78,7 @@ class EditPlan(BaseModel):
 
 _PATTERNS = [
     ("insert", re.compile(r"^insert (?P<call>.+\)) (?:(?P<where>before|after) (?P<action>\w+)|at (?P<edge>start|end))$")),
-    ("move", re.compile(r"^move (?P<action>\w+) before (?P<other>\w+)$")),
+    ("move", re.compile(r"^(?:first (?P<action>\w+),? then (?P<other>\w+)|move (?P<action2>\w+) before (?P<other2>\w+))$")),
     ("swap", re.compile(r"^swap (?P<action>\w+) and (?P<other>\w+)$")),
     ("repeat", re.compile(r"^repeat (?P<action>\w+) (?P<times>\d+) times?$")),
     ("remove", re.compile(r"^remove (?P<capability>\w+)$")),
@@ -97,6 +99,8 @@ def parse_edits(text: str) -> EditPlan:
                 g = m.groupdict()
                 if op == "insert":
                     edits.append(Edit(op=op, call=g["call"], where=g["where"] or g["edge"], action=g["action"]))
+                elif op == "move":
+                    edits.append(Edit(op=op, action=g["action"] or g["action2"], other=g["other"] or g["other2"]))
                 elif op == "repeat":
                     edits.append(Edit(op=op, action=g["action"], times=int(g["times"])))
                 else:
@@ -432,28 +436,65 @@ def learned_uses(learned: list, robot: RobotDescription) -> dict[str, set[str]]:
 # --- the grammar --------------------------------------------------------------------------------------------
 
 
+def _words(name: str) -> str:
+    return name.replace("_", " ")
+
+
+def closest(names: list[str], texts: list[str], feedback: str, at_most: int) -> list[str]:
+    """The names whose texts the feedback speaks of (BM25, at least half the best score), at most ``at_most``;
+    all of them when it speaks of none. The grammar then offers only these: the model still chooses, but
+    among the actions the person named."""
+    if not names:
+        return []
+    tokens = [t for t in tokenize(feedback) if t != "not"]  # the negation says which edit, not which action
+    scores = BM25Okapi([tokenize(t) or ["_"] for t in texts]).get_scores(tokens or ["_"])
+    best = max(scores)
+    if best <= 0:
+        return list(names)
+    order = sorted(range(len(names)), key=lambda i: (-scores[i], i))
+    return [names[i] for i in order if scores[i] >= best / 2][:at_most]
+
+
 def edit_grammar(outline: Outline, robot: RobotDescription, learned: list[Skill] | None = None,
-                 refused: set[str] | frozenset[str] = frozenset()) -> str:
-    """Edits that name only this program's actions and the robot's capabilities, with typed inserted calls."""
+                 refused: set[str] | frozenset[str] = frozenset(), feedback: str | None = None) -> str:
+    """Edits that name only this program's actions and the robot's capabilities, with typed inserted calls.
+    With ``feedback``, the actions, capabilities and insertable skills are narrowed to those it speaks of."""
     actions = outline.actions()
     if not actions:
         raise EditError("the behaviour performs no actions to edit")
-    caps = outline.capabilities()
+    caps = outline.capabilities() or sorted({s.group for s in robot.skills})
     skills = [s for s in list(robot.skills) + list(learned or []) if s.name not in refused]
     helpers = [n for n in outline.functions if n != outline.entry_name]
+    if feedback is not None:
+        docs = {s.name: s.doc for s in skills} | {
+            n: ast.get_docstring(outline.functions[n]) or "" for n in helpers}
+        # a group by its everyday words only: every skill's doc says "head" or "person", so docs blur groups
+        group_text = {g: f"{g} {robot.group_words.get(g, '')}" for g in {s.group for s in robot.skills}}
+        actions = closest(actions, [f"{_words(a)} {docs.get(a, '')}" for a in actions], feedback, 4)
+        groups = [c for c in caps if c in group_text]
+        named = closest(groups, [group_text[g] for g in groups], feedback, 2)
+        # a person names a capability in words ("do not speak"): the groups it speaks of, else single skills
+        caps = named if groups and named != groups else closest(
+            caps, [group_text.get(c) or f"{_words(c)} {docs.get(c, '')}" for c in caps], feedback, 3)
+        callable_ = [s.name for s in skills] + helpers
+        wanted = closest(callable_, [f"{_words(n)} {docs.get(n, '')}" for n in callable_], feedback, 3)
+        skills = [s for s in skills if s.name in wanted]
+        helpers = [h for h in helpers if h in wanted]
+        if not skills:  # the grammar needs a skillcall rule; offer the closest robot skill
+            skills = [s for s in robot.skills if s.name not in refused][:1]
 
     def alts(names: list[str]) -> str:
         return " | ".join(lit(n) for n in sorted(names, key=lambda n: (-len(n), n)))
 
     newcall = "skillcall" + (' | helpername "(" args? ")"' if helpers else "")
     rules = [
-        r'root ::= edit ("\n" edit)? ("\n" edit)?',
-        r'edit ::= "keep" | "insert " newcall " " where | "move " action " before " action | '
+        r'root ::= edit',  # one edit per round: a small model adds a second, made-up one when it may
+        r'edit ::= "keep" | "insert " newcall " " where | "first " action " then " action | '
         r'"swap " action " and " action | "repeat " action " " count " times" | "remove " capability',
         r'where ::= "before " action | "after " action | "at start" | "at end"',
         r'count ::= [2-9]',
         f"action ::= {alts(actions)}",
-        f"capability ::= {alts(caps or sorted({s.group for s in robot.skills}))}",
+        f"capability ::= {alts(caps)}",
         f"newcall ::= {newcall}",
     ]
     if helpers:

@@ -10,8 +10,10 @@ from pydantic import BaseModel
 
 from genem.llm.base import LLM, Message
 from genem.pipeline.agent import StageRecord, ask
+from genem.pipeline.examples import load_examples
+from genem.pipeline.feedback_bank import default_index
 from genem.pipeline.parsing import AnswerError
-from genem.pipeline.prompts import prompt
+from genem.pipeline.prompts import fill, prompt
 
 GRAMMAR = r'''root ::= "Reasoning: " line "\nChange: " line "\nRedo: " ("procedure" | "code")
 line ::= [^\n]+
@@ -43,13 +45,28 @@ def parse_feedback(text: str) -> FeedbackPlan:
     return FeedbackPlan(f_cot=fields["Reasoning"] or "", f_hat=fields["Change"], redo=target)
 
 
-def messages(instruction: str, r_exp: str, code: str, feedback: str) -> list[Message]:
-    question = (f"Instruction: {instruction}\nCurrent procedure:\n{r_exp}\nCurrent program:\n```python\n{code.strip()}\n"
-                f"```\nFeedback: {feedback}")
-    return [Message(role="system", content=prompt("feedback")), Message(role="user", content=question)]
+SHOTS = 4  # worked feedback shown, the closest to the person's
 
 
-def run(llm: LLM, instruction: str, r_exp: str, code: str, feedback: str, *, constrained: bool = True,
-        seed: int = 0) -> tuple[FeedbackPlan, StageRecord]:
-    return ask(llm, "feedback", messages(instruction, r_exp, code, feedback), parse_feedback,
+def messages(instruction: str, r_exp: str, feedback: str, robot: str | None = None) -> list[Message]:
+    """The worked feedback closest to this one (genem.pipeline.feedback_bank), then this feedback. The
+    program is not shown: whether the structure or only the manner changes is said by the procedure, and a
+    small model is only distracted by code."""
+    bank = {e.name: e for e in load_examples()}
+    convo = [Message(role="system", content=prompt("feedback"))]
+    for shot in default_index().closest(feedback, SHOTS, robot):
+        example = bank[shot.example]
+        convo.append(Message(role="user", content=fill("feedback_question", instruction=example.instruction,
+                                                       procedure=example.robots[shot.robot].r_exp,
+                                                       feedback=shot.feedback)))
+        convo.append(Message(role="assistant", content=f"Reasoning: {shot.reasoning}\nChange: {shot.change}"
+                                                       f"\nRedo: {shot.redo}"))
+    convo.append(Message(role="user", content=fill("feedback_question", instruction=instruction,
+                                                   procedure=r_exp or "(none)", feedback=feedback)))
+    return convo
+
+
+def run(llm: LLM, instruction: str, r_exp: str, feedback: str, *, robot: str | None = None,
+        constrained: bool = True, seed: int = 0) -> tuple[FeedbackPlan, StageRecord]:
+    return ask(llm, "feedback", messages(instruction, r_exp, feedback, robot), parse_feedback,
                grammar=GRAMMAR if constrained else None, max_tokens=160, seed=seed)

@@ -194,7 +194,7 @@ class Session:
 
     def _feedback_round(self, rnd: Round, prev: Round, record: BehaviourRecord, text: str) -> RunResult | None:
         r_exp = (prev.r or {}).get("r_exp", "")
-        plan, rnd.stages["feedback"] = feedback_agent.run(self.llm, record.instruction, r_exp, prev.code, text,
+        plan, rnd.stages["feedback"] = feedback_agent.run(self.llm, record.instruction, r_exp, text, robot=self.robot.name,
                                                           constrained=self.constrained, seed=self._seed)
         rnd.plan = plan.model_dump()
         change = plan.f_hat

@@ -21,6 +21,18 @@ LIGHT_PATTERNS = ["solid", "blink", "pulse", "wave", "off"]
 SOUNDS = ["beep", "chime", "happy", "sad", "confused", "alert"]
 SOUND_DURATION_S = {"beep": 0.3, "chime": 0.8, "happy": 1.0, "sad": 1.2, "confused": 1.0, "alert": 0.6}
 
+# Everyday words for the skill groups, shared by both robots (feedback names a group in words like these).
+GROUP_WORDS = {
+    "head": "head look gaze eyes nod tilt turn glance",
+    "base": "drive move wheels base turn go approach come",
+    "body": "body pose bow crouch lean stand sit lie",
+    "gesture": "leg paw wave raise gesture",
+    "light": "light lights strip led leds blink flash colour color glow",
+    "speech": "speak speech talk say words voice silent quiet",
+    "sound": "sound sounds beep chime noise audio",
+    "perception": "listen watch wait perceive",
+}
+
 PERSON_FIELDS = {
     "id": "str, e.g. 'p1'",
     "x": "float, m, world frame",

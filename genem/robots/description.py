@@ -115,6 +115,9 @@ class RobotDescription(BaseModel):
     radius: float  # m, footprint used for the safety distance
     skills: list[Skill]
     person_fields: dict[str, str]  # attribute -> doc, of the Person values perception returns
+    # skill group -> the everyday words for it ("speech": "speak talk words voice"), so that feedback such as
+    # "do not speak" finds the group it names (see genem.pipeline.edits)
+    group_words: dict[str, str] = Field(default_factory=dict)
 
     def skill(self, name: str) -> Skill | None:
         return next((s for s in self.skills if s.name == name), None)

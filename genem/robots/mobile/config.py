@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from genem.robots.common import (PERSON_FIELDS, base_skills, light_params, perception_skills, person_param,
+from genem.robots.common import (PERSON_FIELDS, GROUP_WORDS, base_skills, light_params, perception_skills, person_param,
                                  sound_skill)
 from genem.robots.description import Joint, Param, RobotDescription, Skill
 
@@ -31,6 +31,7 @@ DESCRIPTION = RobotDescription(
     max_angular_speed=MAX_ANG,
     radius=0.3,
     person_fields=PERSON_FIELDS,
+    group_words=GROUP_WORDS,
     skills=[
         Skill(name="pan_head", group="head", doc="Turn the head left or right to an absolute angle (+ is left, 0 is straight ahead).",
               params=[Param(name="angle", type="float", unit="rad", min=-2.6, max=2.6, required=True,

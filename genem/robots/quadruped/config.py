@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from genem.robots.common import PERSON_FIELDS, base_skills, light_params, perception_skills, sound_skill
+from genem.robots.common import PERSON_FIELDS, GROUP_WORDS, base_skills, light_params, perception_skills, sound_skill
 from genem.robots.description import Joint, Param, RobotDescription, Skill
 
 MAX_LIN = 1.0  # m/s
@@ -40,6 +40,7 @@ DESCRIPTION = RobotDescription(
     max_angular_speed=MAX_ANG,
     radius=0.45,
     person_fields=PERSON_FIELDS,
+    group_words=GROUP_WORDS,
     skills=[
         Skill(name="set_body_pose", group="body",
               doc="Move the body to a pose while the feet stay put: height offset from standing, pitch (+ nose down), roll (+ right), yaw (+ left).",
