@@ -133,3 +133,70 @@ def test_two_tunes_at_once_keep_both_rounds(tmp_path):
     assert all(p.wait(120) == 0 for p in procs)
     kinds = [r["kind"] for r in json.loads((folder / "behaviour.json").read_text())["rounds"]]
     assert kinds == ["generate", "tune", "tune"]
+
+
+# --- structural feedback on a copied-and-adapted program: edits -----------------------------------------------
+
+INSERT_GREEN = 'insert set_light(color="green", pattern="blink") before dip_head'
+
+
+def adapted_nod_structural(codegen_answers, plans=None):
+    llm = Scripted({"instruction": [HUMAN], "procedure": [PROC] + [PROC2] * 6,
+                    "codegen": [NOD_PARAMS, *codegen_answers], "feedback": plans or [PLAN_PROC] * 6})
+    session = Session("mobile", llm, strategy="adapt")
+    return session, session.generate("Nod your head.", scenario="empty"), llm
+
+
+def test_structural_feedback_edits_the_adapted_program():
+    session, b, llm = adapted_nod_structural([INSERT_GREEN])
+    b2 = b.feedback("Blink green before you nod")
+    assert b2.ok, b2.error
+    rnd = b2.record.last
+    assert rnd.plan["redo"] == "procedure" and set(rnd.stages) >= {"feedback", "procedure", "codegen"}
+    assert rnd.edits == [INSERT_GREEN]
+    added = [line for line in rnd.diff.splitlines() if line.startswith("+") and not line.startswith("+++")]
+    assert len(added) == 1 and "set_light(" in added[0]
+    assert "times: int = 2" in b2.code, "the rest of the program is kept"
+    calls = [c["skill"] for c in b2.result.trace]
+    assert calls.index("set_light") < calls.index("tilt_head")
+    edit_request = [r for r in llm.requests if r.agent == "codegen"][-1]
+    assert "Actions, in order: look_forward, dip_head, tilt_head, wait" in edit_request.messages[-1].content
+    assert "action ::=" in edit_request.grammar and "\"tilt_head\"" in edit_request.grammar
+
+
+def test_keep_means_only_the_manner_changes_so_values_are_chosen_again():
+    session, b, llm = adapted_nod_structural(["keep", THREE])
+    b2 = b.feedback("Nod three times")
+    assert b2.ok, b2.error
+    assert b2.record.last.edits == ["keep"]
+    assert "times: int = 3" in b2.code
+    assert len(b2.result.called("tilt_head")) >= 6
+
+
+def test_an_edit_that_does_not_fit_goes_back_to_the_model():
+    session, b, llm = adapted_nod_structural(["repeat dance 2 times", "repeat dip_head 2 times"])
+    b2 = b.feedback("Nod twice as often")
+    assert b2.ok, b2.error
+    attempts = b2.record.last.candidates[0].attempts
+    assert attempts[0].errors[0].code == "edit" and "never performs 'dance'" in attempts[0].errors[0].message
+    repair = [r for r in llm.requests if r.agent == "codegen"][-1]
+    assert "never performs 'dance'" in repair.messages[-1].content
+    assert b2.record.last.edits == ["repeat dip_head 2 times"]
+
+
+def test_a_removed_capability_stays_removed_in_later_rounds_until_undone():
+    session, b, llm = adapted_nod_structural([INSERT_GREEN, "remove light", 'insert set_light(color="red") at start',
+                                              "repeat dip_head 2 times"])
+    b = b.feedback("Blink green before you nod")
+    b = b.feedback("Do not use your lights")
+    assert b.ok and b.record.last.refused == ["lights_off", "set_light"]
+    assert not b.result.called("set_light")
+    b = b.feedback("Start with a red light")  # the model tries to bring the light back: refused, then repaired
+    rnd = b.record.last
+    assert rnd.ok, rnd.error
+    assert rnd.candidates[0].attempts[0].errors[0].code == "refused"
+    assert rnd.refused == ["lights_off", "set_light"] and not b.result.called("set_light")
+    b.undo()
+    b.undo()
+    from genem.pipeline.behaviour import current_round
+    assert current_round(b.record).refused == []

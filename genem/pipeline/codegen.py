@@ -237,5 +237,5 @@ def edit_task(instruction: str, feedback: str, change: str, code: str, entry: st
 
     return CodeTask(agent=agent, messages=edit_messages(instruction, feedback, change, outline),
                     grammar=edit_grammar(outline, robot, signatures, refused, feedback) if constrained else None,
-                    parse=parse_edits, to_code=to_code, max_tokens=120)
+                    parse=parse_edits, to_code=to_code, max_tokens=120, example=entry)
 
