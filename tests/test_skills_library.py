@@ -206,3 +206,43 @@ def test_only_the_most_relevant_learned_skills_are_offered(lib):
         lib.save(f"skill_{i}", f'def s(t: float = 1.0):\n    """{doc}"""\n    wait(seconds=t)\n', "mobile")
     offered = LearnedIndex(lib.list("mobile")).rank("please nod slowly to say yes", 3)
     assert len(offered) == 3 and "skill_2" in [s.name for s in offered]
+
+
+def test_adapt_strategy_assembles_a_program_that_calls_the_learned_skills(lib):
+    """Copy-and-adapt cannot call a learned skill; the procedure names one, so a program is also assembled
+    from the steps, and the critic keeps it because its run follows the procedure."""
+    from genem.pipeline.session import Session
+    from tests.test_pipeline_session import HUMAN, Scripted
+
+    lib.save("nod_head", NOD, "mobile", instruction="Nod your head.")
+    lib.save("blink_lights", BLINK, "mobile", instruction="Blink the light.")
+    proc = ("Reasoning: reuse the nod.\nProcedure:\n1. Find the person and look at them (`wait_for_person`, "
+            "`look_at_person`).\n2. Blink and nod (`blink_lights`, `nod_head`).\n")
+    llm = Scripted({"instruction": [HUMAN], "procedure": [proc], "codegen": ["{}", '{"look_at_person_speed": 2.0}'],
+                    "feedback": ["Reasoning: r\nChange: faster\nRedo: code\n"]})
+    session = Session("mobile", llm, strategy="adapt", library=lib)
+    b = session.generate("Greet the person with a nod.", scenario="stop_by")
+    assert b.ok, b.error
+    rnd = b.record.last
+    assert len(rnd.candidates) == 2 and rnd.candidates[1].assembled and rnd.chosen == 1
+    assert rnd.candidates[1].critique.score > rnd.candidates[0].critique.score
+    assert [c["skill"] for c in b.result.trace if c.get("learned")] == ["blink_lights", "nod_head"]
+    assert "look_at_person(p, speed=look_at_person_speed)" in b.code and '"""Greet the person with a nod."""' in b.code
+    # feedback on an assembled program adapts its own parameters
+    b2 = b.feedback("Look at them faster")
+    assert b2.ok, b2.error
+    assert "look_at_person_speed: float = 2.0" in b2.code
+
+
+def test_assembled_start_values_come_from_the_example_bank():
+    from genem.pipeline.assemble import steps, typical_value
+    from genem.robots import MOBILE
+
+    tilt = MOBILE.skill("tilt_head")
+    assert 0.0 < typical_value(MOBILE, tilt, tilt.param("angle")) < 0.5, "a nod-sized tilt, not the range's middle"
+    light = MOBILE.skill("set_light")
+    assert typical_value(MOBILE, light, light.param("color")) in light.param("color").choices
+    assert steps("1. Look at them (`look_at_person`).\n2. Nod twice (`tilt_head`, `tilt_head`).") == [
+        ("Look at them", ["look_at_person"]), ("Nod twice", ["tilt_head", "tilt_head"])]
+    back = typical_value(MOBILE, tilt, tilt.param("angle"), back=True)
+    assert back == 0.0, "the second of a pair of tilts comes back to level"

@@ -25,7 +25,8 @@ class CodeAttempt(BaseModel):
 
 class Candidate(BaseModel):
     index: int
-    example: str | None = None
+    example: str | None = None  # the worked example adapted (or, when assembled, the assembled function's name)
+    assembled: bool = False  # built from the procedure's steps (genem.pipeline.assemble)
     attempts: list[CodeAttempt] = Field(default_factory=list)
     code: str | None = None
     ok: bool = False

@@ -9,7 +9,9 @@ Two strategies, because correctness must not rest on model size:
   feeds a skill argument with fixed choices, only those choices). A 135M model cannot write sound
   programs, but it can do this; the program's structure then comes from a careful example.
 
-Feedback that changes the structure of an adapted program (add, reorder, repeat or drop actions) is asked
+When the procedure names learned skills, a program is also assembled from its steps (``assemble_task``, see
+genem.pipeline.assemble), so that the learned skills are called. Feedback that changes the structure of an
+adapted program (add, reorder, repeat or drop actions) is asked
 for as a few typed edits of the current program (``edit_task``, the language in genem.pipeline.edits).
 """
 
@@ -23,6 +25,7 @@ from typing import Any, Callable
 from genem.execution.validator import validate
 from genem.llm.base import Message
 from genem.pipeline.examples import Example
+from genem.pipeline.assemble import assemble
 from genem.pipeline.edits import EditPlan, Outline, apply_edits, edit_grammar, learned_uses, parse_edits
 from genem.pipeline.feedback_bank import default_index
 from genem.pipeline.grammars import code_grammar
@@ -239,3 +242,28 @@ def edit_task(instruction: str, feedback: str, change: str, code: str, entry: st
                     grammar=edit_grammar(outline, robot, signatures, refused, feedback) if constrained else None,
                     parse=parse_edits, to_code=to_code, max_tokens=120, example=entry)
 
+
+
+# --- assemble ---------------------------------------------------------------------------------------------------
+
+
+def assemble_task(instruction: str, procedure: RobotProcedure, robot: RobotDescription, learned: list[Skill], *,
+                  constrained: bool = True, agent: str = "codegen") -> CodeTask:
+    """A program assembled from the procedure's steps (genem.pipeline.assemble), its values chosen by the model
+    as in copy-and-adapt; ``example`` is the assembled function's name."""
+    code, name, defaults, choices = assemble(instruction, procedure, robot, learned)
+    shown = fill("adapt_example", example_instruction=instruction, procedure=procedure.r_exp,
+                 example_code=signature(code, name), defaults=json.dumps(defaults))
+    question = fill("adapt_question", instruction=instruction, procedure=procedure.r_exp)
+    messages = [Message(role="system", content=prompt("adapt")), Message(role="user", content=shown),
+                Message(role="assistant", content=json.dumps(defaults)), Message(role="user", content=question)]
+
+    def to_code(values: dict) -> str:
+        typed = {k: (float(v) if isinstance(defaults.get(k), float) and isinstance(v, int) else v)
+                 for k, v in values.items()}
+        return apply_parameters(code, name, typed)
+
+    return CodeTask(agent=agent, messages=messages,
+                    grammar=params_grammar(defaults, choices) if constrained else None,
+                    parse=lambda text: parse_params(text, defaults), to_code=to_code, max_tokens=200,
+                    example=name, fallbacks=lambda values: [dict(defaults)])

@@ -26,7 +26,7 @@ from genem.pipeline.behaviour import (Behaviour, BehaviourRecord, Candidate, Cod
 from genem.pipeline.codegen import CodeTask
 from genem.pipeline.critic import critique
 from genem.pipeline.edits import EditError, EditPlan
-from genem.pipeline.examples import Example, load_examples
+from genem.pipeline.examples import Example, RobotExample, load_examples
 from genem.pipeline.grammars import code_grammar, instruction_grammar, procedure_grammar
 from genem.pipeline.parsing import HumanExpression, RobotProcedure
 from genem.pipeline.prompts import fill
@@ -214,8 +214,8 @@ class Session:
         scenario = record.scenario or "empty"
         seed = self._seed * 1000
         chosen = prev.candidates[prev.chosen] if prev.chosen is not None else None
-        if self.strategy == "adapt" and chosen is not None and chosen.example:
-            example = next(e for e in self.by_robot.examples if e.name == chosen.example)
+        example = self._adapted_example(record, prev, chosen)
+        if self.strategy == "adapt" and example is not None:
             signatures = {lc.name: lc.signature for lc in self.learned_code}
             cand = result = None
             if plan.redo == "procedure":  # the structure changes: the program is edited, not re-valued
@@ -254,6 +254,20 @@ class Session:
         if result is not None:
             rnd.run = run_summary(result)
         return result
+
+    def _adapted_example(self, record: BehaviourRecord, prev: Round, chosen: Candidate | None) -> Example | None:
+        """The worked example the current program was adapted from; an assembled program (or one whose example
+        is no longer in the bank) is its own example."""
+        if chosen is None or not chosen.example or prev.code is None:
+            return None
+        found = next((e for e in self.by_robot.examples if e.name == chosen.example), None)
+        if found is not None and not chosen.assembled:
+            return found
+        r, h = prev.r or {}, prev.h or {}
+        return Example(name=chosen.example, instruction=record.instruction, scenario=record.scenario or "empty",
+                       h_cot=h.get("h_cot", ""), h_exp=h.get("h_exp", ""),
+                       robots={self.robot.name: RobotExample(r_cot=r.get("r_cot", ""), r_exp=r.get("r_exp", ""),
+                                                            code=prev.code)})
 
     @staticmethod
     def _edits_of(cand: Candidate) -> EditPlan | None:
@@ -297,14 +311,20 @@ class Session:
         scenario = scenario or code_examples[0].scenario
         record.scenario = scenario
         wanted = r.skills if r is not None else []
+        # copy-and-adapt never calls a learned skill the procedure chose: assemble a candidate from the steps too
+        learned_named = [s for s in self.learned if s.name in wanted] if self.strategy == "adapt" else []
         best: tuple[float, int, RunResult | None] | None = None
-        for i in range(self.samples):
-            task = self._task(text, h, r, code_examples, i)
+        for i in range(self.samples + (1 if learned_named else 0)):
+            assembled = i == self.samples
+            task = codegen.assemble_task(text, r, self.robot, [s.as_skill() for s in self.learned],
+                                         constrained=self.constrained) if assembled else \
+                self._task(text, h, r, code_examples, i)
             try:
                 cand, result = self._candidate(i, task, scenario, seed=self._seed * 1000 + i)
             except StageFailed as e:  # this candidate's answers were unusable; others may still work
                 cand, result = Candidate(index=i, example=task.example,
                                          attempts=[CodeAttempt(code=None, stage=e.record)]), None
+            cand.assembled = assembled
             cand.critique = critique(result, wanted)
             rnd.candidates.append(cand)
             if best is None or cand.critique.score > best[0]:
