@@ -321,11 +321,16 @@ def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, rec
     rnd = behaviour.record.last
     if as_json:
         out_console.print_json(json.dumps({"ok": behaviour.ok, "round": rnd.index, "plan": rnd.plan, "r": rnd.r,
-                                           "diff": rnd.diff, "error": rnd.error}))
+                                           "edits": rnd.edits, "refused": rnd.refused, "diff": rnd.diff,
+                                           "error": rnd.error}))
     else:
         if rnd.plan:
             out_console.rule(f"[bold]feedback round {rnd.index}: redo {rnd.plan['redo']}")
             out_console.print(f"[dim]{rnd.plan['f_cot']}[/]\n{rnd.plan['f_hat']}", highlight=False)
+        if rnd.edits:
+            out_console.print("edit: " + "; ".join(rnd.edits), highlight=False)
+        if rnd.refused:
+            out_console.print("no longer used: " + ", ".join(rnd.refused), highlight=False)
         if rnd.diff:
             out_console.print(Syntax(rnd.diff, "diff", theme="ansi_dark"))
     if not behaviour.ok:

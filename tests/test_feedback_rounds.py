@@ -200,3 +200,12 @@ def test_a_removed_capability_stays_removed_in_later_rounds_until_undone():
     b.undo()
     from genem.pipeline.behaviour import current_round
     assert current_round(b.record).refused == []
+
+
+def test_feedback_after_tune_still_adapts_the_same_example():
+    session, b, llm = adapted_nod(['{"times": 3}'])
+    b.tune({"nod_speed": 1.0})
+    b2 = b.feedback("Nod three times")
+    assert b2.ok, b2.error
+    assert b2.record.last.candidates[0].example == "nod"
+    assert "nod_speed: float = 1.0" in b2.code and "times: int = 3" in b2.code

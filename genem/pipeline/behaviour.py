@@ -199,7 +199,11 @@ class Behaviour:
         rnd = Round(index=len(self.record.rounds), kind="tune", text=", ".join(f"{k}={v!r}" for k, v in params.items()),
                     h=current.h, r=current.r, code=code, ok=result.ok,
                     error=str(result.error) if result.error else None, error_kind="code" if result.error else None,
-                    run=run_summary(result))
+                    run=run_summary(result), refused=list(current.refused))
+        if current.chosen is not None and current.candidates:  # later feedback still knows what was adapted
+            was = current.candidates[current.chosen]
+            rnd.candidates = [Candidate(index=0, example=was.example, assembled=was.assembled, code=code, ok=result.ok)]
+            rnd.chosen = 0
         rnd.diff = code_diff(current.code, code, current.index, rnd.index)
         self.record.rounds.append(rnd)
         self.result = result
