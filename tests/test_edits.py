@@ -199,6 +199,8 @@ def test_grammar_narrows_to_what_the_feedback_speaks_of():
     grammar = edit_grammar(outline, MOBILE, feedback="Nod twice as many times.")
     action = next(line for line in grammar.splitlines() if line.startswith("action ::="))
     assert "greeting_nod" in action and "lights_off" not in action
+    assert 'sk-greeting-nod ::= "greeting_nod("' in grammar, "a helper is inserted as a typed call"
+    assert '"speed=" expr' in grammar and '"person="' not in grammar, "its None-default person is left out"
     grammar = edit_grammar(outline, MOBILE, refused={"say"}, feedback="say hello again")
     assert "sk-say ::=" not in grammar, "a refused skill cannot be inserted"
 

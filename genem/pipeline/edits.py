@@ -436,6 +436,28 @@ def learned_uses(learned: list, robot: RobotDescription) -> dict[str, set[str]]:
 # --- the grammar --------------------------------------------------------------------------------------------
 
 
+_LITERAL_TYPES = {bool: "bool", int: "int", float: "float", str: "str"}
+
+
+def helper_skill(fn: ast.FunctionDef) -> Skill:
+    """A program's helper function as a typed skill, so an inserted call to it is typed like a skill call:
+    parameters with a literal default are optional and typed by it; one without a default is a required
+    person (or a number, if annotated so); one defaulting to None is left out (its default is used)."""
+    from genem.robots.description import Param
+
+    args = fn.args.args
+    defaults = [None] * (len(args) - len(fn.args.defaults)) + list(fn.args.defaults)
+    params = []
+    for a, d in zip(args, defaults):
+        annotation = a.annotation.id if isinstance(a.annotation, ast.Name) else None
+        if d is None:
+            kind = annotation if annotation in ("float", "int", "str", "bool") else "person"
+            params.append(Param(name=a.arg, type=kind, doc="", required=True))
+        elif isinstance(d, ast.Constant) and type(d.value) in _LITERAL_TYPES:
+            params.append(Param(name=a.arg, type=_LITERAL_TYPES[type(d.value)], doc="", default=d.value))
+    return Skill(name=fn.name, doc=ast.get_docstring(fn) or "", params=params)
+
+
 def _words(name: str) -> str:
     return name.replace("_", " ")
 
@@ -486,7 +508,7 @@ def edit_grammar(outline: Outline, robot: RobotDescription, learned: list[Skill]
     def alts(names: list[str]) -> str:
         return " | ".join(lit(n) for n in sorted(names, key=lambda n: (-len(n), n)))
 
-    newcall = "skillcall" + (' | helpername "(" args? ")"' if helpers else "")
+    skills = skills + [helper_skill(outline.functions[h]) for h in helpers]  # helpers are called typed too
     rules = [
         r'root ::= edit',  # one edit per round: a small model adds a second, made-up one when it may
         r'edit ::= "keep" | "insert " newcall " " where | "first " action " then " action | '
@@ -495,10 +517,8 @@ def edit_grammar(outline: Outline, robot: RobotDescription, learned: list[Skill]
         r'count ::= [2-9]',
         f"action ::= {alts(actions)}",
         f"capability ::= {alts(caps)}",
-        f"newcall ::= {newcall}",
+        "newcall ::= skillcall",
     ]
-    if helpers:
-        rules.append(f"helpername ::= {alts(helpers)}")
     return "\n".join([*rules, *call_rules(skills, list(robot.person_fields)), ""])
 
 
