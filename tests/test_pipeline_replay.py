@@ -159,3 +159,41 @@ def test_feedback_round_replays_from_the_real_model(fixture, text, tmp_path):
     assert "feedback" in rnd.stages and rnd.ok == after.ok
     after.save(folder)
     assert json.loads((folder / "behaviour.json").read_text())["rounds"][-1]["kind"] == "feedback"
+
+
+def test_green_feedback_recorded_from_the_real_model_inserts_the_light_before_the_nod(tmp_path):
+    """The second fixture's round: the model classified it as structural and inserted a green light."""
+    b = replay("mobile_nod_modular", "mobile").generate("Nod your head.")
+    b = replay("mobile_nod_feedback_slower", "mobile").feedback(b, "Nod more slowly.")
+    assert b.record.last.plan["redo"] == "code" and not b.record.last.edits
+    after = replay("mobile_nod_feedback_green", "mobile").feedback(b, "Blink the light green before you nod.")
+    rnd = after.record.last
+    assert rnd.plan["redo"] == "procedure" and rnd.edits and rnd.edits[0].startswith("insert set_light(")
+    calls = [c["skill"] for c in after.result.trace]
+    assert calls.index("set_light") < calls.index("tilt_head")
+
+
+@pytest.mark.parametrize("kind", ["insert", "swap", "loop", "remove"])
+def test_structural_feedback_kinds_replay_from_the_real_model(kind):
+    """Table 4's Excuse row, recorded from the embedded model: each kind is classified as a change of the
+    procedure, carried out as an edit, and its success read from the trace."""
+    from genem.bench.feedback import feedback_cases, feedback_met
+    from genem.oracle import BEHAVIOURS
+
+    info = BEHAVIOURS["excuse"]
+    engine = replay("mobile_excuse_modular", "mobile")
+    b = engine.generate(info["instruction"], scenario=info["scenario"])
+    assert b.ok and engine.llm.loose == 0
+    case = feedback_cases()["excuse"][kind]
+    engine = replay(f"mobile_excuse_feedback_{kind}", "mobile")
+    after = engine.feedback(b, case["feedback"])
+    assert engine.llm.loose == 0, "the feedback prompts are the recorded ones"
+    rnd = after.record.last
+    assert after.ok and rnd.plan["redo"] == "procedure" and len(rnd.edits) == 1
+    assert feedback_met(case, after.result.trace, b.result.trace)
+    expected = {"swap": "first say then look_at_person", "loop": "repeat say 2 times", "remove": "remove light"}
+    if kind in expected:
+        assert rnd.edits == [expected[kind]]
+        assert not feedback_met(case, b.result.trace, b.result.trace), "the feedback changed the behaviour"
+    if kind == "remove":
+        assert rnd.refused == ["lights_off", "set_light"]
