@@ -211,29 +211,10 @@ class Session:
                                                        temperature=self._temperature)
         rnd.h, rnd.r = prev.h, (r.model_dump() if r else None)
         refused = set(prev.refused)
-        scenario = record.scenario or "empty"
-        seed = self._seed * 1000
         chosen = prev.candidates[prev.chosen] if prev.chosen is not None else None
         example = self._adapted_example(record, prev, chosen)
         if self.strategy == "adapt" and example is not None:
-            signatures = {lc.name: lc.signature for lc in self.learned_code}
-            cand = result = None
-            if plan.redo == "procedure":  # the structure changes: the program is edited, not re-valued
-                task = codegen.edit_task(record.instruction, text, change, prev.code, example.name, self.robot,
-                                         learned=self.learned_code, refused=refused, constrained=self.constrained)
-                cand, result = self._candidate(0, task, scenario, seed=seed, refused=refused)
-                plan_edits = self._edits_of(cand)
-                if plan_edits is not None:
-                    rnd.edits = [e.text() for e in plan_edits.edits]
-                    refused |= plan_edits.refused(self.robot)
-                if cand.ok and cand.code == prev.code:  # "keep": only how things are done changes
-                    cand = None
-            if cand is None:
-                current = validate(prev.code, self.robot, name=example.name, learned=signatures).params
-                task = codegen.adapt_task(f"{record.instruction} ({text})", r, example, self.robot,
-                                          constrained=self.constrained, revise=(current, change), code=prev.code,
-                                          learned=signatures)
-                cand, result = self._candidate(0, task, scenario, seed=seed, refused=refused)
+            cand, result = self._revise_adapted(rnd, prev, record, example, plan.redo, text, change, r, refused)
         else:
             examples = self.by_robot.rank([(record.instruction, 1.0), (text, 1.0)], 2, set(self.exclude))
             offered = self.learned_index.rank(f"{record.instruction} {text}", self.skill_budget)
@@ -242,7 +223,8 @@ class Session:
                                               revise=(prev.code, change))
             task = codegen.write_task(messages, self.robot, learned=[s.as_skill() for s in offered],
                                       constrained=self.constrained)
-            cand, result = self._candidate(0, task, scenario, seed=seed, refused=refused)
+            cand, result = self._candidate(0, task, record.scenario or "empty", seed=self._seed * 1000,
+                                           refused=refused)
         cand.critique = critique(result, r.skills if r else [])
         rnd.candidates, rnd.chosen = [cand], 0
         rnd.stages[cand.attempts[-1].stage.agent if cand.attempts else "codegen"] = cand.attempts[-1].stage
@@ -254,6 +236,35 @@ class Session:
         if result is not None:
             rnd.run = run_summary(result)
         return result
+
+    def _revise_adapted(self, rnd: Round, prev: Round, record: BehaviourRecord, example: Example, redo: str,
+                        text: str, change: str, r: RobotProcedure | None, refused: set[str]):
+        """Feedback on a copied-and-adapted program: a structural change is asked for as an edit; "keep" (or a
+        change of manner) re-chooses the parameter values. ``refused`` grows with what a ``remove`` rules out."""
+        scenario, seed = record.scenario or "empty", self._seed * 1000
+        cand = result = None
+        try:
+            task = codegen.edit_task(record.instruction, text, change, prev.code, example.name, self.robot,
+                                     learned=self.learned_code, refused=refused, constrained=self.constrained
+                                     ) if redo == "procedure" else None
+        except EditError:  # nothing in the program to edit (it performs no actions): values only
+            task = None
+        if task is not None:
+            cand, result = self._candidate(0, task, scenario, seed=seed, refused=refused)
+            plan_edits = self._edits_of(cand)
+            if plan_edits is not None:
+                rnd.edits = [e.text() for e in plan_edits.edits]
+                refused |= plan_edits.refused(self.robot)
+            if cand.ok and cand.code == prev.code:  # "keep": only how things are done changes
+                cand = None
+        if cand is None:
+            signatures = {lc.name: lc.signature for lc in self.learned_code}
+            current = validate(prev.code, self.robot, name=example.name, learned=signatures).params
+            task = codegen.adapt_task(f"{record.instruction} ({text})", r, example, self.robot,
+                                      constrained=self.constrained, revise=(current, change), code=prev.code,
+                                      learned=signatures)
+            cand, result = self._candidate(0, task, scenario, seed=seed, refused=refused)
+        return cand, result
 
     def _adapted_example(self, record: BehaviourRecord, prev: Round, chosen: Candidate | None) -> Example | None:
         """The worked example the current program was adapted from; an assembled program (or one whose example
