@@ -519,7 +519,7 @@ def edit_grammar(outline: Outline, robot: RobotDescription, learned: list[Skill]
         f"capability ::= {alts(caps)}",
         "newcall ::= skillcall",
     ]
-    return "\n".join([*rules, *call_rules(skills, list(robot.person_fields)), ""])
+    return "\n".join([*rules, *call_rules(skills, list(robot.person_fields), literal_only=True), ""])
 
 
 __all__ = ["Edit", "EditPlan", "EditError", "Outline", "apply_edits", "edit_grammar", "learned_uses", "parse_edits"]

@@ -120,13 +120,26 @@ def _statements() -> str:
     return "\n".join(lines)
 
 
-def call_rules(skills: tuple[Skill, ...] | list[Skill], person_fields: tuple[str, ...] | list[str]) -> list[str]:
+_LITERALS = r'''
+expr ::= "-"? number
+name ::= [a-zA-Z] [a-zA-Z0-9_]*
+number ::= [0-9]+ ("." [0-9]+)?
+string ::= "\"" [^"\\\n]* "\"" | "'" [^'\\\n]* "'"
+fstring ::= string
+'''
+
+
+def call_rules(skills: tuple[Skill, ...] | list[Skill], person_fields: tuple[str, ...] | list[str],
+               literal_only: bool = False) -> list[str]:
     """The rules behind ``skillcall`` (one typed rule per skill) and ``expr``: shared by the code grammar and
-    the edit grammar (an inserted call is typed exactly as a call in a written program)."""
+    the edit grammar (an inserted call is typed as a call in a written program). ``literal_only``: numbers are
+    literals, strings plain strings (an inserted call has no program around it to compute them from)."""
     from genem.execution.validator import MATH_NAMES
 
     skill_rules = [rule for s in skills for rule in _skill_rules(s)]
     names = " | ".join(_rule_name(s) for s in skills)
+    if literal_only:
+        return [f"skillcall ::= {names}", *skill_rules, _LITERALS.strip()]
     field = " | ".join(lit(f) for f in person_fields)
     math_names = " | ".join(lit(n) for n in sorted(MATH_NAMES, key=lambda n: (-len(n), n)))  # stable order
     return [f"skillcall ::= {names}", *skill_rules, _EXPRESSIONS.strip(), f"field ::= {field}",
