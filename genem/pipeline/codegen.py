@@ -11,8 +11,8 @@ Two strategies, because correctness must not rest on model size:
 
 When the procedure names learned skills, a program is also assembled from its steps (``assemble_task``, see
 genem.pipeline.assemble), so that the learned skills are called. Feedback that changes the structure of an
-adapted program (add, reorder, repeat or drop actions) is asked
-for as a few typed edits of the current program (``edit_task``, the language in genem.pipeline.edits).
+adapted program (add, reorder, repeat or drop actions) is asked for as a typed edit of the current program
+(``edit_task``, the language in genem.pipeline.edits).
 """
 
 from __future__ import annotations
@@ -159,13 +159,34 @@ def signature(code: str, name: str) -> str:
 def adapt_messages(instruction: str, procedure: RobotProcedure | None, example: Example, robot: RobotDescription,
                    defaults: dict, revise: tuple[dict, str] | None = None) -> list[Message]:
     r = example.robots[robot.name]
-    shown = fill("adapt_example", example_instruction=example.instruction, procedure=r.r_exp,
-                 example_code=signature(r.code, example.name), defaults=json.dumps(defaults))
     question = fill("adapt_question", instruction=instruction, procedure=procedure.r_exp if procedure else "(none)")
     if revise is not None:  # a feedback round: (the current values, the change to make)
         question = fill("adapt_revise", values=json.dumps(revise[0]), change=revise[1]) + question
+    return _values_messages(example.instruction, r.r_exp, signature(r.code, example.name), defaults, question)
+
+
+def _values_messages(shown_instruction: str, shown_procedure: str, shown_code: str, defaults: dict,
+                     question: str) -> list[Message]:
+    """The choose-the-values conversation: a program's signature and its defaults as the worked answer, then
+    the question."""
+    shown = fill("adapt_example", example_instruction=shown_instruction, procedure=shown_procedure,
+                 example_code=shown_code, defaults=json.dumps(defaults))
     return [Message(role="system", content=prompt("adapt")), Message(role="user", content=shown),
             Message(role="assistant", content=json.dumps(defaults)), Message(role="user", content=question)]
+
+
+def _values_task(code: str, name: str, defaults: dict, choices: dict[str, list[str]], messages: list[Message], *,
+                 constrained: bool, agent: str, fallbacks: Callable[[Any], list[Any]]) -> CodeTask:
+    """A task whose answer is the values of ``name``'s parameters in ``code`` (adapted or assembled programs)."""
+
+    def to_code(values: dict) -> str:
+        typed = {k: (float(v) if isinstance(defaults.get(k), float) and isinstance(v, int) else v)
+                 for k, v in values.items()}
+        return apply_parameters(code, name, typed)
+
+    return CodeTask(agent=agent, messages=messages, grammar=params_grammar(defaults, choices) if constrained else None,
+                    parse=lambda text: parse_params(text, defaults), to_code=to_code, max_tokens=200,
+                    example=name, fallbacks=fallbacks)
 
 
 def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Example, robot: RobotDescription, *,
@@ -180,11 +201,6 @@ def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Exam
     if revise is not None:
         defaults = {**defaults, **{k: v for k, v in revise[0].items() if k in defaults}}
 
-    def to_code(values: dict) -> str:
-        typed = {k: (float(v) if isinstance(defaults.get(k), float) and isinstance(v, int) else v)
-                 for k, v in values.items()}
-        return apply_parameters(code, example.name, typed)
-
     def fallbacks(values: dict | None) -> list[dict]:
         """Undo the model's changes one at a time, then all of them: the example's own defaults work."""
         if values is None:  # no usable answer at all
@@ -192,10 +208,9 @@ def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Exam
         changed = [k for k in defaults if values.get(k) != defaults[k]]
         return [{**values, k: defaults[k]} for k in changed] + ([dict(defaults)] if len(changed) > 1 else [])
 
-    return CodeTask(agent=agent, messages=adapt_messages(instruction, procedure, example, robot, defaults, revise),
-                    grammar=params_grammar(defaults, choices) if constrained else None,
-                    parse=lambda text: parse_params(text, defaults), to_code=to_code, max_tokens=200,
-                    example=example.name, fallbacks=fallbacks)
+    return _values_task(code, example.name, defaults, choices,
+                        adapt_messages(instruction, procedure, example, robot, defaults, revise),
+                        constrained=constrained, agent=agent, fallbacks=fallbacks)
 
 
 # --- edit -------------------------------------------------------------------------------------------------------
@@ -243,7 +258,6 @@ def edit_task(instruction: str, feedback: str, change: str, code: str, entry: st
                     parse=parse_edits, to_code=to_code, max_tokens=120, example=entry)
 
 
-
 # --- assemble ---------------------------------------------------------------------------------------------------
 
 
@@ -252,18 +266,7 @@ def assemble_task(instruction: str, procedure: RobotProcedure, robot: RobotDescr
     """A program assembled from the procedure's steps (genem.pipeline.assemble), its values chosen by the model
     as in copy-and-adapt; ``example`` is the assembled function's name."""
     code, name, defaults, choices = assemble(instruction, procedure, robot, learned)
-    shown = fill("adapt_example", example_instruction=instruction, procedure=procedure.r_exp,
-                 example_code=signature(code, name), defaults=json.dumps(defaults))
     question = fill("adapt_question", instruction=instruction, procedure=procedure.r_exp)
-    messages = [Message(role="system", content=prompt("adapt")), Message(role="user", content=shown),
-                Message(role="assistant", content=json.dumps(defaults)), Message(role="user", content=question)]
-
-    def to_code(values: dict) -> str:
-        typed = {k: (float(v) if isinstance(defaults.get(k), float) and isinstance(v, int) else v)
-                 for k, v in values.items()}
-        return apply_parameters(code, name, typed)
-
-    return CodeTask(agent=agent, messages=messages,
-                    grammar=params_grammar(defaults, choices) if constrained else None,
-                    parse=lambda text: parse_params(text, defaults), to_code=to_code, max_tokens=200,
-                    example=name, fallbacks=lambda values: [dict(defaults)])
+    messages = _values_messages(instruction, procedure.r_exp, signature(code, name), defaults, question)
+    return _values_task(code, name, defaults, choices, messages, constrained=constrained, agent=agent,
+                        fallbacks=lambda values: [dict(defaults)])

@@ -25,11 +25,10 @@ from dataclasses import dataclass
 from typing import Literal
 
 from pydantic import BaseModel
-from rank_bm25 import BM25Okapi
 
 from genem.pipeline.grammars import call_rules, lit
 from genem.pipeline.parsing import AnswerError
-from genem.pipeline.retrieval import tokenize
+from genem.pipeline.retrieval import TextIndex
 from genem.robots.description import RobotDescription, Skill
 
 MAX_EDITS = 3
@@ -468,8 +467,7 @@ def closest(names: list[str], texts: list[str], feedback: str, at_most: int) -> 
     among the actions the person named."""
     if not names:
         return []
-    tokens = [t for t in tokenize(feedback) if t != "not"]  # the negation says which edit, not which action
-    scores = BM25Okapi([tokenize(t) or ["_"] for t in texts]).get_scores(tokens or ["_"])
+    scores = TextIndex(texts).scores(feedback, ignore={"not"})  # a negation says which edit, not which action
     best = max(scores)
     if best <= 0:
         return list(names)

@@ -13,9 +13,7 @@ from functools import cache
 from importlib import resources
 
 from pydantic import BaseModel, ConfigDict
-from rank_bm25 import BM25Okapi
-
-from genem.pipeline.retrieval import tokenize
+from genem.pipeline.retrieval import TextIndex
 
 FILE = "feedback_examples.toml"
 
@@ -46,11 +44,11 @@ class FeedbackIndex:
 
     def __init__(self, shots: tuple[FeedbackShot, ...] | None = None):
         self.shots = list(shots if shots is not None else feedback_shots())
-        self.bm25 = BM25Okapi([tokenize(s.feedback) or ["_"] for s in self.shots])
+        self.index = TextIndex(s.feedback for s in self.shots)
 
     def closest(self, feedback: str, k: int, robot: str | None = None) -> list[FeedbackShot]:
         """The ``k`` closest shots, least close first (so the closest is next to the question)."""
-        scores = self.bm25.get_scores(tokenize(feedback) or ["_"])
+        scores = self.index.scores(feedback)
         order = sorted(range(len(self.shots)), key=lambda i: (-scores[i], self.shots[i].robot != robot, i))[:k]
         return [self.shots[i] for i in reversed(order)]
 

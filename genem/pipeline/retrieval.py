@@ -36,18 +36,30 @@ def tokenize(text: str) -> list[str]:
     return ["not" if w in _NEGATIONS else _stem(w) for w in words if w not in _STOP or w in _NEGATIONS]
 
 
+class TextIndex:
+    """BM25 over short texts: the one ranking used for examples, learned skills, worked feedback and actions."""
+
+    def __init__(self, texts: Iterable[str]):
+        self.bm25 = BM25Okapi([tokenize(t) or ["_"] for t in texts])
+
+    def scores(self, query: str, ignore: Iterable[str] = ()) -> list[float]:
+        """One score per text; ``ignore`` drops query tokens (e.g. a negation that says what to do, not which)."""
+        skip = set(ignore)
+        return list(self.bm25.get_scores([t for t in tokenize(query) if t not in skip] or ["_"]))
+
+
 class ExampleIndex:
     """BM25 over the examples; ``fields`` picks what text of each example is indexed."""
 
     def __init__(self, examples: Sequence[Example], robot: str | None = None, with_procedure: bool = False):
         self.examples = [e for e in examples if robot is None or robot in e.robots]
-        docs = []
+        texts = []
         for e in self.examples:
             text = f"{e.name.replace('_', ' ')} {e.instruction} {e.h_exp}"
             if with_procedure and robot is not None:
                 text += " " + e.robots[robot].r_exp
-            docs.append(tokenize(text) or ["_"])
-        self.bm25 = BM25Okapi(docs)
+            texts.append(text)
+        self.index = TextIndex(texts)
 
     def rank(self, query: str | list[tuple[str, float]], k: int = 3, exclude: Iterable[str] = ()) -> list[Example]:
         """The ``k`` best examples for ``query``: a text, or weighted texts whose normalised scores are summed
@@ -56,7 +68,7 @@ class ExampleIndex:
         parts = [(query, 1.0)] if isinstance(query, str) else query
         scores = [0.0] * len(self.examples)
         for text, weight in parts:
-            raw = self.bm25.get_scores(tokenize(text) or ["_"])
+            raw = self.index.scores(text)
             top = max(raw) if len(raw) and max(raw) > 0 else 1.0
             scores = [s + weight * r / top for s, r in zip(scores, raw)]
         order = sorted(range(len(self.examples)), key=lambda i: (-scores[i], i))

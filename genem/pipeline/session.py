@@ -12,8 +12,6 @@ import ast
 import time
 from dataclasses import dataclass, field
 
-from rank_bm25 import BM25Okapi
-
 from genem.execution import Limits, ProgramRejected, run_program, validate
 from genem.execution.errors import ProgramError
 from genem.execution.runner import RunResult
@@ -30,7 +28,7 @@ from genem.pipeline.examples import Example, RobotExample, load_examples
 from genem.pipeline.grammars import code_grammar, instruction_grammar, procedure_grammar
 from genem.pipeline.parsing import HumanExpression, RobotProcedure
 from genem.pipeline.prompts import fill
-from genem.pipeline.retrieval import ExampleIndex, tokenize
+from genem.pipeline.retrieval import ExampleIndex, TextIndex
 from genem.robots.description import RobotDescription
 from genem.skills import LearnedSkill, SkillLibrary
 from genem.skills.preferences import Preferences
@@ -73,13 +71,13 @@ class LearnedIndex:
 
     def __init__(self, skills: list[LearnedSkill]):
         self.skills = skills
-        self.bm25 = BM25Okapi([tokenize(f"{s.name.replace('_', ' ')} {s.doc} {s.instruction}") or ["_"]
-                               for s in skills]) if skills else None
+        self.index = TextIndex(f"{s.name.replace('_', ' ')} {s.doc} {s.instruction}" for s in skills) \
+            if skills else None
 
     def rank(self, query: str, k: int) -> list[LearnedSkill]:
-        if len(self.skills) <= k or self.bm25 is None:
+        if len(self.skills) <= k or self.index is None:
             return list(self.skills)
-        scores = self.bm25.get_scores(tokenize(query) or ["_"])
+        scores = self.index.scores(query)
         order = sorted(range(len(self.skills)), key=lambda i: (-scores[i], i))[:k]
         return [self.skills[i] for i in sorted(order)]
 
