@@ -76,8 +76,8 @@ def typical_value(robot: RobotDescription, skill: Skill, param: Param, back: boo
             value = 0.0 if lo <= 0.0 <= hi else (lo + hi) / 2
         return int(round(value)) if param.type == "int" else round(float(value), 3)
     if param.type == "bool":
-        return bool(Counter(v for v in seen if isinstance(v, bool)).most_common(1)[0][0]) if any(
-            isinstance(v, bool) for v in seen) else bool(param.default)
+        bools = [v for v in seen if isinstance(v, bool)]
+        return Counter(bools).most_common(1)[0][0] if bools else bool(param.default)
     strings = [v for v in seen if isinstance(v, str) and (param.choices is None or v in param.choices)]
     if strings:
         return Counter(strings).most_common(1)[0][0]
@@ -90,8 +90,6 @@ def behaviour_name(instruction: str, robot: RobotDescription, taken: set[str]) -
     """A function name from the instruction's first content words (``acknowledge_person_walking``)."""
     words = [w for w in tokenize(instruction) if w != "not" and w.isalpha()][:3] or ["behaviour"]
     name = "_".join(words)
-    if not name[0].isalpha():
-        name = "b_" + name
     while robot.skill(name) is not None or name in taken:
         name += "_behaviour"
     return name

@@ -24,13 +24,14 @@ from typing import Any, Callable
 
 from genem.execution.validator import validate
 from genem.llm.base import Message
-from genem.pipeline.examples import Example
+from genem.pipeline.examples import Example, load_examples
 from genem.pipeline.assemble import assemble
 from genem.pipeline.edits import EditPlan, Outline, apply_edits, edit_grammar, learned_uses, parse_edits
 from genem.pipeline.feedback_bank import default_index
 from genem.pipeline.grammars import code_grammar
 from genem.pipeline.parsing import HumanExpression, RobotProcedure, extract_code, parse_params
 from genem.pipeline.prompts import fill, prompt
+from genem.robots import load_robot
 from genem.robots.description import RobotDescription, Skill
 
 STRATEGIES = ("adapt", "write")
@@ -222,9 +223,6 @@ EDIT_SHOTS = 4  # worked feedback shown, the closest to the person's
 def edit_messages(instruction: str, feedback: str, change: str, outline: Outline) -> list[Message]:
     """The worked edits closest to this feedback (genem.pipeline.feedback_bank), each with the actions of its
     own program, then this program's actions and the feedback."""
-    from genem.pipeline.examples import load_examples
-    from genem.robots import load_robot
-
     bank = {e.name: e for e in load_examples()}
     convo = [Message(role="system", content=prompt("edit"))]
     for shot in default_index().closest(feedback, EDIT_SHOTS, outline.robot.name):
