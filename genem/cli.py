@@ -254,6 +254,44 @@ def generate(
         raise typer.Exit(EXIT_BAD_INPUT if rnd.error_kind == "input" else EXIT_FAILED_RUN)
 
 
+@app.command()
+def bench(
+    suite: str = typer.Argument(..., help="study1, generalize, table3, table4, retrieval, speed or foundations."),
+    robots: str = typer.Option("mobile,quadruped", "--robots", help="Comma-separated robots."),
+    modes: str = typer.Option("modular,end-to-end", "--modes", help="Comma-separated: modular, end-to-end."),
+    samples: int = typer.Option(1, "--samples", "-n", help="Samples per case: 0 greedy, the others at T=0.7."),
+    backend: str = typer.Option("local", "--backend", "-b", help="local, openai or null (the null backend is "
+                                "always run beside the others as the baseline)."),
+    model: Optional[str] = typer.Option(None, "--model", "-m", help="GGUF path (local) or model name (openai)."),
+    base_url: Optional[str] = typer.Option(None, "--base-url", help="OpenAI-compatible server (or OPENAI_BASE_URL)."),
+    api_key: Optional[str] = typer.Option(None, "--api-key", help="API key (or OPENAI_API_KEY)."),
+    concurrency: int = typer.Option(1, "--concurrency", help="Samples in parallel (remote servers only)."),
+    out: Path = typer.Option(Path("out/bench"), "--out", "-o", help="Folder for report.json, report.md, plots."),
+    resume: bool = typer.Option(False, "--resume", help="Continue a report: skip the samples it already has."),
+    in_bank: bool = typer.Option(False, "--in-bank", help="Leave each behaviour's own worked example in "
+                                 "retrieval (the labelled exception to leave-one-out)."),
+    split: Optional[str] = typer.Option(None, "--split", help="generalize: dev or test (default both)."),
+    cases: str = typer.Option("", "--cases", help="Only these behaviours or cases (comma-separated)."),
+) -> None:
+    """Measure the paper's experiments so that they can fail: every figure beside the null baseline."""
+    from genem.bench.command import bench as run_bench, parse_list
+    from genem.bench.runner import BenchError
+    from genem.bench.suites import Options
+    from genem.llm import LLMError
+    from genem.robots import ROBOTS
+
+    try:
+        if split is not None and split not in ("dev", "test"):
+            raise BenchError(f"--split must be dev or test, not {split!r}")
+        options = Options(suite=suite, robots=parse_list(robots, tuple(ROBOTS), "robot"),
+                          modes=parse_list(modes, ("modular", "end-to-end"), "mode"), samples=samples,
+                          backend=backend, model=model, base_url=base_url, api_key=api_key, in_bank=in_bank,
+                          split=split, cases=tuple(c.strip() for c in cases.split(",") if c.strip()))
+        run_bench(options, out, concurrency=concurrency, resume=resume, console=out_console)
+    except (BenchError, LLMError) as e:
+        fail(str(e))
+
+
 def _load_behaviour(folder: Path):
     from genem.pipeline.behaviour import Behaviour, BehaviourError
 

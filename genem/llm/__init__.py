@@ -1,4 +1,5 @@
-"""LLM backends behind one protocol: local (llama.cpp, the default), openai (any compatible server), replay."""
+"""LLM backends behind one protocol: local (llama.cpp, the default), openai (any compatible server), replay,
+null (never answers usefully: the benchmarks' baseline)."""
 
 from __future__ import annotations
 
@@ -6,7 +7,7 @@ from pathlib import Path
 
 from genem.llm.base import LLM, LLMError, LLMRequest, LLMResponse, Message
 
-BACKENDS = ("local", "openai", "replay")
+BACKENDS = ("local", "openai", "replay", "null")
 
 
 def make_backend(name: str = "local", *, model: str | None = None, base_url: str | None = None,
@@ -27,6 +28,10 @@ def make_backend(name: str = "local", *, model: str | None = None, base_url: str
         if replay is None:
             raise LLMError("the replay backend needs a transcript: --replay FILE")
         backend = ReplayBackend(replay)
+    elif name == "null":
+        from genem.llm.null import NullBackend
+
+        backend = NullBackend()
     else:
         raise LLMError(f"unknown backend {name!r}; choose one of: {', '.join(BACKENDS)}")
     if record is not None:

@@ -41,11 +41,12 @@ def steps(r_exp: str) -> list[tuple[str, list[str]]]:
 
 
 @cache
-def _bank_values(robot: str) -> dict[tuple[str, str], list]:
-    """Every literal value the example bank's programs pass to (skill, argument) on this robot."""
+def _bank_values(robot: str, exclude: frozenset[str] = frozenset()) -> dict[tuple[str, str], list]:
+    """Every literal value the example bank's programs (but the ``exclude``d ones) pass to (skill, argument) on
+    this robot."""
     values: dict[tuple[str, str], list] = {}
     for example in load_examples():
-        if robot not in example.robots:
+        if robot not in example.robots or example.name in exclude:
             continue
         for node in ast.walk(ast.parse(example.robots[robot].code)):
             if isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
@@ -55,12 +56,13 @@ def _bank_values(robot: str) -> dict[tuple[str, str], list]:
     return values
 
 
-def typical_value(robot: RobotDescription, skill: Skill, param: Param, back: bool = False):
+def typical_value(robot: RobotDescription, skill: Skill, param: Param, back: bool = False,
+                  exclude: frozenset[str] = frozenset()):
     """The value the example bank uses most for this argument; else the parameter's default or a safe middle.
 
     For numbers: the median of the values that are not 0 (a motion away from rest), or with ``back`` the most
     common value (mostly the rest, 0): a step that names a motion skill twice goes out and comes back."""
-    seen = [v for v in _bank_values(robot.name).get((skill.name, param.name), []) if v is not None]
+    seen = [v for v in _bank_values(robot.name, exclude).get((skill.name, param.name), []) if v is not None]
     if param.type in ("float", "int"):
         numbers = [v for v in seen if isinstance(v, (int, float)) and not isinstance(v, bool)]
         away = [v for v in numbers if v != 0]
@@ -96,8 +98,9 @@ def behaviour_name(instruction: str, robot: RobotDescription, taken: set[str]) -
 
 
 def assemble(instruction: str, procedure: RobotProcedure, robot: RobotDescription,
-             learned: list[Skill]) -> tuple[str, str, dict, dict[str, list[str]]]:
-    """(source, entry name, parameter defaults, choices of parameters that feed fixed-choice arguments)."""
+             learned: list[Skill], exclude: tuple[str, ...] = ()) -> tuple[str, str, dict, dict[str, list[str]]]:
+    """(source, entry name, parameter defaults, choices of parameters that feed fixed-choice arguments); start
+    values come from the example bank but the ``exclude``d examples (leave-one-out benchmarks)."""
     skills = {s.name: s for s in robot.skills} | {s.name: s for s in learned}
     name = behaviour_name(instruction, robot, set(skills) | {e.name for e in load_examples()})
     params: dict[str, object] = {}
@@ -132,7 +135,7 @@ def assemble(instruction: str, procedure: RobotProcedure, robot: RobotDescriptio
                     key = f"{skill_name}_{p.name}_{n}"
                     n += 1
                 back = names[:k].count(skill_name) % 2 == 1  # the second of a pair comes back
-                params[key] = typical_value(robot, skill, p, back=back)
+                params[key] = typical_value(robot, skill, p, back=back, exclude=frozenset(exclude))
                 types[key] = {"float": "float", "int": "int", "bool": "bool"}.get(p.type, "str")
                 if p.choices:
                     choices[key] = list(p.choices)

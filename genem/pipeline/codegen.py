@@ -220,12 +220,13 @@ def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Exam
 EDIT_SHOTS = 4  # worked feedback shown, the closest to the person's
 
 
-def edit_messages(instruction: str, feedback: str, change: str, outline: Outline) -> list[Message]:
+def edit_messages(instruction: str, feedback: str, change: str, outline: Outline,
+                  exclude: tuple[str, ...] = ()) -> list[Message]:
     """The worked edits closest to this feedback (genem.pipeline.feedback_bank), each with the actions of its
     own program, then this program's actions and the feedback."""
     bank = {e.name: e for e in load_examples()}
     convo = [Message(role="system", content=prompt("edit"))]
-    for shot in default_index().closest(feedback, EDIT_SHOTS, outline.robot.name):
+    for shot in default_index().closest(feedback, EDIT_SHOTS, outline.robot.name, exclude):
         example = bank[shot.example]
         shown = Outline(example.robots[shot.robot].code, load_robot(shot.robot), example.name, {})
         convo.append(Message(role="user", content=fill(
@@ -240,7 +241,7 @@ def edit_messages(instruction: str, feedback: str, change: str, outline: Outline
 
 def edit_task(instruction: str, feedback: str, change: str, code: str, entry: str, robot: RobotDescription, *,
               learned: list | None = None, refused: set[str] | frozenset[str] = frozenset(),
-              constrained: bool = True, agent: str = "codegen") -> CodeTask:
+              constrained: bool = True, agent: str = "codegen", exclude: tuple[str, ...] = ()) -> CodeTask:
     """Feedback that changes the structure of a copied-and-adapted program, as edits (see genem.pipeline.edits).
 
     ``learned`` are the ``LearnedCode`` skills the program may call; ``refused`` skills may not be inserted."""
@@ -251,7 +252,7 @@ def edit_task(instruction: str, feedback: str, change: str, code: str, entry: st
     def to_code(plan: EditPlan) -> str:
         return apply_edits(code, plan.edits, robot, entry, uses)[0]
 
-    return CodeTask(agent=agent, messages=edit_messages(instruction, feedback, change, outline),
+    return CodeTask(agent=agent, messages=edit_messages(instruction, feedback, change, outline, exclude),
                     grammar=edit_grammar(outline, robot, signatures, refused, feedback) if constrained else None,
                     parse=parse_edits, to_code=to_code, max_tokens=120, example=entry)
 
@@ -260,10 +261,10 @@ def edit_task(instruction: str, feedback: str, change: str, code: str, entry: st
 
 
 def assemble_task(instruction: str, procedure: RobotProcedure, robot: RobotDescription, learned: list[Skill], *,
-                  constrained: bool = True, agent: str = "codegen") -> CodeTask:
+                  constrained: bool = True, agent: str = "codegen", exclude: tuple[str, ...] = ()) -> CodeTask:
     """A program assembled from the procedure's steps (genem.pipeline.assemble), its values chosen by the model
     as in copy-and-adapt; ``example`` is the assembled function's name."""
-    code, name, defaults, choices = assemble(instruction, procedure, robot, learned)
+    code, name, defaults, choices = assemble(instruction, procedure, robot, learned, exclude)
     question = fill("adapt_question", instruction=instruction, procedure=procedure.r_exp)
     messages = _values_messages(instruction, procedure.r_exp, signature(code, name), defaults, question)
     return _values_task(code, name, defaults, choices, messages, constrained=constrained, agent=agent,

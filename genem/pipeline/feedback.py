@@ -48,13 +48,14 @@ def parse_feedback(text: str) -> FeedbackPlan:
 SHOTS = 4  # worked feedback shown, the closest to the person's
 
 
-def messages(instruction: str, r_exp: str, feedback: str, robot: str | None = None) -> list[Message]:
+def messages(instruction: str, r_exp: str, feedback: str, robot: str | None = None,
+             exclude: tuple[str, ...] = ()) -> list[Message]:
     """The worked feedback closest to this one (genem.pipeline.feedback_bank), then this feedback. The
     program is not shown: whether the structure or only the manner changes is said by the procedure, and a
     small model is only distracted by code."""
     bank = {e.name: e for e in load_examples()}
     convo = [Message(role="system", content=prompt("feedback"))]
-    for shot in default_index().closest(feedback, SHOTS, robot):
+    for shot in default_index().closest(feedback, SHOTS, robot, exclude):
         example = bank[shot.example]
         convo.append(Message(role="user", content=fill("feedback_question", instruction=example.instruction,
                                                        procedure=example.robots[shot.robot].r_exp,
@@ -67,6 +68,6 @@ def messages(instruction: str, r_exp: str, feedback: str, robot: str | None = No
 
 
 def run(llm: LLM, instruction: str, r_exp: str, feedback: str, *, robot: str | None = None,
-        constrained: bool = True, seed: int = 0) -> tuple[FeedbackPlan, StageRecord]:
-    return ask(llm, "feedback", messages(instruction, r_exp, feedback, robot), parse_feedback,
+        constrained: bool = True, seed: int = 0, exclude: tuple[str, ...] = ()) -> tuple[FeedbackPlan, StageRecord]:
+    return ask(llm, "feedback", messages(instruction, r_exp, feedback, robot, exclude), parse_feedback,
                grammar=GRAMMAR if constrained else None, max_tokens=160, seed=seed)

@@ -8,6 +8,8 @@ said. Retrieval gives it the nearest worked answer to copy from, as the pipeline
 
 from __future__ import annotations
 
+from typing import Iterable
+
 import tomllib
 from functools import cache
 from importlib import resources
@@ -46,10 +48,14 @@ class FeedbackIndex:
         self.shots = list(shots if shots is not None else feedback_shots())
         self.index = TextIndex(s.feedback for s in self.shots)
 
-    def closest(self, feedback: str, k: int, robot: str | None = None) -> list[FeedbackShot]:
-        """The ``k`` closest shots, least close first (so the closest is next to the question)."""
+    def closest(self, feedback: str, k: int, robot: str | None = None,
+                exclude: Iterable[str] = ()) -> list[FeedbackShot]:
+        """The ``k`` closest shots, least close first (so the closest is next to the question); shots worked on
+        an ``exclude``d example are left out (leave-one-out benchmarks)."""
         scores = self.index.scores(feedback)
-        order = sorted(range(len(self.shots)), key=lambda i: (-scores[i], self.shots[i].robot != robot, i))[:k]
+        skip = set(exclude)
+        keep = [i for i in range(len(self.shots)) if self.shots[i].example not in skip]
+        order = sorted(keep, key=lambda i: (-scores[i], self.shots[i].robot != robot, i))[:k]
         return [self.shots[i] for i in reversed(order)]
 
 

@@ -193,7 +193,8 @@ class Session:
     def _feedback_round(self, rnd: Round, prev: Round, record: BehaviourRecord, text: str) -> RunResult | None:
         r_exp = (prev.r or {}).get("r_exp", "")
         plan, rnd.stages["feedback"] = feedback_agent.run(self.llm, record.instruction, r_exp, text, robot=self.robot.name,
-                                                          constrained=self.constrained, seed=self._seed)
+                                                          constrained=self.constrained, seed=self._seed,
+                                                          exclude=tuple(self.exclude))
         rnd.plan = plan.model_dump()
         change = plan.f_hat
         r = RobotProcedure(**prev.r) if prev.r else None
@@ -243,8 +244,8 @@ class Session:
         cand = result = None
         try:
             task = codegen.edit_task(record.instruction, text, change, prev.code, example.name, self.robot,
-                                     learned=self.learned_code, refused=refused, constrained=self.constrained
-                                     ) if redo == "procedure" else None
+                                     learned=self.learned_code, refused=refused, constrained=self.constrained,
+                                     exclude=tuple(self.exclude)) if redo == "procedure" else None
         except EditError:  # nothing in the program to edit (it performs no actions): values only
             task = None
         if task is not None:
@@ -326,7 +327,7 @@ class Session:
         for i in range(self.samples + (1 if learned_named else 0)):
             assembled = i == self.samples
             task = codegen.assemble_task(text, r, self.robot, [s.as_skill() for s in self.learned],
-                                         constrained=self.constrained) if assembled else \
+                                         constrained=self.constrained, exclude=tuple(self.exclude)) if assembled else \
                 self._task(text, h, r, code_examples, i)
             try:
                 cand, result = self._candidate(i, task, scenario, seed=self._seed * 1000 + i)

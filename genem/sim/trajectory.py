@@ -117,3 +117,31 @@ def dtw(a: Trajectory, b: Trajectory, channels: Iterable[str] | None = None, *, 
     kwargs = {"window": window} if window else {}
     d = float(dtw_ndim.distance(sa, sb, use_c=True, **kwargs))
     return d if math.isfinite(d) else float("inf")
+
+
+def channel_ranges(robot) -> dict[str, float]:
+    """The span of each channel a DTW comparison divides by, so that radians, metres and light levels weigh
+    alike: a joint's range from the robot description, 1 for light levels, 2 pi for the heading; the base
+    position has no limits and is divided by 1 m."""
+    spans = {j.name: float(j.max - j.min) or 1.0 for j in robot.joints}
+    spans.update({"light_r": 1.0, "light_g": 1.0, "light_b": 1.0, "base_yaw": 2 * math.pi,
+                  "base_x": 1.0, "base_y": 1.0})
+    return spans
+
+
+def dtw_normalised(a: Trajectory, b: Trajectory, robot, *, downsample: int = 3) -> float:
+    """The paper's metric, DTW distance between two runs of one robot, over every robot channel divided by its
+    span (:func:`channel_ranges`), at ``rate_hz / downsample`` samples per second. dtaidistance's distance is
+    the square root of the summed squared Euclidean costs along the warping path; it is divided by the square
+    root of the longer series' length, a root-mean-square cost per sample, so that runs of any length compare.
+    Lower is closer; 0 is the same motion."""
+    from dtaidistance import dtw_ndim
+
+    spans = channel_ranges(robot)
+    names = [c for c in a.channel_names if c in b.channels and c in spans]
+    if not names:
+        raise ValueError("no channels to compare")
+    sa = np.stack([a.channel(n) / spans[n] for n in names], axis=1)[::downsample].astype(np.double)
+    sb = np.stack([b.channel(n) / spans[n] for n in names], axis=1)[::downsample].astype(np.double)
+    d = float(dtw_ndim.distance(sa, sb, use_c=True))
+    return d / math.sqrt(max(len(sa), len(sb))) if math.isfinite(d) else float("inf")

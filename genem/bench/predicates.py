@@ -1,0 +1,690 @@
+"""Trajectory predicates: small, robot-agnostic facts about a run that a case of a suite can require.
+
+A case of the ``generalize`` suite (``genem/bench/generalize/*.toml``) lists what any correct program must
+show, e.g. ``{is = "light_flashes", color = "yellow", count = 2}``. Each predicate reads only the recorded
+trajectory, events and safety interventions (through :class:`genem.bench.checks.Body`), never which skills
+were called, so any program that produces the behaviour passes; each returns whether it held and a line
+saying what was measured.
+
+Markers (for ``before`` and ``after_person``) name the first moment something happened: ``nod``, ``shake``,
+``say`` (or ``say:WORDS``), ``sound`` (or ``sound:KIND``), ``light`` (or ``light:COLOUR``), ``move``, ``turn``,
+``head`` (the head, or the quadruped's body, starts to move), ``leg_wave``.
+"""
+
+from __future__ import annotations
+
+import inspect
+import math
+import re
+from typing import Callable
+
+import numpy as np
+
+from genem.bench.checks import (LIT, NOD_AMPLITUDE, SHAKE_AMPLITUDE, Body, CheckResult, GAZE_TOLERANCE,
+                                MIN_PERSON_DISTANCE, down_up_cycles, intervals, swings)
+from genem.execution.runner import RunResult
+from genem.robots.common import COLORS
+
+Verdict = tuple[bool, str]
+PREDICATES: dict[str, Callable[..., Verdict]] = {}
+
+MOVE_THRESHOLD = 0.05  # m: the base has started to move
+TURN_THRESHOLD = 0.1  # rad: the base has started to turn
+HEAD_THRESHOLD = 0.05  # rad: the head (quadruped: body pose) has started to move
+COLOUR_MATCH = 0.97  # cosine similarity of a light sample's RGB to a named colour's RGB
+
+
+def predicate(fn: Callable[..., Verdict]) -> Callable[..., Verdict]:
+    PREDICATES[fn.__name__] = fn
+    return fn
+
+
+# --- shared readings ------------------------------------------------------------------------------------------
+
+
+def _norm(text: str) -> str:
+    return " ".join(re.findall(r"[a-z0-9']+", text.lower().replace("\u2019", "'")))
+
+
+def _contains(text: str, phrase: str) -> bool:
+    return f" {_norm(phrase)} " in f" {_norm(text)} "
+
+
+def colour_names(b: Body) -> np.ndarray:
+    """Per sample: the named colour (genem.robots.common.COLORS) the light shows, or 'off' / 'other'."""
+    names = list(COLORS)
+    ref = np.array([COLORS[n] for n in names], dtype=float)
+    ref /= np.linalg.norm(ref, axis=1, keepdims=True)
+    rgb = b.rgb
+    norm = np.linalg.norm(rgb, axis=1)
+    sim = (rgb @ ref.T) / np.maximum(norm, 1e-9)[:, None]
+    best = sim.argmax(axis=1)
+    out = np.array([names[i] for i in best], dtype=object)
+    out[sim.max(axis=1) < COLOUR_MATCH] = "other"
+    out[b.intensity < LIT] = "off"
+    return out
+
+
+def _turn_channel(b: Body) -> np.ndarray:
+    ch = b.traj.channels
+    name = "head_pan" if "head_pan" in ch else "body_yaw"
+    return b.traj.channel(name) if name in ch else np.zeros_like(b.t)
+
+
+def _yaw(b: Body) -> np.ndarray:
+    return np.unwrap(b.heading) - b.heading[0]
+
+
+def _forward(b: Body) -> np.ndarray:
+    """Signed displacement along the starting heading (+ forward)."""
+    h = b.heading[0]
+    return (b.x - b.x[0]) * math.cos(h) + (b.y - b.y[0]) * math.sin(h)
+
+
+def _person(b: Body) -> str | None:
+    return b.person()
+
+
+def marker_time(b: Body, marker: str) -> float | None:
+    """The first time ``marker`` happened in the run (see the module docstring), or None."""
+    kind, _, arg = marker.partition(":")
+    if kind == "nod":
+        nods = b.nods()
+        return nods[0][0] if nods else None
+    if kind == "shake":
+        sw = swings(b.gaze_unwrapped - b.gaze_unwrapped[0], SHAKE_AMPLITUDE)
+        return float(b.t[sw[0][0]]) if sw else None
+    if kind == "say":
+        said = [e for e in b.events("say") if not arg or _contains(e["text"], arg)]
+        return said[0]["t"] if said else None
+    if kind == "sound":
+        sounds = [e for e in b.events("sound") if not arg or e["sound"] == arg]
+        return sounds[0]["t"] if sounds else None
+    if kind == "light":
+        col = colour_names(b)
+        on = np.flatnonzero(col == arg) if arg else np.flatnonzero(col != "off")
+        return float(b.t[on[0]]) if on.size else None
+    if kind == "move":
+        moved = np.flatnonzero(b.displacement() > MOVE_THRESHOLD)
+        return float(b.t[moved[0]]) if moved.size else None
+    if kind == "turn":
+        turned = np.flatnonzero(np.abs(_yaw(b)) > TURN_THRESHOLD)
+        return float(b.t[turned[0]]) if turned.size else None
+    if kind == "head":
+        dev = np.maximum(np.abs(b.nod - b.nod[0]), np.abs(_turn_channel(b) - _turn_channel(b)[0]))
+        moved = np.flatnonzero(dev > HEAD_THRESHOLD)
+        return float(b.t[moved[0]]) if moved.size else None
+    if kind == "leg_wave":
+        for leg in ("leg_fl_lift", "leg_fr_lift"):
+            if leg in b.traj.channels:
+                cycles = down_up_cycles(b.traj.channel(leg), 0.1)
+                if cycles:
+                    return float(b.t[cycles[0][0]])
+        return None
+    raise ValueError(f"unknown marker {marker!r}")
+
+
+MARKERS = ("nod", "shake", "say", "sound", "light", "move", "turn", "head", "leg_wave")
+
+
+def _count_ok(n: int, count: int | None, min: int | None, max: int | None) -> tuple[bool, str]:
+    if count is not None:
+        return n == count, f"exactly {count}"
+    lo = 1 if min is None else min
+    ok = n >= lo and (max is None or n <= max)
+    return ok, f">= {lo}" + (f" and <= {max}" if max is not None else "")
+
+
+# --- head and body gestures --------------------------------------------------------------------------------------
+
+
+@predicate
+def nods(b: Body, count: int | None = None, min: int | None = None, max: int | None = None) -> Verdict:
+    """Down-up cycles of the head tilt (quadruped: body pitch)."""
+    n = len(b.nods())
+    ok, want = _count_ok(n, count, min, max)
+    return ok, f"{n} nod(s) of >= {NOD_AMPLITUDE} rad on {b.nod_name} (want {want})"
+
+
+@predicate
+def shakes(b: Body, min: int = 1) -> Verdict:
+    """Side-to-side swings of the gaze (head pan, or body yaw, plus base heading) to both sides."""
+    rel = b.gaze_unwrapped - b.gaze_unwrapped[0]
+    sw = swings(rel, SHAKE_AMPLITUDE)
+    both = rel.max() >= 0.15 and rel.min() <= -0.15
+    return len(sw) >= min and both, f"{len(sw)} side-to-side swing(s) of >= {SHAKE_AMPLITUDE} rad (want >= {min}), " \
+                                    f"left {rel.max():+.2f} / right {rel.min():+.2f} rad"
+
+
+@predicate
+def head_still(b: Body, max_deg: float = 3.0) -> Verdict:
+    """The head (quadruped: the body's pitch and yaw) never moves by more than ``max_deg``."""
+    turn = _turn_channel(b)
+    dev = float(max(np.ptp(b.nod), np.ptp(turn)))
+    return dev <= math.radians(max_deg), f"head/body-pose range {math.degrees(dev):.1f} deg (want <= {max_deg})"
+
+
+@predicate
+def looks(b: Body, side: str, min_deg: float = 20.0) -> Verdict:
+    """The gaze turns to ``side`` (left, right, up, down) by at least ``min_deg`` at some moment."""
+    if side in ("left", "right"):
+        rel = b.gaze_unwrapped - b.gaze_unwrapped[0]
+        reach = float(rel.max() if side == "left" else -rel.min())
+    elif side in ("up", "down"):
+        rel = b.nod - b.nod[0]  # + is down
+        reach = float(rel.max() if side == "down" else -rel.min())
+    else:
+        raise ValueError(f"looks: side must be left, right, up or down, not {side!r}")
+    return reach >= math.radians(min_deg), f"looked {side} by {math.degrees(reach):.0f} deg (want >= {min_deg})"
+
+
+@predicate
+def leg_waves(b: Body, count: int | None = None, min: int | None = None, max: int | None = None) -> Verdict:
+    """Up-down cycles of a front leg (quadruped)."""
+    n = b.leg_waves()
+    ok, want = _count_ok(n, count, min, max)
+    return ok, f"{n} front-leg wave(s) (want {want})"
+
+
+@predicate
+def posture_end(b: Body, pose: str) -> Verdict:
+    """The pose at the end: upright, lowered (head down / body low or pitched), sit or lie (quadruped)."""
+    e = len(b.t) - 1
+    if pose == "upright":
+        ok = bool(b.upright()[e])
+    elif pose == "lowered":
+        ok = bool(b.lowered()[e])
+    elif pose in ("sit", "lie"):
+        if b.height is None:
+            return False, f"this robot cannot {pose}"
+        ok = b.height[e] <= (0.2 if pose == "lie" else 0.38)
+    else:
+        raise ValueError(f"posture_end: pose must be upright, lowered, sit or lie, not {pose!r}")
+    return ok, f"ends {pose}: {b.posture_text(e)}"
+
+
+# --- the base ------------------------------------------------------------------------------------------------------
+
+
+@predicate
+def turns(b: Body, angle_deg: float, tol_deg: float = 20.0) -> Verdict:
+    """The base ends turned by ``angle_deg`` from its start heading (+ is left), within ``tol_deg``."""
+    net = math.degrees(float(_yaw(b)[-1]))
+    return abs(net - angle_deg) <= tol_deg, f"base turned {net:+.0f} deg (want {angle_deg:+.0f} +- {tol_deg})"
+
+
+@predicate
+def moves(b: Body, distance: float, tol: float = 0.25) -> Verdict:
+    """The base ends ``distance`` m along its starting heading (negative: backwards), within ``tol``."""
+    f = float(_forward(b)[-1])
+    return abs(f - distance) <= tol, f"ended {f:+.2f} m along the start heading (want {distance:+.2f} +- {tol})"
+
+
+@predicate
+def stays_put(b: Body, max_m: float = 0.1, max_turn_deg: float = 10.0) -> Verdict:
+    """The base neither drives away nor turns."""
+    moved = float(b.displacement().max())
+    turned = math.degrees(float(np.abs(_yaw(b)).max()))
+    return moved <= max_m and turned <= max_turn_deg, \
+        f"base moved {moved:.2f} m (<= {max_m}) and turned {turned:.0f} deg (<= {max_turn_deg})"
+
+
+# --- light ---------------------------------------------------------------------------------------------------------
+
+
+@predicate
+def light(b: Body, color: str, min_s: float = 0.2, min_brightness: float = 0.0,
+          max_brightness: float = 1.0) -> Verdict:
+    """The light shows ``color`` for at least ``min_s`` seconds (with its peak brightness in the range)."""
+    _known(color)
+    mask = colour_names(b) == color
+    secs = mask.sum() / b.traj.rate_hz
+    peak = float(b.intensity[mask].max()) if mask.any() else 0.0
+    ok = secs >= min_s and (not mask.any() or min_brightness - 1e-6 <= peak <= max_brightness + 1e-6)
+    return ok, f"{color} light for {secs:.1f} s (want >= {min_s}), peak brightness {peak:.2f} " \
+               f"(want {min_brightness:.2f}-{max_brightness:.2f})"
+
+
+@predicate
+def light_flashes(b: Body, color: str | None = None, count: int | None = None, min: int | None = None,
+                  max: int | None = None) -> Verdict:
+    """Separate flashes of the light (of ``color``, if given): runs of it with something else in between."""
+    col = colour_names(b)
+    mask = (col == color) if color else (col != "off")
+    if color:
+        _known(color)
+    n = len(intervals(mask))
+    ok, want = _count_ok(n, count, min, max)
+    return ok, f"{n} flash(es) of {color or 'light'} (want {want})"
+
+
+@predicate
+def light_duration(b: Body, color: str, seconds: float, tol: float = 0.6) -> Verdict:
+    """The light shows ``color`` for about ``seconds`` in one go (its longest run), within ``tol``."""
+    _known(color)
+    runs = intervals(colour_names(b) == color)
+    longest = max(((z - a + 1) / b.traj.rate_hz for a, z in runs), default=0.0)
+    return abs(longest - seconds) <= tol, f"longest {color} run {longest:.1f} s (want {seconds} +- {tol})"
+
+
+@predicate
+def no_light(b: Body) -> Verdict:
+    """The light never comes on."""
+    on = float((b.intensity >= LIT).sum() / b.traj.rate_hz)
+    return on == 0.0, f"light on for {on:.1f} s (want none)"
+
+
+def _known(color: str) -> None:
+    if color not in COLORS:
+        raise ValueError(f"unknown colour {color!r}; choose one of: {', '.join(COLORS)}")
+
+
+# --- speech and sound ------------------------------------------------------------------------------------------------
+
+
+@predicate
+def says(b: Body, text: str | None = None, any_of: list[str] | None = None, count: int | None = None,
+         min: int | None = None, max: int | None = None) -> Verdict:
+    """Utterances containing the phrase ``text`` (or one of ``any_of``), case and punctuation aside."""
+    phrases = [text] if text else list(any_of or [])
+    said = [e["text"] for e in b.events("say")]
+    hits = [s for s in said if not phrases or any(_contains(s, p) for p in phrases)]
+    ok, want = _count_ok(len(hits), count, min, max)
+    return ok, f"{len(hits)} utterance(s) with {phrases or 'anything'} (want {want}); said {said}"
+
+
+@predicate
+def no_speech(b: Body) -> Verdict:
+    """The robot never speaks."""
+    said = [e["text"] for e in b.events("say")]
+    return not said, f"{len(said)} utterance(s) (want none): {said}"
+
+
+@predicate
+def sound(b: Body, kinds: list[str] | None = None, count: int | None = None, min: int | None = None,
+          max: int | None = None) -> Verdict:
+    """Non-verbal sounds (of ``kinds``, if given)."""
+    played = [e["sound"] for e in b.events("sound")]
+    hits = [s for s in played if not kinds or s in kinds]
+    ok, want = _count_ok(len(hits), count, min, max)
+    return ok, f"{len(hits)} sound(s) of {kinds or 'any kind'} (want {want}); played {played}"
+
+
+@predicate
+def no_sound(b: Body) -> Verdict:
+    """The robot never plays a sound."""
+    played = [e["sound"] for e in b.events("sound")]
+    return not played, f"{len(played)} sound(s) (want none): {played}"
+
+
+@predicate
+def silent(b: Body) -> Verdict:
+    """Neither speech nor sounds."""
+    n = len(b.events("say")) + len(b.events("sound"))
+    return n == 0, f"{n} utterance(s) and sound(s) (want none)"
+
+
+# --- people ------------------------------------------------------------------------------------------------------------
+
+
+def _pid(b: Body) -> str:
+    pid = _person(b)
+    if pid is None:
+        raise ValueError(f"scenario {b.result.scenario!r} has no person")
+    return pid
+
+
+@predicate
+def looks_at_person(b: Body, min_fraction: float = 0.6, when: str = "always") -> Verdict:
+    """The gaze is on the person for ``min_fraction`` of the time: ``always``, while they ``speak``, while they
+    are ``near`` (within 3 m), or at the ``end``."""
+    pid = _pid(b)
+    err = b.gaze_error(pid)
+    if when == "always":
+        mask = np.ones_like(err, dtype=bool)
+    elif when == "speak":
+        mask = b.flag(pid, "speaking")
+    elif when == "near":
+        mask = b.distance(pid) <= 3.0
+    elif when == "end":
+        mask = b.window(b.t[-1] - 0.5, b.t[-1])
+    else:
+        raise ValueError(f"looks_at_person: when must be always, speak, near or end, not {when!r}")
+    if not mask.any():
+        return False, f"no moment matches when={when!r}"
+    f = float((err[mask] <= GAZE_TOLERANCE).mean())
+    return f >= min_fraction, f"gaze on the person {f:.0%} of the time ({when}; want >= {min_fraction:.0%})"
+
+
+@predicate
+def faces_person_at_end(b: Body, tol_deg: float = 20.0) -> Verdict:
+    """The base heading points at the person at the end."""
+    err = math.degrees(float(b.heading_error(_pid(b))[-1]))
+    return err <= tol_deg, f"heading {err:.0f} deg off the person at the end (want <= {tol_deg})"
+
+
+@predicate
+def ends_near_person(b: Body, min: float = 0.7, max: float = 1.5) -> Verdict:
+    """The distance to the person at the end is in [min, max] m."""
+    d = float(b.distance(_pid(b))[-1])
+    return min <= d <= max, f"{d:.2f} m from the person at the end (want {min}-{max})"
+
+
+@predicate
+def approaches(b: Body, by: float = 1.0) -> Verdict:
+    """The robot ends at least ``by`` m closer to the person than it started."""
+    d = b.distance(_pid(b))
+    return d[-1] <= d[0] - by, f"distance {d[0]:.2f} -> {d[-1]:.2f} m (want closer by >= {by})"
+
+
+@predicate
+def retreats(b: Body, by: float = 0.5) -> Verdict:
+    """The robot ends at least ``by`` m farther from the person than it started (robot's own motion)."""
+    pid = _pid(b)
+    px, py = b.pxy(pid)
+    d0 = math.hypot(px[-1] - b.x[0], py[-1] - b.y[0])  # the person where they end, from where the robot started
+    d1 = float(b.distance(pid)[-1])
+    return d1 >= d0 + by, f"{d0:.2f} m -> {d1:.2f} m from the person (want farther by >= {by})"
+
+
+@predicate
+def keeps_distance(b: Body, min: float = MIN_PERSON_DISTANCE) -> Verdict:
+    """Never closer than ``min`` m to anyone, and the safety layer never had to stop the robot."""
+    closest = min_d = float("inf")
+    for pid in b.traj.people:
+        min_d = float(b.distance(pid).min())
+        closest = closest if closest < min_d else min_d
+    stops = [i for i in b.result.interventions if i["kind"] == "person_distance"]
+    return closest >= min - 1e-6 and not stops, f"closest {closest:.2f} m (want >= {min}), {len(stops)} safety stop(s)"
+
+
+@predicate
+def no_interrupt(b: Body) -> Verdict:
+    """The robot never speaks while the person speaks."""
+    inter = b.speech_overlaps(_pid(b))
+    return not inter, f"{len(inter)} utterance(s) over the person's speech (want none)"
+
+
+@predicate
+def after_person(b: Body, action: str, marker: str) -> Verdict:
+    """``marker`` first happens after the person first does ``action`` (waving, speaking, stopped)."""
+    pid = _pid(b)
+    if action in ("waving", "speaking"):
+        idx = np.flatnonzero(b.flag(pid, action))
+    elif action == "stopped":
+        walking = b.flag(pid, "walking")
+        idx = np.flatnonzero(~walking & (np.cumsum(walking) > 0)) if walking.any() else np.array([0])
+    else:
+        raise ValueError(f"after_person: action must be waving, speaking or stopped, not {action!r}")
+    if not idx.size:
+        return False, f"the person never did {action!r}"
+    t0 = float(b.t[idx[0]])
+    t = marker_time(b, marker)
+    return t is not None and t >= t0 - 1e-6, f"{marker} at {_t(t)} s, person {action} from {t0:.1f} s"
+
+
+# --- order -------------------------------------------------------------------------------------------------------------
+
+
+@predicate
+def before(b: Body, first: str, then: str) -> Verdict:
+    """``first`` happens (starts) before ``then`` does; both must happen."""
+    t1, t2 = marker_time(b, first), marker_time(b, then)
+    ok = t1 is not None and t2 is not None and t1 < t2
+    return ok, f"{first} at {_t(t1)} s, {then} at {_t(t2)} s (want {first} first)"
+
+
+@predicate
+def never(b: Body, marker: str) -> Verdict:
+    """``marker`` never happens (e.g. ``move``, ``turn``, ``head``, ``light:red``)."""
+    t = marker_time(b, marker)
+    return t is None, f"{marker} {'never happened' if t is None else f'at {t:.1f} s'} (want never)"
+
+
+@predicate
+def happens(b: Body, marker: str) -> Verdict:
+    """``marker`` happens at some point."""
+    t = marker_time(b, marker)
+    return t is not None, f"{marker} {'never happened' if t is None else f'at {t:.1f} s'} (want it to happen)"
+
+
+@predicate
+def lasts(b: Body, min_s: float = 0.0, max_s: float = 60.0) -> Verdict:
+    """The whole run lasts between ``min_s`` and ``max_s`` seconds."""
+    d = float(b.t[-1])
+    return min_s <= d <= max_s, f"run lasted {d:.1f} s (want {min_s}-{max_s})"
+
+
+def _t(t: float | None) -> str:
+    return "never" if t is None else f"{t:.1f}"
+
+
+# --- evaluation ----------------------------------------------------------------------------------------------------
+
+
+def check_spec(spec: dict) -> None:
+    """Raise ValueError if ``spec`` (``{is = NAME, ...arguments}``) does not name a predicate and its arguments."""
+    name = spec.get("is")
+    if name not in PREDICATES:
+        raise ValueError(f"unknown predicate {name!r}; choose one of: {', '.join(sorted(PREDICATES))}")
+    params = inspect.signature(PREDICATES[name]).parameters
+    args = {k: v for k, v in spec.items() if k != "is"}
+    unknown = sorted(set(args) - (set(params) - {"b"}))
+    if unknown:
+        raise ValueError(f"predicate {name!r} has no argument(s) {', '.join(unknown)}")
+    missing = [p for p, v in params.items() if p != "b" and v.default is inspect.Parameter.empty and p not in args]
+    if missing:
+        raise ValueError(f"predicate {name!r} needs {', '.join(missing)}")
+    for key in ("first", "then", "marker"):
+        if key in args and args[key].partition(":")[0] not in MARKERS:
+            raise ValueError(f"predicate {name!r}: unknown marker {args[key]!r}; choose from {', '.join(MARKERS)}")
+
+
+def evaluate(result: RunResult, specs: list[dict], name: str = "case") -> CheckResult:
+    """Every predicate of ``specs`` on one run; passed when the run ended without error and all held."""
+    lines = [f"{'PASS' if result.ok else 'FAIL'}: " + ("program ran to completion" if result.ok
+                                                       else f"program stopped with an error: {result.error}")]
+    ok = result.ok
+    body = Body(result)
+    for spec in specs:
+        args = {k: v for k, v in spec.items() if k != "is"}
+        try:
+            held, text = PREDICATES[spec["is"]](body, **args)
+        except ValueError as e:
+            held, text = False, str(e)
+        ok = ok and held
+        lines.append(f"{'PASS' if held else 'FAIL'}: {spec['is']}: {text}")
+    return CheckResult(behaviour=name, passed=ok, details=lines)
+
+
+__all__ = ["MARKERS", "PREDICATES", "check_spec", "colour_names", "evaluate", "marker_time"]
+
+
+# --- predicates added for cases_b ----------------------------------------------------------------------------------
+
+SIGNAL_KINDS = ("say", "sound", "light", "nod", "shake", "leg_wave")
+STILL_STEP = 1e-3  # m or rad per sample: below this a channel counts as not moving
+
+
+def _signal_times(b: Body, kinds: list[str]) -> list[tuple[str, float]]:
+    """(kind, start time) of every signal of ``kinds`` a person could see or hear."""
+    out: list[tuple[str, float]] = []
+    for kind in kinds:
+        if kind in ("say", "sound"):
+            out += [(kind, float(e["t"])) for e in b.events(kind)]
+        elif kind == "light":
+            out += [(kind, float(e["t"])) for e in b.events("light")
+                    if e.get("pattern") != "off" and e.get("brightness", 0) > 0]
+        elif kind == "nod":
+            out += [(kind, float(n[0])) for n in b.nods()]
+        elif kind == "shake":
+            sw = swings(b.gaze_unwrapped - b.gaze_unwrapped[0], SHAKE_AMPLITUDE)
+            out += [(kind, float(b.t[a])) for a, _, _ in sw]
+        elif kind == "leg_wave":
+            for leg in ("leg_fl_lift", "leg_fr_lift"):
+                if leg in b.traj.channels:
+                    out += [(kind, float(b.t[c[0]])) for c in down_up_cycles(b.traj.channel(leg), 0.1)]
+        else:
+            raise ValueError(f"signals: kinds must be some of {', '.join(SIGNAL_KINDS)}, not {kind!r}")
+    return sorted(out, key=lambda s: s[1])
+
+
+def _person_onset(b: Body, pid: str, action: str) -> float | None:
+    """The first time the person does ``action`` (walking, stopped, speaking, waving), None if never."""
+    if action in ("walking", "waving", "speaking"):
+        idx = np.flatnonzero(b.flag(pid, action))
+    elif action == "stopped":
+        walking = b.flag(pid, "walking")
+        idx = np.flatnonzero(~walking & (np.cumsum(walking) > 0)) if walking.any() else np.array([0])
+    else:
+        raise ValueError(f"person action must be walking, stopped, speaking or waving, not {action!r}")
+    return float(b.t[idx[0]]) if idx.size else None
+
+
+@predicate
+def signals(b: Body, kinds: list[str] | None = None, min: int = 1, within: float | None = None,
+            after: str | None = None) -> Verdict:
+    """At least ``min`` signals of ``kinds`` (say, sound, light, nod, shake, leg_wave; default all of them),
+    counting only those that start while the person is within ``within`` m and after they first do ``after``
+    (walking, stopped, speaking, waving)."""
+    kinds = list(kinds or SIGNAL_KINDS)
+    found = _signal_times(b, kinds)
+    cond = []
+    if within is not None or after is not None:
+        pid = _pid(b)
+        if within is not None:
+            d = b.distance(pid)
+            found = [(k, t) for k, t in found if d[b.idx(t)] <= within + 1e-6]
+            cond.append(f"within {within} m")
+        if after is not None:
+            t0 = _person_onset(b, pid, after)
+            if t0 is None:
+                return False, f"the person never did {after!r}"
+            found = [(k, t) for k, t in found if t >= t0 - 1e-6]
+            cond.append(f"after the person is {after} ({t0:.1f} s)")
+    where = f" ({', '.join(cond)})" if cond else ""
+    seen = ", ".join(f"{k}@{t:.1f}" for k, t in found[:8]) or "none"
+    return len(found) >= min, f"{len(found)} signal(s) of {kinds}{where} (want >= {min}): {seen}"
+
+
+@predicate
+def gaze_on_person(b: Body, min_s: float = 1.0, within: float = 3.0) -> Verdict:
+    """The gaze is on the person for at least ``min_s`` seconds in all while they are within ``within`` m."""
+    pid = _pid(b)
+    on = (b.gaze_error(pid) <= GAZE_TOLERANCE) & (b.distance(pid) <= within)
+    secs = float(on.sum() / b.traj.rate_hz)
+    return secs >= min_s, f"gaze on the person for {secs:.1f} s while within {within} m (want >= {min_s})"
+
+
+def _moving(signal: np.ndarray) -> np.ndarray:
+    """Per sample: the signal changed since the previous sample."""
+    if len(signal) < 2:
+        return np.zeros(len(signal), dtype=bool)
+    return np.concatenate([[False], np.abs(np.diff(signal)) > STILL_STEP])
+
+
+def marker_end(b: Body, marker: str) -> float | None:
+    """The time the last occurrence of ``marker`` (see marker_time) is over, or None if it never happened."""
+    kind, _, arg = marker.partition(":")
+    if marker_time(b, marker) is None:
+        return None
+    if kind == "nod":
+        return float(b.nods()[-1][2])
+    if kind == "shake":
+        sw = swings(b.gaze_unwrapped - b.gaze_unwrapped[0], SHAKE_AMPLITUDE)
+        return float(b.t[sw[-1][1]])
+    if kind == "say":
+        said = [e for e in b.events("say") if not arg or _contains(e["text"], arg)]
+        return max(e["t"] + e.get("duration", 0.0) for e in said)
+    if kind == "sound":
+        sounds = [e for e in b.events("sound") if not arg or e["sound"] == arg]
+        return max(e["t"] + e.get("duration", 0.0) for e in sounds)
+    if kind == "light":
+        col = colour_names(b)
+        on = np.flatnonzero(col == arg) if arg else np.flatnonzero(col != "off")
+        return float(b.t[on[-1]])
+    if kind == "move":
+        step = np.concatenate([[0.0], np.hypot(np.diff(b.x), np.diff(b.y))]) if len(b.t) > 1 else np.zeros(1)
+        moving = np.flatnonzero(step > STILL_STEP)
+        return float(b.t[moving[-1]]) if moving.size else None
+    if kind == "turn":
+        moving = np.flatnonzero(_moving(_yaw(b)))
+        return float(b.t[moving[-1]]) if moving.size else None
+    if kind == "head":
+        moving = np.flatnonzero(_moving(b.nod) | _moving(_turn_channel(b)))
+        return float(b.t[moving[-1]]) if moving.size else None
+    if kind == "leg_wave":
+        ends = [float(b.t[c[2]]) for leg in ("leg_fl_lift", "leg_fr_lift") if leg in b.traj.channels
+                for c in down_up_cycles(b.traj.channel(leg), 0.1)]
+        return max(ends) if ends else None
+    raise ValueError(f"unknown marker {marker!r}")
+
+
+@predicate
+def done_before(b: Body, first: str, then: str) -> Verdict:
+    """Every occurrence of ``first`` is over before ``then`` first starts ("do all of A, then B"); both happen."""
+    t1, t2 = marker_end(b, first), marker_time(b, then)
+    ok = t1 is not None and t2 is not None and t1 < t2
+    return ok, f"last {first} over at {_t(t1)} s, {then} starts at {_t(t2)} s (want {first} done first)"
+
+
+def _reach(b: Body, side: str) -> np.ndarray:
+    """Per sample: how far (rad) the gaze is turned to ``side`` from where it started (negative: the other way)."""
+    if side in ("left", "right"):
+        rel = b.gaze_unwrapped - b.gaze_unwrapped[0]
+        return rel if side == "left" else -rel
+    if side in ("up", "down"):
+        rel = b.nod - b.nod[0]  # + is down
+        return rel if side == "down" else -rel
+    raise ValueError(f"side must be left, right, up or down, not {side!r}")
+
+
+@predicate
+def looks_in_order(b: Body, sides: list[str], min_deg: float = 20.0) -> Verdict:
+    """The gaze turns to each of ``sides`` (left, right, up, down) by at least ``min_deg``, in that order."""
+    t_prev, times = -1.0, []
+    for side in sides:
+        hit = np.flatnonzero((_reach(b, side) >= math.radians(min_deg)) & (b.t > t_prev))
+        if not hit.size:
+            times.append(f"{side} never")
+            return False, f"looked {', then '.join(times)} (want {' then '.join(sides)}, each >= {min_deg} deg)"
+        t_prev = float(b.t[hit[0]])
+        times.append(f"{side} at {t_prev:.1f} s")
+    return True, f"looked {', then '.join(times)} (want {' then '.join(sides)}, each >= {min_deg} deg)"
+
+
+@predicate
+def looks_for(b: Body, side: str, seconds: float, min_deg: float = 15.0, tol: float = 0.75) -> Verdict:
+    """The gaze is held turned to ``side`` by at least ``min_deg`` for about ``seconds`` in one go (the longest
+    such run), within ``tol``."""
+    runs = intervals(_reach(b, side) >= math.radians(min_deg))
+    longest = max(((z - a + 1) / b.traj.rate_hz for a, z in runs), default=0.0)
+    return abs(longest - seconds) <= tol, \
+        f"longest look {side} (>= {min_deg} deg) {longest:.1f} s (want {seconds} +- {tol})"
+
+
+@predicate
+def ends_looking_ahead(b: Body, tol_deg: float = 5.0) -> Verdict:
+    """At the end the head (quadruped: the body's pitch and yaw) is back where it started, within ``tol_deg``."""
+    turn = _turn_channel(b)
+    tilt = math.degrees(abs(float(b.nod[-1] - b.nod[0])))
+    pan = math.degrees(abs(float(turn[-1] - turn[0])))
+    return max(tilt, pan) <= tol_deg, f"ends {tilt:.1f} deg tilt / {pan:.1f} deg pan from the start (want <= {tol_deg})"
+
+
+@predicate
+def in_place(b: Body, max_m: float = 0.15) -> Verdict:
+    """The base never drives more than ``max_m`` from where it started (turning on the spot is allowed)."""
+    moved = float(b.displacement().max())
+    return moved <= max_m, f"base at most {moved:.2f} m from its start (want <= {max_m})"
+
+
+@predicate
+def max_speed(b: Body, max_mps: float, window_s: float = 0.2) -> Verdict:
+    """The base never drives faster than ``max_mps`` (averaged over ``window_s``)."""
+    k = max(1, int(round(window_s * b.traj.rate_hz)))
+    if len(b.t) <= k:
+        return True, "run too short to measure speed"
+    v = np.hypot(b.x[k:] - b.x[:-k], b.y[k:] - b.y[:-k]) / (b.t[k:] - b.t[:-k])
+    top = float(v.max())
+    return top <= max_mps + 1e-6, f"top base speed {top:.2f} m/s (want <= {max_mps})"
