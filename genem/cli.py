@@ -272,6 +272,8 @@ def bench(
                                  "retrieval (the labelled exception to leave-one-out)."),
     split: Optional[str] = typer.Option(None, "--split", help="generalize: dev or test (default both)."),
     cases: str = typer.Option("", "--cases", help="Only these behaviours or cases (comma-separated)."),
+    strategy: Optional[str] = typer.Option(None, "--strategy", help="adapt or write (default: adapt for local, "
+                                           "write for openai; the null baseline always adapts)."),
 ) -> None:
     """Measure the paper's experiments so that they can fail: every figure beside the null baseline."""
     from genem.bench.command import bench as run_bench, parse_list
@@ -286,7 +288,8 @@ def bench(
         options = Options(suite=suite, robots=parse_list(robots, tuple(ROBOTS), "robot"),
                           modes=parse_list(modes, ("modular", "end-to-end"), "mode"), samples=samples,
                           backend=backend, model=model, base_url=base_url, api_key=api_key, in_bank=in_bank,
-                          split=split, cases=tuple(c.strip() for c in cases.split(",") if c.strip()))
+                          split=split, cases=tuple(c.strip() for c in cases.split(",") if c.strip()),
+                          strategy=strategy)
         run_bench(options, out, concurrency=concurrency, resume=resume, console=out_console)
     except (BenchError, LLMError) as e:
         fail(str(e))

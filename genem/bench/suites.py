@@ -60,6 +60,7 @@ class Options:
     split: str | None = None  # generalize: dev, test or None (both)
     cases: tuple[str, ...] = ()  # only these behaviours / cases
     baseline: bool = True  # run the null backend beside ``backend``
+    strategy: str | None = None  # code strategy (default: adapt for local, write for openai)
 
     def backends(self) -> list[str]:
         return [self.backend] + (["null"] if self.baseline and self.backend != "null" else [])
@@ -87,7 +88,10 @@ class Engines:
         cache = self.local.__dict__.setdefault("engines", {})
         key = (backend, robot, mode, id(library))
         if key not in cache:
-            cache[key] = GenEM(robot, backend=self.llm(backend), mode=mode, library=library or False)
+            strategy = self.options.strategy if backend == self.options.backend else None
+            llm = self.llm(backend)
+            cache[key] = GenEM(robot, backend=llm, mode=mode, library=library or False,
+                               strategy=strategy or ("adapt" if backend == "null" else None))
         return cache[key]
 
 
