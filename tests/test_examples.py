@@ -2,13 +2,15 @@
 
 import ast
 import re
+import subprocess
+import sys
 from functools import lru_cache
 from importlib import resources
 
 import pytest
 
 from genem.execution import run_program, validate
-from genem.oracle import BEHAVIOURS, oracle_source
+from genem.oracle import BEHAVIOURS, list_oracles, oracle_source
 from genem.pipeline.examples import PARAPHRASES_FILE, Example, load_examples, load_paraphrases
 from genem.robots import ROBOTS, load_robot
 from genem.sim.scenarios import SCENARIOS
@@ -16,7 +18,7 @@ from genem.sim.scenarios import SCENARIOS
 EXAMPLES = load_examples()
 BY_NAME = {e.name: e for e in EXAMPLES}
 PAIRS = [(e.name, robot) for e in EXAMPLES for robot in e.robots]
-NEW = [e for e in EXAMPLES if not e.is_oracle]
+NEW = [e for e in EXAMPLES if e.name not in BEHAVIOURS]  # situations beyond the paper's benchmark behaviours
 MAX_SIM_S = 30.0
 STEP = re.compile(r"^\s*(\d+)\.\s+(.*)$")
 BACKTICKED = re.compile(r"`([^`]+)`")
@@ -74,20 +76,69 @@ def test_example_is_complete(example: Example):
         assert r.r_cot.strip() and r.r_exp.strip() and r.code.strip(), robot
 
 
-def test_paper_behaviours_use_their_oracles():
-    oracles = {e.name: e for e in EXAMPLES if e.is_oracle}
-    assert set(oracles) == set(BEHAVIOURS)
-    for name, example in oracles.items():
-        assert example.instruction == BEHAVIOURS[name]["instruction"], name
-        assert example.scenario == BEHAVIOURS[name]["scenario"], name
-        for robot, r in example.robots.items():
-            assert r.oracle == name
-            assert r.code.strip() == oracle_source(robot, name).strip()
+def test_paper_behaviours_have_examples_with_their_instructions():
+    missing = sorted(set(BEHAVIOURS) - set(BY_NAME))
+    assert not missing, f"no worked example for paper behaviours {missing}"
+    for name, info in BEHAVIOURS.items():
+        assert BY_NAME[name].instruction == info["instruction"], name
+
+
+def _without_docstrings(tree: ast.AST) -> ast.AST:
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Module, ast.FunctionDef)) and node.body and isinstance(node.body[0], ast.Expr) \
+                and isinstance(node.body[0].value, ast.Constant) and isinstance(node.body[0].value.value, str):
+            node.body = node.body[1:] or [ast.Pass()]
+    return tree
+
+
+def _program_dump(source: str) -> str:
+    return ast.dump(_without_docstrings(ast.parse(source)))
+
+
+def _function_bodies(source: str) -> list[str]:
+    """Every function's body (docstring removed) as an AST dump: names and parameters aside, what it does."""
+    tree = _without_docstrings(ast.parse(source))
+    return [ast.dump(ast.Module(body=fn.body, type_ignores=[])) for fn in tree.body if isinstance(fn, ast.FunctionDef)]
+
+
+ORACLES = {(robot, behaviour): oracle_source(robot, behaviour) for robot, behaviour in list_oracles()}
+
+
+@pytest.mark.parametrize("name,robot", PAIRS)
+def test_example_program_is_not_an_oracle_program(name, robot):
+    """The bank holds its own programs: none is the benchmark's reference answer, whole or in its functions."""
+    code = BY_NAME[name].robots[robot].code
+    dump = _program_dump(code)
+    entry_body = _function_bodies(code)[-1]
+    for (o_robot, o_name), source in ORACLES.items():
+        assert dump != _program_dump(source), f"{name} [{robot}] is the oracle program {o_robot}/{o_name}"
+        assert entry_body not in _function_bodies(source), \
+            f"{name} [{robot}]: the behaviour function's body is a function of the oracle {o_robot}/{o_name}"
+
+
+def test_the_bank_does_not_import_the_oracle():
+    from genem.pipeline import examples
+
+    assert "genem.oracle" not in resources.files(examples).joinpath("__init__.py").read_text(encoding="utf-8")
+    probe = ("import sys; import genem.pipeline.examples as e; e.load_examples(); "
+             "print(sorted(m for m in sys.modules if m == 'genem.oracle' or m.startswith('genem.oracle.')))")
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]", out
+
+
+def test_a_robot_table_without_code_is_rejected():
+    from genem.pipeline.examples import _parse_example
+
+    data = {"name": "nod", "instruction": "Nod.", "scenario": "empty", "h_cot": "A nod.", "h_exp": "Nod.",
+            "mobile": {"r_cot": "Tilt.", "r_exp": "1. Nod (`tilt_head`).", "oracle": "nod"}}
+    with pytest.raises(ValueError, match=r"nod\.toml: \[mobile\] lacks code"):
+        _parse_example("nod", data)
 
 
 def test_enough_new_situations_across_all_scenarios():
     assert len(NEW) >= 30
-    assert {e.scenario for e in NEW} == set(SCENARIOS)
+    # "asleep" only starts the robot in its sleeping pose, for waking up (a paper behaviour)
+    assert {e.scenario for e in NEW} >= set(SCENARIOS) - {"asleep"}
     instructions = [e.instruction for e in EXAMPLES]
     assert len(instructions) == len(set(instructions))
 
@@ -104,8 +155,8 @@ def test_example_program_runs_on_its_scenario(name, robot):
     assert result.trajectory.duration <= MAX_SIM_S, result.trajectory.duration
 
 
-@pytest.mark.parametrize("name,robot", [(e.name, r) for e in NEW for r in e.robots])
-def test_new_example_code_follows_the_house_style(name, robot):
+@pytest.mark.parametrize("name,robot", PAIRS)
+def test_example_code_follows_the_house_style(name, robot):
     """One documented behaviour function with 2-5 tuned parameters, keyword arguments, at most one helper."""
     code = BY_NAME[name].robots[robot].code
     prog = validate(code, load_robot(robot), name=name)

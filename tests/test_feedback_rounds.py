@@ -10,8 +10,8 @@ from genem.pipeline.behaviour import Behaviour, BehaviourError
 from genem.pipeline.session import MAX_FEEDBACK_ROUNDS, Session
 from tests.test_pipeline_session import GOOD, HUMAN, PROC, Scripted
 
-NOD_PARAMS = '{"nod_depth": 0.3, "nod_speed": 1.2, "times": 2, "decay": 0.8, "pause": 0.1}'
-THREE = '{"nod_depth": 0.3, "nod_speed": 1.2, "times": 3, "decay": 0.8, "pause": 0.1}'
+NOD_PARAMS = '{"times": 2, "depth": 0.35, "down_speed": 2.2, "up_speed": 1.4}'
+THREE = '{"times": 3, "depth": 0.35, "down_speed": 2.2, "up_speed": 1.4}'
 PLAN_CODE = "Reasoning: they want more nods.\nChange: Nod three times.\nRedo: code\n"
 PLAN_PROC = "Reasoning: they want light first.\nChange: Blink green before nodding.\nRedo: procedure\n"
 PROC2 = ("Reasoning: light then nod.\nProcedure:\n1. Blink green (`set_light`).\n"
@@ -81,14 +81,14 @@ def test_undo_and_tune_and_folder_round_trip(tmp_path):
     taken = loaded.undo()
     assert taken.kind == "feedback" and len(loaded.record.undone) == 1
     assert "times: int = 2" in loaded.result.program.source
-    rnd = loaded.tune({"nod_depth": 0.5})
-    assert rnd.kind == "tune" and rnd.ok and "nod_depth: float = 0.5" in rnd.code
+    rnd = loaded.tune({"depth": 0.5})
+    assert rnd.kind == "tune" and rnd.ok and "depth: float = 0.5" in rnd.code
     assert loaded.result.trajectory.channel("head_tilt").max() == pytest.approx(0.5)
     loaded.save(folder)
     again = Behaviour.load(folder)
     assert [r.kind for r in again.record.rounds] == ["generate", "tune"]
-    with pytest.raises(Exception, match="no parameter 'depth'"):
-        again.tune({"depth": 0.5})
+    with pytest.raises(Exception, match="no parameter 'nod_depth'"):
+        again.tune({"nod_depth": 0.5})
 
 
 def test_undo_with_nothing_to_undo():
@@ -137,7 +137,7 @@ def test_two_tunes_at_once_keep_both_rounds(tmp_path):
 
 # --- structural feedback on a copied-and-adapted program: edits -----------------------------------------------
 
-INSERT_GREEN = 'insert set_light(color="green", pattern="blink") before dip_head'
+INSERT_GREEN = 'insert set_light(color="green", pattern="blink") before tilt_head'
 
 
 def adapted_nod_structural(codegen_answers, plans=None):
@@ -160,7 +160,7 @@ def test_structural_feedback_edits_the_adapted_program():
     calls = [c["skill"] for c in b2.result.trace]
     assert calls.index("set_light") < calls.index("tilt_head")
     edit_request = [r for r in llm.requests if r.agent == "codegen"][-1]
-    assert "Actions, in order: look_forward, dip_head, tilt_head, wait" in edit_request.messages[-1].content
+    assert "Actions, in order: tilt_head" in edit_request.messages[-1].content
     assert "action ::=" in edit_request.grammar and "\"tilt_head\"" in edit_request.grammar
 
 
@@ -174,19 +174,19 @@ def test_keep_means_only_the_manner_changes_so_values_are_chosen_again():
 
 
 def test_an_edit_that_does_not_fit_goes_back_to_the_model():
-    session, b, llm = adapted_nod_structural(["repeat dance 2 times", "repeat dip_head 2 times"])
+    session, b, llm = adapted_nod_structural(["repeat dance 2 times", "repeat tilt_head 2 times"])
     b2 = b.feedback("Nod twice as often")
     assert b2.ok, b2.error
     attempts = b2.record.last.candidates[0].attempts
     assert attempts[0].errors[0].code == "edit" and "never performs 'dance'" in attempts[0].errors[0].message
     repair = [r for r in llm.requests if r.agent == "codegen"][-1]
     assert "never performs 'dance'" in repair.messages[-1].content
-    assert b2.record.last.edits == ["repeat dip_head 2 times"]
+    assert b2.record.last.edits == ["repeat tilt_head 2 times"]
 
 
 def test_a_removed_capability_stays_removed_in_later_rounds_until_undone():
     session, b, llm = adapted_nod_structural([INSERT_GREEN, "remove light", 'insert set_light(color="red") at start',
-                                              "repeat dip_head 2 times"])
+                                              "repeat tilt_head 2 times"])
     b = b.feedback("Blink green before you nod")
     b = b.feedback("Do not use your lights")
     assert b.ok and b.record.last.refused == ["lights_off", "set_light"]
@@ -204,8 +204,8 @@ def test_a_removed_capability_stays_removed_in_later_rounds_until_undone():
 
 def test_feedback_after_tune_still_adapts_the_same_example():
     session, b, llm = adapted_nod(['{"times": 3}'])
-    b.tune({"nod_speed": 1.0})
+    b.tune({"down_speed": 1.0})
     b2 = b.feedback("Nod three times")
     assert b2.ok, b2.error
     assert b2.record.last.candidates[0].example == "nod"
-    assert "nod_speed: float = 1.0" in b2.code and "times: int = 3" in b2.code
+    assert "down_speed: float = 1.0" in b2.code and "times: int = 3" in b2.code

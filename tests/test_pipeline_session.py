@@ -70,12 +70,12 @@ def test_answer_with_no_code_is_an_error_after_repairs():
 def test_adapt_falls_back_to_the_examples_defaults():
     # the model keeps proposing a value the robot cannot perform; the example's own defaults are used
     llm = Scripted({"instruction": [HUMAN], "procedure": [PROC],
-                    "codegen": ['{"nod_depth": 0.3, "nod_speed": 1.2, "times": 2, "decay": 0.8, "pause": 3.9}'] * 8})
+                    "codegen": ['{"times": 2, "depth": 5.0, "down_speed": 2.2, "up_speed": 1.4}'] * 8})
     b = Session("mobile", llm, strategy="adapt", max_repairs=1).generate("Nod your head.", scenario="empty")
     assert b.ok
     attempts = b.record.last.candidates[0].attempts
     assert attempts[-1].stage.agent == "fallback"
-    assert "pause: float = 0.1" in b.code or "pause=0.1" in b.code or "0.1" in b.code
+    assert "depth: float = 0.35" in b.code
 
 
 @pytest.mark.parametrize("text,why", [("", "empty"), ("x" * 100_000, "100000 characters")])

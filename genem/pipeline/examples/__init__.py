@@ -3,9 +3,9 @@
 Each ``<name>.toml`` in this package is one social situation worked through the whole GenEM chain:
 the instruction ``l_in`` and the scenario it is performed in, the human expressive motion
 ``h = [h_cot, h_exp]``, and per robot the robot expressive motion ``r = [r_cot, r_exp]`` and the
-parametrised behaviour program (its function is named after the example). For the paper's twelve
-benchmark behaviours a robot table names its ``oracle`` program instead of carrying ``code``; the
-loader fills the code from :func:`genem.oracle.oracle_source`.
+parametrised behaviour program ``code`` (its function is named after the example). Every robot table
+carries its own program: the bank never reads the benchmark's reference (oracle) programs, and which
+examples to leave out of an evaluation is the evaluation's business, not the loader's.
 
 ``paraphrases.toml`` holds labelled rewordings of every example's instruction (``[[case]]`` tables with
 ``text`` and ``expected``), used to measure how well a retriever finds the right example.
@@ -21,12 +21,11 @@ from importlib import resources
 
 from pydantic import BaseModel, ConfigDict
 
-from genem.oracle import oracle_source
 from genem.robots import ROBOTS
 
 PARAPHRASES_FILE = "paraphrases.toml"
 _TOP_FIELDS = ("name", "instruction", "scenario", "h_cot", "h_exp")
-_ROBOT_FIELDS = ("r_cot", "r_exp")
+_ROBOT_FIELDS = ("r_cot", "r_exp", "code")
 
 
 class RobotExample(BaseModel):
@@ -37,7 +36,6 @@ class RobotExample(BaseModel):
     r_cot: str
     r_exp: str
     code: str
-    oracle: str | None = None  # the oracle behaviour the code was taken from, if any
 
 
 class Example(BaseModel):
@@ -52,26 +50,16 @@ class Example(BaseModel):
     h_exp: str
     robots: dict[str, RobotExample]
 
-    @property
-    def is_oracle(self) -> bool:
-        """Whether this is one of the paper's benchmark behaviours (its code comes from the oracle animator)."""
-        return any(r.oracle is not None for r in self.robots.values())
-
 
 def _parse_robot(source: str, robot: str, table: dict) -> RobotExample:
-    missing = [f for f in _ROBOT_FIELDS if not str(table.get(f, "")).strip()]
+    missing = [f for f in _ROBOT_FIELDS if not isinstance(table.get(f), str) or not table[f].strip()]
     if missing:
-        raise ValueError(f"{source}: [{robot}] lacks {', '.join(missing)}")
-    has_code, has_oracle = "code" in table, "oracle" in table
-    if has_code == has_oracle:
-        raise ValueError(f"{source}: [{robot}] needs exactly one of 'code' and 'oracle'")
-    unknown = sorted(set(table) - {*_ROBOT_FIELDS, "code", "oracle"})
+        raise ValueError(f"{source}: [{robot}] lacks {', '.join(missing)} (each robot table carries its own "
+                         "r_cot, r_exp and program 'code')")
+    unknown = sorted(set(table) - set(_ROBOT_FIELDS))
     if unknown:
         raise ValueError(f"{source}: [{robot}] has unknown keys {', '.join(unknown)}")
-    oracle = table.get("oracle")
-    code = oracle_source(robot, oracle) if oracle is not None else table["code"]
-    return RobotExample(r_cot=table["r_cot"].strip(), r_exp=table["r_exp"].strip(), code=code.strip() + "\n",
-                        oracle=oracle)
+    return RobotExample(r_cot=table["r_cot"].strip(), r_exp=table["r_exp"].strip(), code=table["code"].strip() + "\n")
 
 
 def _parse_example(stem: str, data: dict) -> Example:
