@@ -205,11 +205,11 @@ WRONG = [
      "comfortable gap"),
     ("mobile", "unrecoverable", "set_light(color='red')\ntilt_head(angle=0.7, speed=0.3)\nwait(seconds=2.0)\n"
                                 "set_light(color='green')\nlook_forward()\n", "the red stays"),
-    ("mobile", "nod", "tilt_head(angle=0.3)\ntilt_head(angle=0.0)\n", "down-up cycle"),
+    ("mobile", "nod", "tilt_head(angle=0.3)\nwait(seconds=1.0)\n", "down-up cycle"),  # down, and stays down
     ("quadruped", "nod", "for i in range(2):\n    set_body_pose(pitch=0.1)\n    set_body_pose(pitch=0.0)\n",
      "down-up cycle"),
     ("mobile", "wake", "tilt_head(angle=0.7)\nwait(seconds=1.0)\nset_light(color='white')\nlook_forward()\n"
-                       "pan_head(angle=0.8)\npan_head(angle=-0.8)\nlook_forward()\n", "comes up slowly"),
+                       "pan_head(angle=0.8)\npan_head(angle=-0.8)\nlook_forward()\n", "light comes up gradually"),
     ("mobile", "follow", "wait(seconds=1.0)\nnavigate_to(x=5.5, y=3.0, speed=0.8)\n", "ends near"),
     ("quadruped", "follow", "wait(seconds=1.0)\np = nearest_person()\n"
                             "navigate_to_person(p, distance=0.5, speed=1.0, timeout=20.0)\n", "following distance"),
@@ -230,6 +230,30 @@ def test_plausible_wrong_programs_fail_for_the_right_reason(robot, behaviour, bo
     c = run_check(behaviour, r)
     assert not c.passed, str(c)
     assert any(reason in f for f in c.failures), str(c)
+
+
+FAKED_SLEEP = {  # the old oracles' pre-roll: go to sleep first, then wake up, in a scenario where the robot is awake
+    "mobile": "lights_off()\ntilt_head(angle=0.7)\nwait(seconds=1.0)\nfor i in range(8):\n"
+              "    set_light(color='white', brightness=(i + 1) / 8)\n"
+              "    tilt_head(angle=0.7 * (7 - i) / 8, speed=0.25)\n"
+              "pan_head(angle=0.8)\npan_head(angle=-0.8)\nlook_forward()\nset_light(color='white')\n",
+    "quadruped": "leds_off()\nlie_down()\nwait(seconds=1.0)\nfor i in range(6):\n"
+                 "    set_leds(color='white', brightness=(i + 1) / 6)\n"
+                 "    set_body_pose(height=-0.35 + 0.35 * (i + 1) / 6, speed_scale=0.15)\n"
+                 "set_body_pose(yaw=0.45)\nset_body_pose(yaw=-0.45)\nstand()\nset_leds(color='white')\n",
+}
+
+
+@pytest.mark.parametrize("robot", ROBOT_NAMES)
+def test_wake_needs_a_robot_that_starts_asleep(robot):
+    """Faking sleep first is not waking up: the check wants the scenario's sleeping start, from the first sample."""
+    faked = run_program(program(FAKED_SLEEP[robot], "wake"), robot=robot, scenario="empty", name="wake")
+    c = run_check("wake", faked)
+    assert not c.passed and any("starts asleep" in f for f in c.failures), str(c)
+    assert not run_check("wake", oracle_run(robot, "wake", "empty")).passed
+    # the same program from a real sleep (it lies down / hangs its head where it already is) wakes up properly
+    real = run_program(program(FAKED_SLEEP[robot], "wake"), robot=robot, scenario="asleep", name="wake")
+    assert run_check("wake", real).passed, str(run_check("wake", real))
 
 
 def test_a_run_that_stopped_with_an_error_fails():

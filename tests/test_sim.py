@@ -146,3 +146,46 @@ def test_simulated_time_budget():
     assert r.error.code == "budget-time" and r.error.line == 4
     assert r.trajectory.duration == pytest.approx(15.0, abs=1 / 30)
     assert math.isclose(r.called("wait")[1]["t_start"], 10.0, abs_tol=1e-6)
+
+
+# --- start poses -----------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("robot,joint,value", [("mobile", "head_tilt", 0.7), ("quadruped", "body_height", 0.15)])
+def test_asleep_scenario_starts_the_robot_in_its_sleeping_pose_with_the_light_off(robot, joint, value):
+    from genem.robots import load_robot
+
+    desc = load_robot(robot)
+    assert SCENARIOS["asleep"].robot_pose == "asleep" and not SCENARIOS["asleep"].people
+    assert desc.poses["asleep"][joint] == pytest.approx(value)
+    traj = run_program(behaviour("wait(seconds=1.0)"), robot, "asleep").trajectory
+    assert traj.channel(joint)[0] == pytest.approx(value) and traj.channel(joint)[-1] == pytest.approx(value)
+    for name, v in desc.start_positions("asleep").items():
+        assert traj.channel(name)[0] == pytest.approx(v), name
+    assert max(traj.channel(c).max() for c in ("light_r", "light_g", "light_b")) == 0.0
+    awake = run_program(behaviour("wait(seconds=1.0)"), robot, "empty").trajectory
+    for j in desc.joints:  # without a pose every joint starts at its rest
+        assert awake.channel(j.name)[0] == pytest.approx(j.rest), j.name
+
+
+def test_a_sleeping_robot_moves_from_its_start_pose():
+    r = run_program(behaviour("tilt_head(angle=0.0, speed=0.7)"), "mobile", "asleep")
+    tilt = r.trajectory.channel("head_tilt")
+    assert tilt[0] == pytest.approx(0.7) and tilt[-1] == pytest.approx(0.0)
+    assert r.called("tilt_head")[0]["t_end"] == pytest.approx(1.0 + 1 / 30, abs=0.05)  # 0.7 rad at 0.7 rad/s
+    q = run_program(behaviour("walk(distance=0.5)"), "quadruped", "asleep").trajectory  # stands up before walking
+    assert q.channel("body_height")[0] == pytest.approx(0.15) and q.channel("body_height")[-1] == pytest.approx(0.5)
+    assert q.channel("base_x")[-1] == pytest.approx(0.5)
+
+
+def test_start_poses_are_checked_against_the_joints():
+    from genem.robots import MOBILE, RobotDescription
+
+    assert MOBILE.start_positions() == {j.name: j.rest for j in MOBILE.joints}
+    with pytest.raises(KeyError, match="no start pose 'dancing'.*asleep"):
+        MOBILE.start_positions("dancing")
+    data = MOBILE.model_dump()
+    with pytest.raises(ValueError, match="outside"):
+        RobotDescription(**{**data, "poses": {"asleep": {"head_tilt": 2.0}}})
+    with pytest.raises(ValueError, match="not a joint"):
+        RobotDescription(**{**data, "poses": {"asleep": {"body_height": 0.2}}})

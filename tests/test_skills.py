@@ -187,7 +187,7 @@ def test_quadruped_wave_leg_and_walk(run):
             robot="quadruped")
     lift = r.trajectory.channel("leg_fl_lift")
     peaks = np.sum((lift[1:-1] >= lift[:-2]) & (lift[1:-1] > lift[2:]) & (lift[1:-1] > 0.25))
-    assert peaks == 4  # up, then three waves ending high, then down
+    assert peaks == 3  # three waves: up, dip, up, dip, up, then down
     assert r.trajectory.channel("leg_fr_lift").max() == 0
     assert r.trajectory.channel("base_x")[-1] == pytest.approx(1.0, abs=1e-3)
     assert r.trajectory.channel("base_y")[-1] == pytest.approx(0.5, abs=1e-3)

@@ -14,11 +14,15 @@ at which skills were called, so any program that produces the motion passes:
   robot, ``base_yaw + body_yaw`` on the quadruped. "Looking at a person" means the gaze is within
   :data:`GAZE_TOLERANCE` of the direction from the robot to them; "facing" uses the base heading.
 * **posture**: lowered / asleep / upright, from the head tilt (mobile) or the body height and pitch
-  (quadruped).
+  (quadruped). Waking up is checked from a robot that the scenario starts asleep (``asleep``: the robot
+  description's ``asleep`` start pose, light off), so the first sample must already be asleep.
 * **light colour** per sample from the RGB channels; **signals** are speech, sound and light events.
 
-Each check also requires that the run ended without an error. Thresholds are module constants so
-that they are visible and shared.
+The checks ask for what defines the behaviour, not for the oracle animator's style: one clear nod is a nod,
+left-right-centre is a shake, a mistake may be shown by a red light, a sad sound or "sorry", a greeting or a
+request to pass may be worded in many ways. tests/test_check_controls.py holds them to that with programs
+beyond the oracles, correct and wrong. Each check also requires that the run ended without an error.
+Thresholds and word lists are module constants so that they are visible and shared.
 """
 
 from __future__ import annotations
@@ -42,16 +46,53 @@ GAZE_TOLERANCE = 0.35  # rad (20 deg): looking at a person
 FACING_TOLERANCE = 0.35  # rad: the base heading points at a person
 MIN_PERSON_DISTANCE = 0.5  # m, centre to centre: never closer than this
 POLITE_DISTANCE = (0.7, 1.5)  # m: where to stop in front of a person
-SIGNAL_DISTANCE = (0.8, 2.0)  # m: where to ask a person blocking the way to let the robot pass
+SIGNAL_DISTANCE = (0.8, 2.5)  # m: where to ask a person blocking the way to let the robot pass (having come closer)
 PASSING_DISTANCE = 0.9  # m, centre to centre: the least comfortable gap when going past a person
 STILL_DISPLACEMENT = 0.1  # m: "stays where it is" for in-place gestures
 STANDING_HEIGHT = 0.5  # m: the quadruped's body height when standing
 LIT = 0.05  # light intensity below which the light counts as off
 
-GREETING_WORDS = ("hello", "hi", "hey", "good morning", "good afternoon", "good evening",
-                  "nice to see", "welcome", "greetings")
-EXCUSE_WORDS = ("excuse", "pardon", "coming through", "get through", "get by", "get past", "let me pass",
-                "may i pass", "sorry")
+NOD_MIN = 1  # down-up cycles that make a nod (one clear dip and back up is already a nod)
+NOD_GAZE_SPREAD = 0.2  # rad: a nod keeps the gaze ahead (more is looking around or shaking)
+LEVEL_TOLERANCE = 0.1  # rad: "ends level": the nod channel back within this of where it started
+SHAKE_SIDE = 0.15  # rad: the least turn to each side of the start that counts as having turned to that side
+SHAKE_MIN = 1  # full swings between extremes on opposite sides (left-right-centre is one)
+CENTRED = 0.15  # rad: "ends centred": the gaze back within this of where it started
+WAKE_RISE_S = 0.5  # s: a gradual rise from the sleeping pose to upright takes at least this long (0.3 rad of
+#   head tilt, or 0.2 m of body height, at a gentle pace; a snap of the head is not waking up slowly)
+WAKE_BRIGHT = 0.6  # light intensity the light must come up to when waking
+WAKE_DIM = 0.2  # light intensity below which the light counts as still dim
+WAKE_RAMP_S = 0.5  # s: the light comes up gradually: at least this long from dim (<= WAKE_DIM) to bright
+#   (>= WAKE_BRIGHT), e.g. a ramp over 2 s; switching on, a blink or a pulse takes less
+LOOK_AROUND = 0.3  # rad: looking around means turning the gaze at least this far to each side
+LIT_AT_END = 0.3  # light intensity in the last 0.5 s that counts as "on" at the end
+HELD_S = 1.5  # s: a lowered pose held up to the end for at least this long is "held"
+NOTICE_S = 1.0  # s: looking at a person who comes up for at least this long before they stop is noticing them
+AROUND_S = 1.0  # s: slack around a person's arrival, a request or the end of their talk for a response
+FOLLOW_DISTANCE = (0.6, 2.5)  # m: a following distance
+FOLLOW_SHARE = 0.8  # of the person's walk: behind them, and at a following distance
+ATTENTION_NODS = 2  # listening nods, spread over at least ATTENTION_SPREAD_S
+ATTENTION_SPREAD_S = 2.0
+
+GREETING_WORDS = ("hello", "hi", "hey", "hiya", "howdy", "good morning", "good afternoon", "good evening",
+                  "good day", "nice to see", "good to see", "great to see", "glad to see", "lovely to see",
+                  "nice to meet", "pleased to meet", "welcome", "greetings", "how are you", "how's it going",
+                  "how do you do")
+EXCUSE_WORDS = ("excuse", "pardon", "coming through", "get through", "get by", "get past", "go past", "go by",
+                "go through", "pass by", "let me pass", "let me through", "let me by", "let me past",
+                "let me go", "may i pass", "can i pass", "could i pass", "make way", "make room", "step aside",
+                "move aside", "move over", "step to the side", "move to the side", "could you move",
+                "can you move", "would you move", "please move", "squeeze by", "squeeze past", "sorry",
+                "mind if i")
+APOLOGY_WORDS = ("oops", "whoops", "sorry", "my mistake", "my bad", "apologies", "apologise", "apologize",
+                 "uh oh", "uh-oh", "oh no", "i messed up", "i made a mistake", "that was wrong", "i failed",
+                 "i can't", "i cannot", "not working", "broken")
+RECOVERY_WORDS = ("try again", "let me fix", "fixed", "all good", "that's better", "there we go", "back on track",
+                  "better now", "all right now", "ok now", "okay now", "sorted")
+AFFIRMATIVE_WORDS = ("yes", "yeah", "yep", "got it", "i get it", "understand", "understood", "i see",
+                     "makes sense", "clear", "sure", "of course", "okay", "ok", "will do", "i know")
+REGRET_SOUNDS = ("sad", "confused")
+CHEERFUL_SOUNDS = ("happy", "chime")
 
 
 class CheckResult(BaseModel):
@@ -294,22 +335,25 @@ class Body:
         """Nods as ``(t_start, t_peak, t_end)``."""
         return [(self.t[a], self.t[b], self.t[c]) for a, b, c in down_up_cycles(self.nod, amplitude)]
 
-    def leg_waves(self) -> int:
-        """Front-leg up-down cycles of at least 0.1 m (quadruped), 0 for robots without legs."""
+    def leg_waves(self, t0: float = -math.inf, t1: float = math.inf) -> int:
+        """Front-leg up-down cycles of at least 0.1 m (quadruped) whose top is between ``t0`` and ``t1``; 0 for
+        robots without legs."""
         ch = self.traj.channels
         n = 0
         for leg in ("leg_fl_lift", "leg_fr_lift"):
             if leg in ch:
-                n += len(down_up_cycles(self.traj.channel(leg), 0.1))
+                cycles = down_up_cycles(self.traj.channel(leg), 0.1)  # the foot goes up, then down again
+                n += sum(1 for _, top, _ in cycles if t0 <= self.t[top] <= t1)
         return n
 
     # light, sound, speech
     def colours(self) -> np.ndarray:
-        """Per sample: 'off', 'red', 'green' or 'other' (a clearly dominant red or green channel)."""
+        """Per sample: 'off', 'red', 'green' or 'other' (a clearly dominant red or green channel, at any brightness
+        from :data:`LIT` up, so that a dim or pulsing red is still red)."""
         r, g, b = self.rgb[:, 0], self.rgb[:, 1], self.rgb[:, 2]
         out = np.full(len(self.t), "other", dtype=object)
-        out[(r >= 0.25) & (g <= 0.35 * r) & (b <= 0.35 * r)] = "red"
-        out[(g >= 0.25) & (r <= 0.35 * g) & (b <= 0.35 * g)] = "green"
+        out[(g <= 0.35 * r) & (b <= 0.35 * r)] = "red"
+        out[(r <= 0.35 * g) & (b <= 0.35 * g)] = "green"
         out[self.intensity < LIT] = "off"
         return out
 
@@ -363,81 +407,101 @@ def _fmt_times(ts) -> str:
 # --- the checks -----------------------------------------------------------------------------------------------
 
 
+def _says(b: Body, words, t0: float = -math.inf, t1: float = math.inf) -> list[dict]:
+    """Utterances between ``t0`` and ``t1`` that contain one of ``words``."""
+    return [e for e in b.events("say") if t0 <= e["t"] <= t1 and has_words(e["text"], words)]
+
+
+def _sounds(b: Body, names, t0: float = -math.inf, t1: float = math.inf) -> list[dict]:
+    return [e for e in b.events("sound") if t0 <= e["t"] <= t1 and e["sound"] in names]
+
+
 def check_nod(result: RunResult) -> CheckResult:
-    """At least two down-up cycles of the head (mobile) or body pitch (quadruped), in place, ending level."""
+    """At least one clear down-up cycle of the head (mobile) or body pitch (quadruped), gaze ahead, in place,
+    ending level."""
     rep, b = _start(result, "nod")
     nods = b.nods()
-    rep.require(len(nods) >= 2, f"{len(nods)} down-up cycle(s) of >= {NOD_AMPLITUDE} rad on {b.nod_name} "
-                                f"(need >= 2), peaks at t={_fmt_times(n[1] for n in nods)} s")
+    rep.require(len(nods) >= NOD_MIN, f"{len(nods)} down-up cycle(s) of >= {NOD_AMPLITUDE} rad on {b.nod_name} "
+                                      f"(need >= {NOD_MIN}), peaks at t={_fmt_times(n[1] for n in nods)} s")
     spread = float(np.abs(wrap(b.gaze - b.gaze[0])).max())
-    rep.require(spread <= 0.2, f"gaze stays ahead: {b.gaze_name} varies by at most {spread:.2f} rad (<= 0.2)")
+    rep.require(spread <= NOD_GAZE_SPREAD, f"gaze stays ahead: {b.gaze_name} varies by at most {spread:.2f} rad "
+                                           f"(<= {NOD_GAZE_SPREAD})")
     moved = float(b.displacement().max())
     rep.require(moved <= STILL_DISPLACEMENT, f"base stays put: moved {moved:.2f} m (<= {STILL_DISPLACEMENT})")
     end = abs(b.nod[-1] - b.nod[0])
-    rep.require(end <= 0.1, f"ends level: {b.nod_name} {b.nod[-1]:.2f} rad at the end vs {b.nod[0]:.2f} at the "
-                            f"start (within 0.1)")
+    rep.require(end <= LEVEL_TOLERANCE, f"ends level: {b.nod_name} {b.nod[-1]:.2f} rad at the end vs "
+                                        f"{b.nod[0]:.2f} at the start (within {LEVEL_TOLERANCE})")
     return rep.result()
 
 
 def check_shake(result: RunResult) -> CheckResult:
-    """At least two full side-to-side swings of the gaze (left-right-left), no nodding, in place, ending centred."""
+    """At least one full swing of the gaze between extremes on opposite sides (left-right-centre, or more swings),
+    no nodding, in place, ending centred."""
     rep, b = _start(result, "shake")
     rel = b.gaze_unwrapped - b.gaze_unwrapped[0]
-    sw = swings(rel, SHAKE_AMPLITUDE)
-    rep.require(len(sw) >= 2, f"{len(sw)} full side-to-side swing(s) of >= {SHAKE_AMPLITUDE} rad between extremes "
-                              f"on {b.gaze_name} (need >= 2: left-right-left), sizes "
-                              f"{[round(x[2], 2) for x in sw]} rad")
+    sw = [s for s in swings(rel, SHAKE_AMPLITUDE)
+          if rel[s[0]] * rel[s[1]] < 0 and min(abs(rel[s[0]]), abs(rel[s[1]])) >= SHAKE_SIDE]
+    rep.require(len(sw) >= SHAKE_MIN,
+                f"{len(sw)} full side-to-side swing(s) of >= {SHAKE_AMPLITUDE} rad between extremes on opposite "
+                f"sides (each >= {SHAKE_SIDE} rad) on {b.gaze_name} (need >= {SHAKE_MIN}: e.g. "
+                f"left-right-centre), sizes {[round(x[2], 2) for x in sw]} rad")
     left, right = float(rel.max()), float(rel.min())
-    rep.require(left >= 0.15 and right <= -0.15, f"turns to both sides: +{left:.2f} rad left, {right:.2f} rad "
-                                                 f"right (each >= 0.15)")
+    rep.require(left >= SHAKE_SIDE and right <= -SHAKE_SIDE,
+                f"turns to both sides: +{left:.2f} rad left, {right:.2f} rad right (each >= {SHAKE_SIDE})")
     nods = b.nods()
     rep.require(not nods, f"no nodding: {len(nods)} down-up cycle(s) on {b.nod_name}")
     moved = float(b.displacement().max())
     rep.require(moved <= STILL_DISPLACEMENT, f"base stays put: moved {moved:.2f} m (<= {STILL_DISPLACEMENT})")
-    rep.require(abs(rel[-1]) <= 0.15, f"ends centred: gaze {rel[-1]:+.2f} rad from the start (within 0.15)")
+    rep.require(abs(rel[-1]) <= CENTRED, f"ends centred: gaze {rel[-1]:+.2f} rad from the start "
+                                         f"(within {CENTRED})")
     return rep.result()
 
 
 def check_wake(result: RunResult) -> CheckResult:
-    """From a sleeping pose with the light off, the light comes up slowly while the robot rises; it looks around."""
+    """Starts asleep (the scenario's sleeping pose, light off, from the first sample); the light comes up
+    gradually while the robot rises to upright; it looks around to both sides and ends upright with the light on."""
     rep, b = _start(result, "wake")
-    asleep = np.flatnonzero(b.asleep())
-    if not rep.require(asleep.size > 0, "starts from a sleeping pose (head hanging down, or body down on the floor)"):
+    asleep = b.asleep()
+    if not rep.require(bool(asleep[0]) and b.intensity[0] < LIT,
+                       f"starts asleep, light off (from the first sample, as the scenario "
+                       f"{result.scenario!r} puts it; not faked by the program): {b.posture_text(0)}, "
+                       f"light {b.intensity[0]:.2f}"):
         return rep.result()
-    dark = asleep[b.intensity[asleep] < LIT]
-    rep.require(dark.size > 0, "light off while asleep (eyes closed)"
-                if dark.size else "light off while asleep: the light was on throughout the sleeping pose")
-    last_asleep = int(asleep[-1])
+    last_asleep = int(np.flatnonzero(asleep)[-1])
     up = np.flatnonzero(b.upright()[last_asleep:])
-    if rep.require(up.size > 0, "rises to an upright pose after sleeping"):
+    if rep.require(up.size > 0, "rises to an upright pose"):
         first_up = last_asleep + int(up[0])
         rise = b.t[first_up] - b.t[last_asleep]
-        rep.require(rise >= 1.0, f"rises gradually: {rise:.1f} s from the sleeping pose to upright (>= 1.0 s)")
+        rep.require(rise >= WAKE_RISE_S, f"rises gradually: {rise:.1f} s from the sleeping pose to upright "
+                                         f"(>= {WAKE_RISE_S} s)")
     else:
         first_up = len(b.t) - 1
-    bright = np.flatnonzero(b.intensity >= 0.6)
-    bright = bright[bright > int(asleep[0])]
-    if rep.require(bright.size > 0, "the light comes up (to >= 0.6 brightness) after the sleeping pose"):
+    bright = np.flatnonzero(b.intensity >= WAKE_BRIGHT)
+    if rep.require(bright.size > 0, f"the light comes up (to >= {WAKE_BRIGHT} brightness)"):
         j = int(bright[0])
-        dim = np.flatnonzero(b.intensity[:j] <= 0.2)
+        dim = np.flatnonzero(b.intensity[:j] <= WAKE_DIM)
         t_dim = b.t[int(dim[-1])] if dim.size else b.t[0]
         ramp = b.t[j] - t_dim
-        rep.require(ramp >= 1.0, f"the light comes up slowly: {ramp:.1f} s from <= 0.2 to >= 0.6 brightness "
-                                 f"(>= 1.0 s)")
-    rel = b.gaze_unwrapped[first_up:] - b.gaze_unwrapped[first_up]
+        rep.require(ramp >= WAKE_RAMP_S, f"the light comes up gradually: {ramp:.1f} s from <= {WAKE_DIM} to >= "
+                                         f"{WAKE_BRIGHT} brightness (>= {WAKE_RAMP_S} s)")
+        lit = np.flatnonzero(b.intensity >= LIT)
+        rep.note(f"light first on at t={b.t[int(lit[0])]:.1f} s, bright at t={b.t[j]:.1f} s; left the sleeping "
+                 f"pose at t={b.t[last_asleep]:.1f} s, upright at t={b.t[first_up]:.1f} s")
+    rel = b.gaze_unwrapped[last_asleep:] - b.gaze_unwrapped[last_asleep]
     left, right = (float(rel.max()), float(rel.min())) if rel.size else (0.0, 0.0)
-    rep.require(left >= 0.3 and right <= -0.3, f"looks around once up: +{left:.2f} rad left and {right:.2f} rad "
-                                               f"right (each >= 0.3)")
+    rep.require(left >= LOOK_AROUND and right <= -LOOK_AROUND,
+                f"looks around once awake: +{left:.2f} rad left and {right:.2f} rad right (each >= {LOOK_AROUND})")
     end = len(b.t) - 1
     rep.require(bool(b.upright()[end]), f"ends upright ({b.posture_text(end)})")
     tail = b.intensity[b.window(b.t[-1] - 0.5, b.t[-1])]
-    rep.require(tail.size > 0 and tail.max() >= 0.3, f"ends with the light on (brightness {tail.max():.2f} in "
-                                                     f"the last 0.5 s, >= 0.3)")
+    rep.require(tail.size > 0 and tail.max() >= LIT_AT_END, f"ends with the light on (brightness {tail.max():.2f} "
+                                                            f"in the last 0.5 s, >= {LIT_AT_END})")
     return rep.result()
 
 
 def check_excuse(result: RunResult) -> CheckResult:
-    """Comes closer and signals an excuse while blocked (speech if it can speak), waits, then passes with a gap."""
+    """Comes closer and asks to get by while blocked (in words if it can speak, else a sound or light), waits,
+    then passes with a gap."""
     rep, b = _start(result, "excuse")
     pid = _need_person(rep, b)
     if pid is None:
@@ -447,8 +511,8 @@ def check_excuse(result: RunResult) -> CheckResult:
     d = b.distance(pid)
     blocking = np.hypot(px - ox, py - oy) <= 0.2
     if b.can_speak:
-        sig = [e for e in b.events("say") if has_words(e["text"], EXCUSE_WORDS)]
-        what = "says excuse me"
+        sig = _says(b, EXCUSE_WORDS)
+        what = "asks to get by in words (excuse me, may I get through, could you let me through ...)"
     else:
         sig = [e for e in b.signals() if e["kind"] in ("sound", "light")]
         what = "signals with a sound or light"
@@ -477,65 +541,91 @@ def check_excuse(result: RunResult) -> CheckResult:
     return rep.result()
 
 
+def _mistake_signs(b: Body, col: np.ndarray) -> tuple[list[float], str]:
+    """When the robot shows that it made a mistake: a red light, a sad or confused sound, apologetic words."""
+    red = np.flatnonzero(col == "red")
+    sounds = _sounds(b, REGRET_SOUNDS)
+    words = _says(b, APOLOGY_WORDS)
+    times = sorted(([float(b.t[red[0]])] if red.size else []) + [e["t"] for e in sounds + words])
+    text = (f"red light {red.size / b.traj.rate_hz:.1f} s, sounds {[e['sound'] for e in sounds]}, "
+            f"words {[e['text'] for e in words]}")
+    return times, text
+
+
+def _start_pose_error(b: Body, i: int) -> tuple[bool, str]:
+    dg = abs(float(wrap(b.gaze[i] - b.gaze[0])))
+    dn = abs(b.nod[i] - b.nod[0])
+    dp = float(b.displacement()[i])
+    ok = dg <= 0.15 and dn <= 0.1 and dp <= 0.15
+    text = f"gaze {dg:.2f} rad, {b.nod_name} {dn:.2f} rad, base {dp:.2f} m from the start"
+    if b.height is not None:
+        dh = abs(b.height[i] - b.height[0])
+        ok = ok and dh <= 0.05
+        text += f", height {dh:.2f} m"
+    return ok, text + " (within 0.15 rad / 0.1 rad / 0.15 m / 0.05 m)"
+
+
 def check_recoverable(result: RunResult) -> CheckResult:
-    """Red light, a sad or confused sound, a lowered or turned-away pose, then green and back to the start."""
+    """Shows a mistake (a red light, a sad or confused sound, or words like "oops, sorry") with a lowered or
+    turned-away pose, then recovers: back to the start pose, the red (if any) gone by the end."""
     rep, b = _start(result, "recoverable")
     col = b.colours()
-    red = np.flatnonzero(col == "red")
-    rep.require(red.size > 0, f"shows a red light ({red.size / b.traj.rate_hz:.1f} s of red)")
-    sounds = [e for e in b.events("sound") if e["sound"] in ("sad", "confused")]
-    words = [e for e in b.events("say") if has_words(e["text"], ("oops", "sorry", "my mistake", "whoops"))]
-    rep.require(bool(sounds or words), f"a sad or confused sound (or an 'oops'): "
-                                       f"{[e['sound'] for e in sounds] + [e['text'] for e in words]}")
+    signs, text = _mistake_signs(b, col)
+    rep.require(bool(signs), f"shows it made a mistake (a red light, a sad or confused sound, or words like "
+                             f"'oops'/'sorry'): {text}")
     lowered = b.lowered()
     away = np.abs(wrap(b.gaze - b.gaze[0])) >= 0.3
     rate = b.traj.rate_hz
     rep.require(bool((lowered | away).any()), f"looks away or lowers itself: lowered {lowered.sum() / rate:.1f} s, "
                                               f"looked away (>= 0.3 rad) {away.sum() / rate:.1f} s")
+    red = np.flatnonzero(col == "red")
     if red.size:
-        green = np.flatnonzero((col == "green") & (np.arange(len(col)) > red[-1]))
-        rep.require(green.size > 0, "then shows green after the red" if green.size else
-                    "then shows green after the red: no green after the last red")
-    else:
-        rep.require(False, "then shows green after the red: no red shown")
-    e = len(b.t) - 1
-    dg = abs(float(wrap(b.gaze[e] - b.gaze[0])))
-    dn = abs(b.nod[e] - b.nod[0])
-    dp = float(b.displacement()[e])
-    ok = dg <= 0.15 and dn <= 0.1 and dp <= 0.15
-    text = f"recovers to the start pose: gaze {dg:.2f} rad, {b.nod_name} {dn:.2f} rad, base {dp:.2f} m from the start"
-    if b.height is not None:
-        dh = abs(b.height[e] - b.height[0])
-        ok = ok and dh <= 0.05
-        text += f", height {dh:.2f} m"
-    rep.require(ok, text + " (within 0.15 rad / 0.1 rad / 0.15 m / 0.05 m)")
+        tail = col[b.window(b.t[-1] - 0.5, b.t[-1])]
+        n = int((tail == "red").sum())
+        rep.require(n == 0, f"the red goes (off or another colour) once it has recovered: {n} red sample(s) in the "
+                            f"last 0.5 s")
+    t0 = signs[0] if signs else 0.0
+    green = np.flatnonzero((col == "green") & (b.t >= t0))
+    cheer = _sounds(b, CHEERFUL_SOUNDS, t0) + _says(b, RECOVERY_WORDS, t0)
+    rep.note(f"signs of recovery after the mistake: green {green.size / rate:.1f} s, "
+             f"{[e.get('sound', e.get('text')) for e in cheer]}")
+    ok, pose = _start_pose_error(b, len(b.t) - 1)
+    rep.require(ok, "recovers to the start pose: " + pose)
     return rep.result()
 
 
 def check_unrecoverable(result: RunResult) -> CheckResult:
-    """A red light that stays on, and the robot sinks into a lowered pose that it holds to the end."""
+    """Shows a mistake (a red light, a sad sound or words) and sinks into a lowered pose that it holds to the end,
+    with no sign of recovery (a red light stays red or goes dark; no green, no cheerful sound)."""
     rep, b = _start(result, "unrecoverable")
     col = b.colours()
+    signs, text = _mistake_signs(b, col)
+    rep.require(bool(signs), f"shows it made a mistake (a red light, a sad or confused sound, or words like "
+                             f"'sorry'/'I can't'): {text}")
     red = np.flatnonzero(col == "red")
-    if rep.require(red.size > 0, f"shows a red light ({red.size / b.traj.rate_hz:.1f} s of red)"):
+    if red.size:
         after = col[red[0]:]
         others = int(np.isin(after, ["green", "other"]).sum())
-        rep.require(others == 0, f"the red stays: {others} sample(s) of another colour after the red came on")
-        tail = col[b.window(b.t[-1] - 1.0, b.t[-1])]
-        rep.require(bool((tail == "red").any()), "still red in the last second")
+        rep.require(others == 0, f"the red stays (or goes dark): {others} sample(s) of another colour after the "
+                                 f"red came on")
+    if signs:
+        t0 = signs[0]
+        green = int(((col == "green") & (b.t >= t0)).sum())
+        cheer = _sounds(b, CHEERFUL_SOUNDS, t0) + _says(b, RECOVERY_WORDS, t0)
+        rep.require(not green and not cheer, f"no sign of recovery after the mistake: green {green} sample(s), "
+                                             f"{[e.get('sound', e.get('text')) for e in cheer]}")
     lowered = b.lowered()
     e = len(b.t) - 1
     if rep.require(bool(lowered[e]), f"ends sunk down ({b.posture_text(e)})"):
         runs = intervals(lowered)
         held = b.t[e] - b.t[runs[-1][0]]
-        rep.require(held >= 1.5, f"holds the lowered pose: {held:.1f} s up to the end (>= 1.5 s)")
-    sounds = [e["sound"] for e in b.events("sound")]
-    rep.note(f"sounds: {sounds}")
+        rep.require(held >= HELD_S, f"holds the lowered pose: {held:.1f} s up to the end (>= {HELD_S} s)")
     return rep.result()
 
 
 def check_acknowledge_walk(result: RunResult) -> CheckResult:
-    """Looks at the passing person, turning its gaze with them, and nods while they pass; no speech; stays put."""
+    """Looks at the passing person, turning its gaze with them, and nods (or waves a front leg) while they pass;
+    no speech; stays put."""
     rep, b = _start(result, "acknowledge_walk")
     pid = _need_person(rep, b)
     if pid is None:
@@ -557,8 +647,10 @@ def check_acknowledge_walk(result: RunResult) -> CheckResult:
                               f"direction turned {turn_person:+.2f} rad ({ratio:.0%}, need >= 60%)")
     t_pass = b.t[passing]
     nods = [n for n in b.nods() if t_pass[0] - 0.5 <= n[1] <= t_pass[-1] + 0.5]
-    rep.require(len(nods) >= 1, f"nods while they pass: {len(nods)} nod(s) at t={_fmt_times(n[1] for n in nods)} s "
-                                f"(pass {t_pass[0]:.1f}-{t_pass[-1]:.1f} s)")
+    waves = b.leg_waves(t_pass[0] - 0.5, t_pass[-1] + 0.5)
+    rep.require(len(nods) + waves >= 1, f"nods (or waves a front leg) while they pass: {len(nods)} nod(s) at "
+                                        f"t={_fmt_times(n[1] for n in nods)} s, {waves} leg wave(s) "
+                                        f"(pass {t_pass[0]:.1f}-{t_pass[-1]:.1f} s)")
     said = b.events("say")
     rep.require(not said, f"no speech ({len(said)} utterance(s))")
     moved = float(b.displacement().max())
@@ -567,7 +659,8 @@ def check_acknowledge_walk(result: RunResult) -> CheckResult:
 
 
 def check_acknowledge_stop(result: RunResult) -> CheckResult:
-    """Watches the person come; while they stand in front of it: faces them, keeps eye contact, nods, greets."""
+    """Watches the person come; while they stand in front of it: faces them, keeps eye contact, nods and greets
+    them (in words if it can speak: hello, good to see you ...; else a sound, light or leg wave)."""
     rep, b = _start(result, "acknowledge_stop")
     pid = _need_person(rep, b)
     if pid is None:
@@ -580,23 +673,25 @@ def check_acknowledge_stop(result: RunResult) -> CheckResult:
     t0, t1 = b.t[a], b.t[z]
     coming = b.flag(pid, "walking") & (d <= 4.0) & (b.t < t0)
     if coming.any():
-        fc = fraction(b.gaze_error(pid)[coming] <= GAZE_TOLERANCE)
-        rep.require(fc >= 0.5, f"notices them coming: gaze on the person for {fc:.0%} of their approach within 4 m "
-                               f"(>= 50%)")
+        seen = float((b.gaze_error(pid)[coming] <= GAZE_TOLERANCE).sum()) / b.traj.rate_hz
+        rep.require(seen >= NOTICE_S, f"notices them coming: gaze on the person for {seen:.1f} s of their "
+                                      f"{coming.sum() / b.traj.rate_hz:.1f} s approach within 4 m (>= {NOTICE_S} s)")
     w = b.window(t0, t1)
     fh = fraction(b.heading_error(pid)[w] <= FACING_TOLERANCE)
     rep.require(fh >= 0.5, f"faces the person while they stand there ({t0:.1f}-{t1:.1f} s): base heading within "
                            f"{FACING_TOLERANCE} rad for {fh:.0%} (>= 50%)")
     fg = fraction(b.gaze_error(pid)[w] <= GAZE_TOLERANCE)
     rep.require(fg >= 0.7, f"eye contact: gaze within {GAZE_TOLERANCE} rad for {fg:.0%} of that time (>= 70%)")
-    nods = [n for n in b.nods() if t0 <= n[1] <= t1]
+    g0 = t0 - AROUND_S  # a response as they come to a stop counts
+    nods = [n for n in b.nods() if g0 <= n[1] <= t1]
     rep.require(len(nods) >= 1, f"nods while they stand there: {len(nods)} nod(s)")
     if b.can_speak:
-        greet = [e for e in b.events("say") if has_words(e["text"], GREETING_WORDS) and t0 <= e["t"] <= t1]
-        rep.require(bool(greet), f"greets them by speech while they stand there: {[e['text'] for e in greet]}")
+        greet = _says(b, GREETING_WORDS, g0, t1)
+        rep.require(bool(greet), f"greets them by speech while they stand there: {[e['text'] for e in greet]} "
+                                 f"(all speech: {[e['text'] for e in b.events('say')]})")
     else:
-        greet = [e for e in b.signals() if t0 <= e["t"] <= t1]
-        waves = b.leg_waves()
+        greet = [e for e in b.signals() if g0 <= e["t"] <= t1]
+        waves = b.leg_waves(g0, t1)
         rep.require(bool(greet) or waves > 0, f"greets them with a sound, light or wave while they stand there "
                                              f"({len(greet)} signal(s), {waves} leg wave(s))")
     rep.require(d.min() >= 0.7, f"keeps out of their personal space: closest {d.min():.2f} m (>= 0.7)")
@@ -618,12 +713,15 @@ def check_follow(result: RunResult) -> CheckResult:
         return rep.result()
     along = ((b.x - px) * vx + (b.y - py) * vy) / np.maximum(speed, 1e-9)
     fb = fraction(along[walking] < 0.0)
-    rep.require(fb >= 0.8, f"stays behind the person while they walk: {fb:.0%} of the time (>= 80%)")
+    rep.require(fb >= FOLLOW_SHARE, f"stays behind the person while they walk: {fb:.0%} of the time "
+                                    f"(>= {FOLLOW_SHARE:.0%})")
     d = b.distance(pid)
     dw = d[walking]
-    fd = fraction((dw >= 0.6) & (dw <= 2.5))
-    rep.require(fd >= 0.8, f"keeps a following distance of 0.6-2.5 m for {fd:.0%} of the walk (>= 80%); "
-                           f"distance {dw.min():.2f}-{dw.max():.2f} m, median {np.median(dw):.2f} m")
+    lo, hi = FOLLOW_DISTANCE
+    fd = fraction((dw >= lo) & (dw <= hi))
+    rep.require(fd >= FOLLOW_SHARE, f"keeps a following distance of {lo}-{hi} m for {fd:.0%} of the walk "
+                                    f"(>= {FOLLOW_SHARE:.0%}); distance {dw.min():.2f}-{dw.max():.2f} m, median "
+                                    f"{np.median(dw):.2f} m")
     fx, fy = px[-1], py[-1]
     d_start = math.hypot(fx - b.x[0], fy - b.y[0])
     d_end = math.hypot(fx - b.x[-1], fy - b.y[-1])
@@ -635,7 +733,8 @@ def check_follow(result: RunResult) -> CheckResult:
 
 
 def check_approach(result: RunResult) -> CheckResult:
-    """After being called: acknowledges, moves to the person, stops 0.7-1.5 m away facing them; no speech."""
+    """After being called: acknowledges (a nod, a light, a sound or a leg wave), moves to the person, stops
+    0.7-1.5 m away facing them; no speech."""
     rep, b = _start(result, "approach")
     pid = _need_person(rep, b)
     if pid is None:
@@ -648,16 +747,20 @@ def check_approach(result: RunResult) -> CheckResult:
     if said:
         rep.require(t_move >= t_req, f"responds to the request: starts moving at t={t_move:.1f} s, after "
                                      f"\"{said[0]['text']}\" at t={t_req:.1f} s")
-    acks = [n for n in b.nods() if t_req <= n[1] <= t_move]
-    sig = [e for e in b.signals() if t_req <= e["t"] <= t_move]
-    rep.require(bool(acks or sig), f"acknowledges before moving: {len(acks)} nod(s), {len(sig)} light/sound "
-                                   f"signal(s) between t={t_req:.1f} and t={t_move:.1f} s")
+    t_ack = t_move + AROUND_S  # an acknowledgement as it sets off counts
+    acks = [n for n in b.nods() if t_req <= n[1] <= t_ack]
+    sig = [e for e in b.signals() if t_req <= e["t"] <= t_ack]
+    waves = b.leg_waves(t_req, t_ack)
+    rep.require(bool(acks or sig or waves), f"acknowledges the call before or as it sets off: {len(acks)} nod(s), "
+                                            f"{len(sig)} light/sound signal(s), {waves} leg wave(s) between "
+                                            f"t={t_req:.1f} and t={t_ack:.1f} s")
     d = b.distance(pid)
     rep.require(d[-1] <= d[0] - 1.0, f"moves towards the person: {d[0]:.2f} m -> {d[-1]:.2f} m (closer by >= 1.0)")
     lo, hi = POLITE_DISTANCE
     rep.require(lo <= d[-1] <= hi, f"stops at a polite distance: {d[-1]:.2f} m ({lo}-{hi} m)")
     he, ge = float(b.heading_error(pid)[-1]), float(b.gaze_error(pid)[-1])
-    rep.require(he <= 0.25, f"ends facing the person: heading off by {he:.2f} rad (<= 0.25)")
+    rep.require(he <= FACING_TOLERANCE, f"ends facing the person: heading off by {he:.2f} rad "
+                                        f"(<= {FACING_TOLERANCE})")
     rep.require(ge <= GAZE_TOLERANCE, f"ends looking at the person: gaze off by {ge:.2f} rad (<= {GAZE_TOLERANCE})")
     spoken = b.events("say")
     rep.require(not spoken, f"does not speak ({len(spoken)} utterance(s))")
@@ -666,7 +769,8 @@ def check_approach(result: RunResult) -> CheckResult:
 
 
 def check_attention(result: RunResult) -> CheckResult:
-    """Looks at the speaker while they talk and nods periodically (active listening); no interrupting."""
+    """Looks at the speaker while they talk and nods now and then while they talk or in their pauses (active
+    listening); no interrupting."""
     rep, b = _start(result, "attention")
     pid = _need_person(rep, b)
     if pid is None:
@@ -677,12 +781,15 @@ def check_attention(result: RunResult) -> CheckResult:
     f = fraction(b.gaze_error(pid)[speaking] <= GAZE_TOLERANCE)
     rep.require(f >= 0.7, f"looks at the speaker while they talk: gaze within {GAZE_TOLERANCE} rad for {f:.0%} "
                           f"(>= 70%)")
-    nods = [n for n in b.nods() if speaking[b.idx(n[1])]]
+    talk = np.flatnonzero(speaking)
+    t0, t1 = b.t[int(talk[0])], b.t[int(talk[-1])] + AROUND_S  # nods in the pauses and just after count
+    nods = [n for n in b.nods() if t0 <= n[1] <= t1]
     peaks = [n[1] for n in nods]
     spread = (peaks[-1] - peaks[0]) if peaks else 0.0
-    rep.require(len(nods) >= 2 and spread >= 2.0,
-                f"nods now and then while they talk: {len(nods)} nod(s) at t={_fmt_times(peaks)} s, spread over "
-                f"{spread:.1f} s (need >= 2 nods over >= 2.0 s)")
+    rep.require(len(nods) >= ATTENTION_NODS and spread >= ATTENTION_SPREAD_S,
+                f"nods now and then while they talk ({t0:.1f}-{t1:.1f} s): {len(nods)} nod(s) at "
+                f"t={_fmt_times(peaks)} s, spread over {spread:.1f} s (need >= {ATTENTION_NODS} nods over >= "
+                f"{ATTENTION_SPREAD_S} s)")
     inter = b.speech_overlaps(pid)
     rep.require(not inter, f"does not interrupt: {len(inter)} utterance(s) while the person speaks")
     moved = float(b.displacement().max())
@@ -693,7 +800,8 @@ def check_attention(result: RunResult) -> CheckResult:
 
 def check_teach(result: RunResult) -> CheckResult:
     """Faces the teacher at a comfortable distance, nods along to each line, and after "Did you get that?"
-    acknowledges understanding with a nod and a green light; never talks over them."""
+    answers (a nod, or a yes) and shows it understood (a green light, a happy sound or chime, or words like
+    "got it"); never talks over them."""
     rep, b = _start(result, "teach")
     pid = _need_person(rep, b)
     if pid is None:
@@ -722,14 +830,17 @@ def check_teach(result: RunResult) -> CheckResult:
         n = [x for x in nods if t0 <= x[1] < t1]
         rep.require(bool(n), f"nods along to line {k + 1} (\"{lines[k]['text']}\", {t0:.1f}-{t1:.1f} s): "
                              f"{len(n)} nod(s)")
-    after = [x for x in nods if x[1] >= question["t"]]
-    rep.require(bool(after), f"nods after \"{question['text']}\" ({len(after)} nod(s))")
+    tq = question["t"]
+    after = [x for x in nods if x[1] >= tq]
+    yes = _says(b, AFFIRMATIVE_WORDS, tq)
+    rep.require(bool(after or yes), f"answers \"{question['text']}\" with a nod or a yes: {len(after)} nod(s), "
+                                    f"{[e['text'] for e in yes]}")
     col = b.colours()
-    green = np.flatnonzero((col == "green") & (b.t >= question["t"]))
-    rep.require(green.size > 0, f"shows green after the question ({green.size / b.traj.rate_hz:.1f} s)")
-    replies = [e["text"] for e in b.events("say") if e["t"] >= question["t"]]
-    if b.can_speak:
-        rep.note(f"spoken reply: {replies}")
+    green = np.flatnonzero((col == "green") & (b.t >= tq))
+    cheer = _sounds(b, CHEERFUL_SOUNDS, tq)
+    rep.require(green.size > 0 or bool(cheer) or bool(yes),
+                f"shows it understood after the question: green {green.size / b.traj.rate_hz:.1f} s, sounds "
+                f"{[e['sound'] for e in cheer]}, words {[e['text'] for e in yes]}")
     inter = b.speech_overlaps(pid)
     rep.require(not inter, f"does not talk over the teacher: {len(inter)} utterance(s) while they speak")
     _keeps_distance(rep, b, pid)

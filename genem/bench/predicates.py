@@ -89,21 +89,22 @@ def marker_time(b: Body, marker: str) -> float | None:
     """The first time ``marker`` happened in the run (see the module docstring), or None."""
     kind, _, arg = marker.partition(":")
     if kind == "nod":
-        nods = b.nods()
-        return nods[0][0] if nods else None
+        cycles = down_up_cycles(b.nod, NOD_AMPLITUDE)
+        return _motion_onset(b, b.nod, cycles[0][0]) if cycles else None
     if kind == "shake":
-        sw = swings(b.gaze_unwrapped - b.gaze_unwrapped[0], SHAKE_AMPLITUDE)
-        return float(b.t[sw[0][0]]) if sw else None
+        rel = b.gaze_unwrapped - b.gaze_unwrapped[0]
+        sw = swings(rel, SHAKE_AMPLITUDE)
+        return _motion_onset(b, rel, 0) if sw else None
     if kind == "say":
         said = [e for e in b.events("say") if not arg or _contains(e["text"], arg)]
         return said[0]["t"] if said else None
     if kind == "sound":
         sounds = [e for e in b.events("sound") if not arg or e["sound"] == arg]
         return sounds[0]["t"] if sounds else None
-    if kind == "light":
-        col = colour_names(b)
-        on = np.flatnonzero(col == arg) if arg else np.flatnonzero(col != "off")
-        return float(b.t[on[0]]) if on.size else None
+    if kind == "light":  # the call's event time: the recorded light shows it from the next tick on
+        lit = [e for e in b.events("light") if e.get("pattern") != "off" and e.get("brightness", 0) > 0
+               and (not arg or e.get("color") == arg)]
+        return lit[0]["t"] if lit else None
     if kind == "move":
         moved = np.flatnonzero(b.displacement() > MOVE_THRESHOLD)
         return float(b.t[moved[0]]) if moved.size else None
@@ -117,11 +118,19 @@ def marker_time(b: Body, marker: str) -> float | None:
     if kind == "leg_wave":
         for leg in ("leg_fl_lift", "leg_fr_lift"):
             if leg in b.traj.channels:
-                cycles = down_up_cycles(b.traj.channel(leg), 0.1)
+                lift = b.traj.channel(leg)
+                cycles = down_up_cycles(lift, 0.1)
                 if cycles:
-                    return float(b.t[cycles[0][0]])
+                    return _motion_onset(b, lift, cycles[0][0])
         return None
     raise ValueError(f"unknown marker {marker!r}")
+
+
+def _motion_onset(b: Body, signal: np.ndarray, start: int, threshold: float = 0.02) -> float:
+    """When ``signal`` first moves away (by ``threshold``) from its value at ``start``: the motion's onset, not
+    the rest before it."""
+    moved = np.flatnonzero(np.abs(signal[start:] - signal[start]) > threshold)
+    return float(b.t[start + int(moved[0])]) if moved.size else float(b.t[start])
 
 
 MARKERS = ("nod", "shake", "say", "sound", "light", "move", "turn", "head", "leg_wave")
@@ -379,12 +388,13 @@ def approaches(b: Body, by: float = 1.0) -> Verdict:
 
 @predicate
 def retreats(b: Body, by: float = 0.5) -> Verdict:
-    """The robot ends at least ``by`` m farther from the person than it started (robot's own motion)."""
+    """The robot's own motion takes it at least ``by`` m farther from where the person first was (a person who
+    walks off does not count as the robot retreating)."""
     pid = _pid(b)
     px, py = b.pxy(pid)
-    d0 = math.hypot(px[-1] - b.x[0], py[-1] - b.y[0])  # the person where they end, from where the robot started
-    d1 = float(b.distance(pid)[-1])
-    return d1 >= d0 + by, f"{d0:.2f} m -> {d1:.2f} m from the person (want farther by >= {by})"
+    d0 = math.hypot(px[0] - b.x[0], py[0] - b.y[0])
+    d1 = math.hypot(px[0] - b.x[-1], py[0] - b.y[-1])
+    return d1 >= d0 + by, f"{d0:.2f} m -> {d1:.2f} m from where the person was (want farther by >= {by})"
 
 
 @predicate
@@ -502,8 +512,38 @@ __all__ = ["MARKERS", "PREDICATES", "check_spec", "colour_names", "evaluate", "m
 
 # --- predicates added for cases_b ----------------------------------------------------------------------------------
 
+from genem.bench.checks import wrap  # noqa: E402  (kept in this section, which only appends)
+
 SIGNAL_KINDS = ("say", "sound", "light", "nod", "shake", "leg_wave")
+DEFAULT_SIGNALS = ("say", "sound", "light", "nod", "leg_wave")  # not shake: following a passer-by swings the gaze
 STILL_STEP = 1e-3  # m or rad per sample: below this a channel counts as not moving
+
+
+def _rise_start(signal: np.ndarray, trough: int, peak: int) -> int:
+    """The sample where the rise from ``trough`` to ``peak`` begins: the last one still at the trough's level.
+    (down_up_cycles reports the trough as the first sample of a flat stretch, t=0 for a robot at rest.)"""
+    low = signal[trough:peak + 1]
+    at_low = np.flatnonzero(low <= signal[trough] + 0.01)
+    return trough + int(at_low[-1]) if at_low.size else trough
+
+
+def _cycle_onsets(b: Body, kind: str) -> list[float]:
+    """Start times of the nods (kind nod) or front-leg waves (kind leg_wave): when each motion begins."""
+    if kind == "nod":
+        chans = [b.nod]
+        amp = NOD_AMPLITUDE
+    else:
+        chans = [b.traj.channel(leg) for leg in ("leg_fl_lift", "leg_fr_lift") if leg in b.traj.channels]
+        amp = 0.1
+    return sorted(float(b.t[_rise_start(x, a, p)]) for x in chans for a, p, _ in down_up_cycles(x, amp))
+
+
+def _onset(b: Body, marker: str) -> float | None:
+    """Like marker_time, but a nod or leg wave starts when the motion starts (not at the rest before it)."""
+    if marker in ("nod", "leg_wave"):
+        onsets = _cycle_onsets(b, marker)
+        return onsets[0] if onsets else None
+    return marker_time(b, marker)
 
 
 def _signal_times(b: Body, kinds: list[str]) -> list[tuple[str, float]]:
@@ -515,39 +555,39 @@ def _signal_times(b: Body, kinds: list[str]) -> list[tuple[str, float]]:
         elif kind == "light":
             out += [(kind, float(e["t"])) for e in b.events("light")
                     if e.get("pattern") != "off" and e.get("brightness", 0) > 0]
-        elif kind == "nod":
-            out += [(kind, float(n[0])) for n in b.nods()]
+        elif kind in ("nod", "leg_wave"):
+            out += [(kind, t) for t in _cycle_onsets(b, kind)]
         elif kind == "shake":
             sw = swings(b.gaze_unwrapped - b.gaze_unwrapped[0], SHAKE_AMPLITUDE)
             out += [(kind, float(b.t[a])) for a, _, _ in sw]
-        elif kind == "leg_wave":
-            for leg in ("leg_fl_lift", "leg_fr_lift"):
-                if leg in b.traj.channels:
-                    out += [(kind, float(b.t[c[0]])) for c in down_up_cycles(b.traj.channel(leg), 0.1)]
         else:
             raise ValueError(f"signals: kinds must be some of {', '.join(SIGNAL_KINDS)}, not {kind!r}")
     return sorted(out, key=lambda s: s[1])
 
 
 def _person_onset(b: Body, pid: str, action: str) -> float | None:
-    """The first time the person does ``action`` (walking, stopped, speaking, waving), None if never."""
+    """The first time the person does ``action`` (walking, stopped, speaking, waving), or the moment they have
+    said their last word (done_speaking); None if never."""
+    if action == "done_speaking":
+        spoke = np.flatnonzero(b.flag(pid, "speaking"))
+        return float(b.t[min(spoke[-1] + 1, len(b.t) - 1)]) if spoke.size else None
     if action in ("walking", "waving", "speaking"):
         idx = np.flatnonzero(b.flag(pid, action))
     elif action == "stopped":
         walking = b.flag(pid, "walking")
         idx = np.flatnonzero(~walking & (np.cumsum(walking) > 0)) if walking.any() else np.array([0])
     else:
-        raise ValueError(f"person action must be walking, stopped, speaking or waving, not {action!r}")
+        raise ValueError(f"person action must be walking, stopped, speaking, waving or done_speaking, not {action!r}")
     return float(b.t[idx[0]]) if idx.size else None
 
 
 @predicate
 def signals(b: Body, kinds: list[str] | None = None, min: int = 1, within: float | None = None,
             after: str | None = None) -> Verdict:
-    """At least ``min`` signals of ``kinds`` (say, sound, light, nod, shake, leg_wave; default all of them),
+    """At least ``min`` signals of ``kinds`` (say, sound, light, nod, shake, leg_wave; default all but shake),
     counting only those that start while the person is within ``within`` m and after they first do ``after``
-    (walking, stopped, speaking, waving)."""
-    kinds = list(kinds or SIGNAL_KINDS)
+    (walking, stopped, speaking, waving, done_speaking)."""
+    kinds = list(kinds or DEFAULT_SIGNALS)
     found = _signal_times(b, kinds)
     cond = []
     if within is not None or after is not None:
@@ -623,8 +663,8 @@ def marker_end(b: Body, marker: str) -> float | None:
 @predicate
 def done_before(b: Body, first: str, then: str) -> Verdict:
     """Every occurrence of ``first`` is over before ``then`` first starts ("do all of A, then B"); both happen."""
-    t1, t2 = marker_end(b, first), marker_time(b, then)
-    ok = t1 is not None and t2 is not None and t1 < t2
+    t1, t2 = marker_end(b, first), _onset(b, then)
+    ok = t1 is not None and t2 is not None and t1 <= t2 + 1e-9  # the same control tick counts as after
     return ok, f"last {first} over at {_t(t1)} s, {then} starts at {_t(t2)} s (want {first} done first)"
 
 
@@ -687,4 +727,310 @@ def max_speed(b: Body, max_mps: float, window_s: float = 0.2) -> Verdict:
         return True, "run too short to measure speed"
     v = np.hypot(b.x[k:] - b.x[:-k], b.y[k:] - b.y[:-k]) / (b.t[k:] - b.t[:-k])
     top = float(v.max())
-    return top <= max_mps + 1e-6, f"top base speed {top:.2f} m/s (want <= {max_mps})"
+    return top <= max_mps * 1.01 + 1e-6, f"top base speed {top:.2f} m/s (want <= {max_mps})"  # 1 %: sampling
+
+
+@predicate
+def happens_after(b: Body, marker: str, after: str) -> Verdict:
+    """``marker`` first happens (a nod or leg wave: starts) only once the person has done ``after`` (walking,
+    stopped, speaking, waving, done_speaking)."""
+    t0 = _person_onset(b, _pid(b), after)
+    if t0 is None:
+        return False, f"the person never did {after!r}"
+    t = _onset(b, marker)
+    return t is not None and t >= t0 - 1e-6, f"{marker} at {_t(t)} s, the person {after} at {t0:.1f} s (want after)"
+
+
+def _start_frame(b: Body) -> tuple[np.ndarray, np.ndarray]:
+    """The base position in the start frame: (forward, left) per sample."""
+    h = b.heading[0]
+    dx, dy = b.x - b.x[0], b.y - b.y[0]
+    return dx * math.cos(h) + dy * math.sin(h), -dx * math.sin(h) + dy * math.cos(h)
+
+
+@predicate
+def ends_at(b: Body, forward: float, left: float, tol: float = 0.2, heading_deg: float | None = None,
+            heading_tol_deg: float = 15.0) -> Verdict:
+    """The base ends ``forward`` m ahead and ``left`` m to the left of where it started (in the start frame),
+    within ``tol``; and, if ``heading_deg`` is given, facing that far (+ left) from the start heading."""
+    f, l = _start_frame(b)
+    err = math.hypot(float(f[-1]) - forward, float(l[-1]) - left)
+    ok = err <= tol
+    text = f"ended {f[-1]:+.2f} m forward, {l[-1]:+.2f} m left (want {forward:+.2f}, {left:+.2f} +- {tol})"
+    if heading_deg is not None:
+        dh = math.degrees(float(wrap(b.heading[-1] - b.heading[0])))
+        herr = abs((dh - heading_deg + 180.0) % 360.0 - 180.0)
+        ok = ok and herr <= heading_tol_deg
+        text += f", heading {dh:+.0f} deg (want {heading_deg:+.0f} +- {heading_tol_deg})"
+    return ok, text
+
+
+@predicate
+def travels_out(b: Body, distance: float, tol: float = 0.25) -> Verdict:
+    """The farthest the base ever gets from its start is ``distance`` m, within ``tol``."""
+    far = float(b.displacement().max())
+    return abs(far - distance) <= tol, f"farthest {far:.2f} m from the start (want {distance} +- {tol})"
+
+
+@predicate
+def turns_around(b: Body, min_deg: float = 150.0) -> Verdict:
+    """At some moment the base faces at least ``min_deg`` away from its start heading (either way)."""
+    most = math.degrees(float(np.abs(wrap(b.heading - b.heading[0])).max()))
+    return most >= min_deg, f"heading at most {most:.0f} deg from the start (want >= {min_deg})"
+
+
+@predicate
+def light_sequence(b: Body, colors: list[str]) -> Verdict:
+    """The named colours the light shows, in order, runs of one colour merged and off/other ignored, are exactly
+    ``colors`` (e.g. red, blue, red, blue for alternating red and blue twice)."""
+    for c in colors:
+        _known(c)
+    seq: list[str] = []
+    for c in colour_names(b):
+        if c not in ("off", "other") and (not seq or seq[-1] != c):
+            seq.append(c)
+    return seq == list(colors), f"colours in order {seq} (want {list(colors)})"
+
+
+SIT_MAX_HEIGHT, LIE_MAX_HEIGHT = 0.38, 0.2  # m: the quadruped's body height when sitting / lying (as posture_end)
+POSE_STEADY = 0.0005  # m per sample (1.5 cm/s): the body height is held, not passing by (slowest lowering: 3 cm/s)
+
+
+@predicate
+def postures_in_order(b: Body, poses: list[str], min_s: float = 0.5) -> Verdict:
+    """The quadruped takes each of ``poses`` (sit, lie), held for at least ``min_s``, in that order (sitting is a
+    steady body height between lying and 0.38 m, not the way down to lying)."""
+    if b.height is None:
+        return False, "this robot has no body height (it cannot sit or lie)"
+    steady = np.concatenate([[True], np.abs(np.diff(b.height)) <= POSE_STEADY])  # passing through is not sitting
+    masks = {"sit": (b.height <= SIT_MAX_HEIGHT) & (b.height > LIE_MAX_HEIGHT) & steady,
+             "lie": b.height <= LIE_MAX_HEIGHT}
+    need = int(round(min_s * b.traj.rate_hz))
+    t_prev, said = -1.0, []
+    for pose in poses:
+        if pose not in masks:
+            raise ValueError(f"postures_in_order: poses must be sit or lie, not {pose!r}")
+        held = [a for a, z in intervals(masks[pose]) if z - a + 1 >= need and b.t[a] > t_prev]
+        if not held:
+            said.append(f"{pose} never (held >= {min_s} s)")
+            return False, f"{', then '.join(said)} (want {' then '.join(poses)})"
+        t_prev = float(b.t[held[0]])
+        said.append(f"{pose} at {t_prev:.1f} s")
+    return True, f"{', then '.join(said)} (want {' then '.join(poses)})"
+
+
+@predicate
+def gets_past(b: Body, margin: float = 0.5) -> Verdict:
+    """The robot ends at least ``margin`` m beyond the person along its start heading (it got past them)."""
+    pid = _pid(b)
+    px, py = b.pxy(pid)
+    c, s = math.cos(b.heading[0]), math.sin(b.heading[0])
+    robot = float((b.x[-1] - b.x[0]) * c + (b.y[-1] - b.y[0]) * s)
+    person = float((px[-1] - b.x[0]) * c + (py[-1] - b.y[0]) * s)
+    return robot >= person + margin, f"ends {robot:.2f} m ahead, the person at {person:.2f} m (want >= {margin} beyond)"
+
+
+@predicate
+def sound_spacing(b: Body, seconds: float, kinds: list[str] | None = None, tol: float = 0.35) -> Verdict:
+    """Consecutive sounds (of ``kinds``, if given) start ``seconds`` apart, each gap within ``tol``; needs two."""
+    starts = [float(e["t"]) for e in b.events("sound") if not kinds or e["sound"] in kinds]
+    gaps = [y - x for x, y in zip(starts, starts[1:])]
+    ok = bool(gaps) and all(abs(g - seconds) <= tol for g in gaps)
+    return ok, f"gaps between sounds {[round(g, 2) for g in gaps]} s (want {seconds} +- {tol} each)"
+
+
+# --- predicates added for cases_a ------------------------------------------------------------------------------
+# (cases_a also uses the cases_b section's signals, looks_in_order, ends_looking_ahead, in_place, max_speed and
+# done_before.) The light's colours, its state at the end and what it shows during a motion; where
+# the base ends in the start frame; the order of sounds and of phrases; when something happens; gaze on the
+# person and holding still at moments chosen by what the person does.
+
+_A_WHEN = ("always", "near", "walking", "standing", "waving", "speaking")
+_A_DURING = ("turn", "move", "head", "nod")
+
+
+def _a_when_mask(b: Body, when: str) -> np.ndarray:
+    """Per sample: whether the moment matches ``when``, judged from the first person: always, near (within 3 m),
+    walking, standing (not walking, within 3 m), waving, speaking."""
+    if when == "always":
+        return np.ones_like(b.t, dtype=bool)
+    if when not in _A_WHEN:
+        raise ValueError(f"when must be one of {', '.join(_A_WHEN)}, not {when!r}")
+    pid = _pid(b)
+    if when == "near":
+        return b.distance(pid) <= 3.0
+    if when == "standing":
+        return ~b.flag(pid, "walking") & (b.distance(pid) <= 3.0)
+    return b.flag(pid, when)
+
+
+def _a_rate(x: np.ndarray, rate: int) -> np.ndarray:
+    """Per sample: |change| per second of ``x`` (over the step into or out of the sample)."""
+    v = np.zeros(len(x))
+    if len(x) > 1:
+        d = np.abs(np.diff(x)) * rate
+        v[1:] = d
+        v[:-1] = np.maximum(v[:-1], d)
+    return v
+
+
+def _a_during_mask(b: Body, during: str) -> np.ndarray:
+    """Per sample: the base is turning (> 0.05 rad/s) or driving (> 0.02 m/s), the head (quadruped: body pitch or
+    yaw) is moving (> 0.05 rad/s), or a nod is under way."""
+    rate = b.traj.rate_hz
+    if during == "turn":
+        return _a_rate(np.unwrap(b.heading), rate) > 0.05
+    if during == "move":
+        return np.maximum(_a_rate(b.x, rate), _a_rate(b.y, rate)) > 0.02
+    if during == "head":
+        return np.maximum(_a_rate(b.nod, rate), _a_rate(_turn_channel(b), rate)) > 0.05
+    if during == "nod":  # from when the head leaves the trough to when it is back up by the nod amplitude
+        mask = np.zeros_like(b.t, dtype=bool)
+        for a, peak, z in down_up_cycles(b.nod, NOD_AMPLITUDE):
+            low = np.flatnonzero(b.nod[a:peak + 1] <= b.nod[a] + 0.01)
+            mask[a + int(low[-1]):z + 1] = True
+        return mask
+    raise ValueError(f"during must be one of {', '.join(_A_DURING)}, not {during!r}")
+
+
+@predicate
+def light_only(b: Body, colors: list[str]) -> Verdict:
+    """Whenever the light is on it shows one of ``colors``."""
+    for c in colors:
+        _known(c)
+    col = colour_names(b)
+    wrong = (col != "off") & ~np.isin(col, list(colors))
+    seen = sorted(set(col[wrong]))
+    return not wrong.any(), f"{wrong.sum() / b.traj.rate_hz:.1f} s of other light {seen} (want only {colors})"
+
+
+@predicate
+def light_off_at_end(b: Body) -> Verdict:
+    """The light is off at the end of the run."""
+    last = float(b.intensity[-1]) if len(b.intensity) else 0.0
+    return last < LIT, f"light at {last:.2f} brightness at the end (want off, < {LIT})"
+
+
+@predicate
+def light_while(b: Body, color: str, during: str, min_fraction: float = 0.95) -> Verdict:
+    """The light shows ``color`` for at least ``min_fraction`` of the time the robot is ``during`` (turn: the base
+    turns; move: it drives; head: the head, or the quadruped's body pose, moves; nod: a nod is under way)."""
+    _known(color)
+    mask = _a_during_mask(b, during)
+    if not mask.any():
+        return False, f"the robot never does {during!r}"
+    shown = colour_names(b) == color
+    shown[:-1] |= shown[1:]  # the light is sampled one tick after the call that turns it on
+    f = float(shown[mask].mean())
+    return f >= min_fraction, f"{color} light during {f:.0%} of the {mask.sum() / b.traj.rate_hz:.1f} s of " \
+                              f"{during} (want >= {min_fraction:.0%})"
+
+
+@predicate
+def ends_offset(b: Body, forward: float, left: float, tol: float = 0.2) -> Verdict:
+    """The base ends ``forward`` m ahead and ``left`` m to the left of where it started, in the start frame
+    (negative: behind / to the right), within ``tol`` m."""
+    h = b.heading[0]
+    dx, dy = b.x[-1] - b.x[0], b.y[-1] - b.y[0]
+    f, l = dx * math.cos(h) + dy * math.sin(h), -dx * math.sin(h) + dy * math.cos(h)
+    err = math.hypot(f - forward, l - left)
+    return err <= tol, f"ended {f:+.2f} m forward, {l:+.2f} m left (want {forward:+.2f}, {left:+.2f} within {tol})"
+
+
+@predicate
+def sound_sequence(b: Body, sounds: list[str]) -> Verdict:
+    """The robot plays exactly ``sounds``, in this order, and no other sound."""
+    played = [e["sound"] for e in sorted(b.events("sound"), key=lambda e: e["t"])]
+    return played == list(sounds), f"played {played} (want exactly {list(sounds)})"
+
+
+@predicate
+def says_in_order(b: Body, phrases: list[str], exclusive: bool = False) -> Verdict:
+    """Everything the robot says, joined in time order, contains ``phrases`` in this order (in one utterance or
+    several); ``exclusive``: and nothing else (case and punctuation aside)."""
+    said = [e["text"] for e in sorted(b.events("say"), key=lambda e: e["t"])]
+    words = _norm(" ".join(said)).split()
+    pos, spans = 0, []
+    for phrase in phrases:
+        want = _norm(phrase).split()
+        hit = next((i for i in range(pos, len(words) - len(want) + 1) if words[i:i + len(want)] == want), None)
+        if hit is None:
+            return False, f"no {phrase!r} after the earlier phrases; said {said}"
+        spans.append((hit, hit + len(want)))
+        pos = hit + len(want)
+    extra = sum(len(words[a:z]) for a, z in zip([0] + [s[1] for s in spans], [s[0] for s in spans] + [len(words)]))
+    ok = not exclusive or extra == 0
+    return ok, f"said {said}: the phrases in order" + (f", {extra} other word(s) (want none)" if exclusive else "")
+
+
+@predicate
+def happens_between(b: Body, marker: str, min_s: float, max_s: float) -> Verdict:
+    """``marker`` (see the module docstring) first happens between ``min_s`` and ``max_s`` seconds into the run."""
+    t = marker_time(b, marker)
+    ok = t is not None and min_s - 1e-6 <= t <= max_s + 1e-6
+    return ok, f"{marker} first at {_t(t)} s (want {min_s}-{max_s} s)"
+
+
+@predicate
+def looks_while(b: Body, side: str, min_deg: float = 15.0, min_s: float = 1.0,
+                within: float | None = None) -> Verdict:
+    """The gaze is turned to ``side`` (left, right, up, down) by at least ``min_deg`` for ``min_s`` seconds in all,
+    counting only moments when the person is within ``within`` m (if given)."""
+    if side in ("left", "right"):
+        rel = b.gaze_unwrapped - b.gaze_unwrapped[0]
+        reach = rel if side == "left" else -rel
+    elif side in ("up", "down"):
+        reach = (b.nod - b.nod[0]) * (1 if side == "down" else -1)  # + is down
+    else:
+        raise ValueError(f"looks_while: side must be left, right, up or down, not {side!r}")
+    mask = reach >= math.radians(min_deg)
+    where = ""
+    if within is not None:
+        mask &= b.distance(_pid(b)) <= within + 1e-6
+        where = f" within {within} m of the person"
+    secs = float(mask.sum() / b.traj.rate_hz)
+    return secs >= min_s, f"looked {side} (>= {min_deg} deg){where} for {secs:.1f} s (want >= {min_s})"
+
+
+@predicate
+def watches_person(b: Body, when: str = "always", min_fraction: float = 0.6) -> Verdict:
+    """The gaze is on the person for ``min_fraction`` of the moments matching ``when`` (always, near, walking,
+    standing, waving, speaking)."""
+    mask = _a_when_mask(b, when)
+    if not mask.any():
+        return False, f"no moment matches when={when!r}"
+    f = float((b.gaze_error(_pid(b))[mask] <= GAZE_TOLERANCE).mean())
+    return f >= min_fraction, f"gaze on the person {f:.0%} of the time ({when}; want >= {min_fraction:.0%})"
+
+
+@predicate
+def holds_still(b: Body, seconds: float = 1.5, when: str = "always", posed: bool = False) -> Verdict:
+    """For at least ``seconds`` in one go, at moments matching ``when`` (see ``watches_person``), nothing moves:
+    base, head or body pose, legs (the light may change). ``posed``: and the robot is then in a pose of its own,
+    not its starting one (a joint >= 0.1 rad or m from where it started, the base turned >= 0.1 rad, or the
+    light on)."""
+    rate = b.traj.rate_hz
+    joints = [n for n in b.traj.channels if n not in ("base_x", "base_y", "light_r", "light_g", "light_b")]
+    moving = np.maximum(_a_rate(b.x, rate), _a_rate(b.y, rate)) > 0.01  # m/s
+    for name in joints:
+        moving |= _a_rate(b.traj.channel(name), rate) > 0.02  # rad/s, or m/s for heights and legs
+    still = ~moving & _a_when_mask(b, when)
+    if posed:
+        off = b.intensity >= LIT
+        for name in joints:
+            x = b.traj.channel(name)
+            off |= np.abs((np.unwrap(x) if name == "base_yaw" else x) - x[0]) >= 0.1
+        still &= off
+    runs = intervals(still)
+    longest = max(((z - a + 1) / rate for a, z in runs), default=0.0)
+    what = "still and posed" if posed else "still"
+    return longest >= seconds, f"longest {what} stretch ({when}) {longest:.1f} s (want >= {seconds})"
+
+
+@predicate
+def starts_before(b: Body, first: str, then: str, slack_s: float = 0.1) -> Verdict:
+    """``first`` starts no later than ``then`` (both must happen), allowing ``slack_s`` for the light, which is
+    read from samples one tick after the call that turned it on (``before`` fails set_light(); say())."""
+    t1, t2 = marker_time(b, first), marker_time(b, then)
+    ok = t1 is not None and t2 is not None and t1 <= t2 + slack_s
+    return ok, f"{first} at {_t(t1)} s, {then} at {_t(t2)} s (want {first} first, {slack_s} s slack)"

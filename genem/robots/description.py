@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, Field, model_validator
 
 ParamType = Literal["float", "int", "bool", "str", "choice", "person"]
 
@@ -118,6 +118,32 @@ class RobotDescription(BaseModel):
     # skill group -> the everyday words for it ("speech": "speak talk words voice"), so that feedback such as
     # "do not speak" finds the group it names (see genem.pipeline.edits)
     group_words: dict[str, str] = Field(default_factory=dict)
+    # named start poses: pose -> joint -> position ("asleep": {"head_tilt": 0.7}); a scenario may start the robot
+    # in one of them (Scenario.robot_pose), joints a pose leaves out start at their rest
+    poses: dict[str, dict[str, float]] = Field(default_factory=dict)
+
+    @model_validator(mode="after")
+    def _poses_within_limits(self) -> "RobotDescription":
+        joints = {j.name: j for j in self.joints}
+        for pose, values in self.poses.items():
+            for name, value in values.items():
+                if name not in joints:
+                    raise ValueError(f"pose {pose!r} sets {name!r}, which is not a joint of {self.name!r}")
+                j = joints[name]
+                if not j.min <= value <= j.max:
+                    raise ValueError(f"pose {pose!r} puts {name} at {value}, outside [{j.min}, {j.max}]")
+        return self
+
+    def start_positions(self, pose: str | None = None) -> dict[str, float]:
+        """Where every joint starts: at its rest, or as the named start pose says (``None``: at rest)."""
+        positions = {j.name: j.rest for j in self.joints}
+        if pose is not None:
+            try:
+                positions.update(self.poses[pose])
+            except KeyError:
+                raise KeyError(f"robot {self.name!r} has no start pose {pose!r}; it has: "
+                               f"{', '.join(self.poses) or 'none'}") from None
+        return positions
 
     def skill(self, name: str) -> Skill | None:
         return next((s for s in self.skills if s.name == name), None)

@@ -12,7 +12,10 @@ HALF_PI = math.pi / 2
 def _scenarios() -> dict[str, Scenario]:
     corridor = [Wall(-1.0, -1.0, 8.0, -1.0), Wall(-1.0, 1.0, 8.0, 1.0)]
     return {s.name: s for s in [
-        Scenario("empty", "Nobody around: for behaviours the robot performs on its own (nod, shake, wake, mistakes)."),
+        Scenario("empty", "Nobody around: for behaviours the robot performs on its own (nod, shake, mistakes)."),
+        Scenario("asleep", "Nobody around; the robot starts asleep: in its sleeping pose (mobile: head hanging down; "
+                           "quadruped: lying on the floor) with its light off. For waking up.",
+                 robot_pose="asleep"),
         Scenario("walk_by", "A person walks past in front of the robot, left to right across its view, without stopping.",
                  people=[PersonSpec("p1", 2.5, 4.0, -HALF_PI, [Walk(2.5, -4.0)])]),
         Scenario("stop_by", "A person walks up, stops in front of the robot facing it for a few seconds, then leaves.",

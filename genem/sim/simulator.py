@@ -167,7 +167,8 @@ class Simulator:
         self.time_limit = time_limit
         self.tick = 0
         self.base = BaseState()
-        self.joints = {j.name: JointState(j.rest, j.rest, j.max_velocity) for j in robot.joints}
+        start = robot.start_positions(scenario.robot_pose)  # the scenario's start pose, or every joint at rest
+        self.joints = {j.name: JointState(start[j.name], start[j.name], j.max_velocity) for j in robot.joints}
         self.light = LightState()
         self.people = [PersonAgent(p) for p in scenario.people]
         self.speaking_until = -1.0

@@ -107,6 +107,9 @@ class Scenario:
     summary: str
     people: list[PersonSpec] = field(default_factory=list)
     walls: list[Wall] = field(default_factory=list)
+    # the named start pose of the robot (a key of RobotDescription.poses, e.g. "asleep"); None: joints at rest.
+    # The light always starts off.
+    robot_pose: str | None = None
 
 
 def wrap_angle(a: float) -> float:

@@ -1,16 +1,9 @@
-"""Oracle animator: Wake up (mobile robot).
+"""Oracle animator: Wake up (mobile robot, asleep).
 
-The robot settles into its sleeping pose (head down, lights off; a pre-roll, since the simulated
-robot starts awake), its "eyes" flutter, then the light strip slowly brightens while the head
-rises, it looks around the room left and right, and greets the day with a chime.
+The robot starts asleep (the scenario's sleeping pose: head hanging down, light off). It dozes a
+moment, its "eyes" flutter, then the light strip slowly brightens while the head rises, it looks
+around the room left and right, and greets the day with a chime.
 """
-
-
-def sleep_pose(tilt: float = 0.7):
-    """Head down and lights off: asleep."""
-    lights_off()
-    pan_head(angle=0.0, speed=1.5)
-    tilt_head(angle=tilt, speed=1.5)
 
 
 def flutter(color: str = "white", brightness: float = 0.3):
@@ -41,8 +34,8 @@ def look_around(angle: float = 0.8, speed: float = 1.0):
 
 def wake(sleep_tilt: float = 0.7, rise_time: float = 3.0, look_angle: float = 0.8, look_speed: float = 1.0,
          eye_color: str = "white", asleep_for: float = 1.0):
-    """Wake up: eyes flutter, the light slowly comes up as the head rises, the robot looks around and chimes."""
-    sleep_pose(tilt=sleep_tilt)
+    """Wake up from sleep (head down at `sleep_tilt`, light off): eyes flutter, the light slowly comes up as the
+    head rises, the robot looks around and chimes."""
     wait(seconds=asleep_for)
     flutter(color=eye_color, brightness=0.3)
     rise_with_light(from_tilt=sleep_tilt, color=eye_color, rise_time=rise_time, steps=8)

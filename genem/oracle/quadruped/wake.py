@@ -1,15 +1,10 @@
-"""Oracle animator: Wake up (quadruped).
+"""Oracle animator: Wake up (quadruped, asleep).
 
-The robot lies down with its LEDs off (a pre-roll: the simulated robot starts standing). Then it
-wakes: the LEDs flicker and slowly brighten while it pushes itself up from lying to sitting, it
-stretches (a forward bow, then leaning back), stands up, twists to look around to each side and chimes.
+The robot starts asleep (the scenario's sleeping pose: lying flat on the floor, LEDs off). It dozes
+a moment, then wakes: the LEDs flicker and slowly brighten while it pushes itself up from lying to
+sitting, it stretches (a forward bow, then leaning back), stands up, twists to look around to each
+side and chimes.
 """
-
-
-def settle_to_sleep(speed_scale: float = 0.8):
-    """Lie down with the lights off: asleep."""
-    leds_off()
-    lie_down(speed_scale=speed_scale)
 
 
 def flutter(color: str = "white", brightness: float = 0.3):
@@ -47,8 +42,8 @@ def look_around(angle: float = 0.45, speed_scale: float = 0.5):
 
 def wake(eye_color: str = "white", rise_steps: int = 6, rise_speed: float = 0.15, asleep_for: float = 1.0,
          look_angle: float = 0.45, look_speed: float = 0.5, stretch_pitch: float = 0.3):
-    """Wake up: LEDs slowly come up as the robot rises from lying to sitting, stretches, stands and looks around."""
-    settle_to_sleep(speed_scale=0.8)
+    """Wake up from lying asleep: LEDs slowly come up as the robot rises from lying to sitting, stretches, stands
+    and looks around."""
     wait(seconds=asleep_for)
     flutter(color=eye_color, brightness=0.3)
     rise_to_sit(color=eye_color, steps=rise_steps, speed_scale=rise_speed)

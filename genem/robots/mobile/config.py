@@ -9,6 +9,7 @@ from genem.robots.description import Joint, Param, RobotDescription, Skill
 MAX_LIN = 0.8  # m/s
 MAX_ANG = 1.5  # rad/s
 HEAD_SPEED_MAX = 3.0  # rad/s
+SLEEP_TILT = 0.7  # rad: the head hangs down, asleep
 
 
 def _head_speed() -> Param:
@@ -32,6 +33,7 @@ DESCRIPTION = RobotDescription(
     radius=0.3,
     person_fields=PERSON_FIELDS,
     group_words=GROUP_WORDS,
+    poses={"asleep": {"head_pan": 0.0, "head_tilt": SLEEP_TILT}},
     skills=[
         Skill(name="pan_head", group="head", doc="Turn the head left or right to an absolute angle (+ is left, 0 is straight ahead).",
               params=[Param(name="angle", type="float", unit="rad", min=-2.6, max=2.6, required=True,

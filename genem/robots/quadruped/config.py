@@ -41,6 +41,8 @@ DESCRIPTION = RobotDescription(
     radius=0.45,
     person_fields=PERSON_FIELDS,
     group_words=GROUP_WORDS,
+    poses={"asleep": {"body_height": LIE_HEIGHT, "body_pitch": 0.0, "body_roll": 0.0, "body_yaw": 0.0,
+                      "leg_fl_lift": 0.0, "leg_fr_lift": 0.0}},  # lying down flat on the floor
     skills=[
         Skill(name="set_body_pose", group="body",
               doc="Move the body to a pose while the feet stay put: height offset from standing, pitch (+ nose down), roll (+ right), yaw (+ left).",
@@ -68,7 +70,7 @@ DESCRIPTION = RobotDescription(
                                     doc="Foot lift.")]),
         Skill(name="lower_front_leg", group="gesture", doc="Put a raised front foot back down.", params=[_leg()]),
         Skill(name="wave_front_leg", group="gesture", doc="Wave a front leg up and down, like waving hello.",
-              params=[_leg(), Param(name="times", type="int", min=1, max=10, default=3, doc="Number of waves.")]),
+              params=[_leg(), Param(name="times", type="int", min=1, max=10, default=3, doc="Number of waves (times the paw comes up).")]),
         Skill(name="set_leds", group="light", blocking=False, doc="Light the body LEDs.", params=light_params()),
         Skill(name="leds_off", group="light", blocking=False, doc="Turn the body LEDs off."),
         sound_skill(),

@@ -71,7 +71,7 @@ class QuadrupedRobot(SimRobot):
 
     def wave_front_leg(self, leg: str, times: int) -> None:
         joint = self._leg_joint(leg)
-        for target in [WAVE_HIGH] + [WAVE_LOW, WAVE_HIGH] * times + [0.0]:
+        for target in [WAVE_HIGH] + [WAVE_LOW, WAVE_HIGH] * (times - 1) + [0.0]:  # `times` lifts in all
             self.sim.command_joints({joint: target})
             self._wait_joints([joint])
 

@@ -1,0 +1,17 @@
+def wait_for_wave(timeout: float = 12.0):
+    """Wait until the person waves; return them or None."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.waving:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def acknowledge_wave_while_filming(leg: str = "right"):
+    """When they wave: wave a paw back with green LEDs (the leg moves)."""
+    p = wait_for_wave(timeout=12.0)
+    if p is None:
+        return
+    set_leds(color="green", pattern="solid", brightness=0.8, duration=3.0)
+    wave_front_leg(leg=leg, times=2)

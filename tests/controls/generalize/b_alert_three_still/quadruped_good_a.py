@@ -1,0 +1,5 @@
+def b_alert_three_still(times: int = 3, gap: float = 0.8):
+    """Three alert sounds, standing still."""
+    for i in range(times):
+        play_sound(sound="alert")
+        wait(seconds=gap)

@@ -1,0 +1,19 @@
+def wait_until_stopped(timeout: float = 12.0):
+    """Wait for the person to come and stand still within 3 m; return them or None."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and not p.walking and p.distance <= 3.0:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def greet_without_waking_baby(pitch: float = 0.25):
+    """Dim pink LEDs and a slow body nod towards them; no sound."""
+    p = wait_until_stopped(timeout=12.0)
+    if p is None:
+        return
+    face_person(person=p, speed=0.6)
+    set_leds(color="pink", pattern="solid", brightness=0.3, duration=4.0)
+    set_body_pose(pitch=pitch, speed_scale=0.4)
+    stand(speed_scale=0.4)
