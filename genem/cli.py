@@ -548,7 +548,12 @@ def prefs_clear(user: Optional[str] = USER_OPTION, library: Optional[Path] = LIB
 
 
 def _show_stage(stage: str, rnd) -> None:
-    if stage == "instruction" and rnd.h:
+    if stage == "grounding" and rnd.grounding is not None:
+        from genem.pipeline.grounding import Grounding
+
+        out_console.rule("[bold]0 · what the instruction states")
+        out_console.print(Grounding(**rnd.grounding).summary(), highlight=False)
+    elif stage == "instruction" and rnd.h:
         out_console.rule("[bold]1 · how a person would express it")
         out_console.print(f"[dim]{rnd.h['h_cot']}[/]", highlight=False)
         out_console.print(rnd.h["h_exp"], highlight=False)
@@ -558,7 +563,9 @@ def _show_stage(stage: str, rnd) -> None:
         out_console.print(rnd.r["r_exp"], highlight=False)
     elif stage == "code" and rnd.code:
         chosen = rnd.candidates[rnd.chosen] if rnd.chosen is not None else None
-        title = f"3 · code (adapted from example '{chosen.example}')" if chosen and chosen.example else "3 · code"
+        how = "assembled from the procedure" if chosen and chosen.assembled else f"adapted from example " \
+            f"'{chosen.example}'" if chosen and chosen.example else ""
+        title = f"3 · code ({how})" if how else "3 · code"
         out_console.rule(f"[bold]{title}")
         out_console.print(Syntax(rnd.code, "python", theme="ansi_dark", line_numbers=True))
 

@@ -130,7 +130,8 @@ def test_leave_one_out_reaches_every_retrieval():
     session = Session("mobile", Scripted(), exclude=("nod",))
     b = session.generate("Nod your head.", scenario="empty")
     rnd = b.record.last
-    assert all("nod" not in names for names in rnd.retrieved.values()), rnd.retrieved
+    examples = {k: v for k, v in rnd.retrieved.items() if k in ("instruction", "procedure", "codegen")}
+    assert len(examples) == 3 and all("nod" not in names for names in examples.values()), rnd.retrieved
     assert all(c.example != "nod" for c in rnd.candidates)
     shots = default_index().closest("Nod twice.", 10, "mobile", exclude=("nod",))
     assert shots and all(s.example != "nod" for s in shots)

@@ -98,7 +98,8 @@ def behaviour_name(instruction: str, robot: RobotDescription, taken: set[str]) -
 
 
 def assemble(instruction: str, procedure: RobotProcedure, robot: RobotDescription,
-             learned: list[Skill], exclude: tuple[str, ...] = ()) -> tuple[str, str, dict, dict[str, list[str]]]:
+             learned: list[Skill], exclude: tuple[str, ...] = (),
+             expose: frozenset[str] = frozenset()) -> tuple[str, str, dict, dict[str, list[str]]]:
     """(source, entry name, parameter defaults, choices of parameters that feed fixed-choice arguments); start
     values come from the example bank but the ``exclude``d examples (leave-one-out benchmarks)."""
     skills = {s.name: s for s in robot.skills} | {s.name: s for s in learned}
@@ -125,9 +126,10 @@ def assemble(instruction: str, procedure: RobotProcedure, robot: RobotDescriptio
                     if p.required:
                         args.append(f"{p.name}={PERSON}" if p.name != "person" else PERSON)
                     continue
-                if not p.required and skill_name not in robot.skill_names:
-                    continue  # a learned skill keeps its own learned defaults
-                if not p.required and p.name not in ("speed", "color", "pattern", "text", "sound", "seconds"):
+                if not p.required and skill_name not in robot.skill_names and skill_name not in expose:
+                    continue  # a learned skill keeps its own learned defaults (a motif's are exposed)
+                if not p.required and skill_name not in expose and \
+                        p.name not in ("speed", "color", "pattern", "text", "sound", "seconds"):
                     continue  # optional details stay at the skill's default
                 key = f"{skill_name}_{p.name}"
                 n = 2

@@ -54,6 +54,7 @@ class Round(BaseModel):
     preference: str | None = None  # a preference note this feedback created or strengthened
     edits: list[str] = Field(default_factory=list)  # feedback rounds: the structural edits applied, if any
     refused: list[str] = Field(default_factory=list)  # skills feedback ruled out: this and later rounds never call them
+    grounding: dict | None = None  # what the instruction states outright (genem.pipeline.grounding)
 
 
 class BehaviourRecord(BaseModel):

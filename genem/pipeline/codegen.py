@@ -29,9 +29,11 @@ from genem.pipeline.assemble import assemble
 from genem.pipeline.edits import EditPlan, Outline, apply_edits, edit_grammar, learned_uses, parse_edits
 from genem.pipeline.feedback_bank import default_index
 from genem.pipeline.grammars import code_grammar
+from genem.pipeline.grounding import Grounding, bind
 from genem.pipeline.parsing import HumanExpression, RobotProcedure, extract_code, parse_params
 from genem.pipeline.prompts import fill, prompt
 from genem.robots import load_robot
+from genem.robots.common import SOUNDS
 from genem.robots.description import RobotDescription, Skill
 
 STRATEGIES = ("adapt", "write")
@@ -104,11 +106,20 @@ def example_parameters(code: str, robot: RobotDescription, name: str,
     return program.params, choices
 
 
-def params_grammar(defaults: dict, choices: dict[str, list[str]]) -> str:
-    """A JSON object with exactly these keys, in order, each with a value of its default's type."""
+def _gbnf_literal(value) -> str:
+    text = json.dumps(value)
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def params_grammar(defaults: dict, choices: dict[str, list[str]], pinned: dict | None = None) -> str:
+    """A JSON object with exactly these keys, in order, each with a value of its default's type; a ``pinned``
+    key (a value the instruction states) allows that value only."""
     pairs = []
+    pinned = pinned or {}
     for key, default in defaults.items():
-        if key in choices:
+        if key in pinned:
+            value = _gbnf_literal(pinned[key])
+        elif key in choices:
             value = "(" + " | ".join('"\\"' + c + '\\""' for c in choices[key]) + ")"
         elif isinstance(default, bool):
             value = '("true" | "false")'
@@ -177,22 +188,37 @@ def _values_messages(shown_instruction: str, shown_procedure: str, shown_code: s
 
 
 def _values_task(code: str, name: str, defaults: dict, choices: dict[str, list[str]], messages: list[Message], *,
-                 constrained: bool, agent: str, fallbacks: Callable[[Any], list[Any]]) -> CodeTask:
-    """A task whose answer is the values of ``name``'s parameters in ``code`` (adapted or assembled programs)."""
+                 constrained: bool, agent: str, fallbacks: Callable[[Any], list[Any]],
+                 pinned: dict | None = None) -> CodeTask:
+    """A task whose answer is the values of ``name``'s parameters in ``code`` (adapted or assembled programs);
+    ``pinned`` values (stated in the instruction) win over whatever is answered."""
+    pinned = pinned or {}
 
     def to_code(values: dict) -> str:
+        values = {**values, **pinned}
         typed = {k: (float(v) if isinstance(defaults.get(k), float) and isinstance(v, int) else v)
                  for k, v in values.items()}
         return apply_parameters(code, name, typed)
 
-    return CodeTask(agent=agent, messages=messages, grammar=params_grammar(defaults, choices) if constrained else None,
+    return CodeTask(agent=agent, messages=messages,
+                    grammar=params_grammar(defaults, choices, pinned) if constrained else None,
                     parse=lambda text: parse_params(text, defaults), to_code=to_code, max_tokens=200,
                     example=name, fallbacks=fallbacks)
 
 
+def _bind(code: str, defaults: dict, choices: dict[str, list[str]], grounding: Grounding | None
+          ) -> tuple[dict, dict, dict]:
+    """(defaults with the stated values in, choices narrowed to the stated colours, the pinned values)."""
+    if grounding is None or grounding.empty():
+        return defaults, choices, {}
+    pinned, narrowed, _notes = bind(grounding, ast.parse(code), defaults, choices, SOUNDS)
+    return {**defaults, **pinned}, {**choices, **narrowed}, pinned
+
+
 def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Example, robot: RobotDescription, *,
                constrained: bool = True, agent: str = "codegen", revise: tuple[dict, str] | None = None,
-               code: str | None = None, learned: dict[str, Skill] | None = None) -> CodeTask:
+               code: str | None = None, learned: dict[str, Skill] | None = None,
+               grounding: Grounding | None = None) -> CodeTask:
     """``revise`` = (current values, change): a feedback round starts from the values in use, and they are
     also what the plausibility check and the fallbacks compare with. ``code``: the program to set values in,
     when it is no longer the example's own (a feedback round after structural edits); ``learned``: the
@@ -201,6 +227,7 @@ def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Exam
     defaults, choices = example_parameters(code, robot, example.name, learned)
     if revise is not None:
         defaults = {**defaults, **{k: v for k, v in revise[0].items() if k in defaults}}
+    defaults, choices, pinned = _bind(code, defaults, choices, grounding)
 
     def fallbacks(values: dict | None) -> list[dict]:
         """Undo the model's changes one at a time, then all of them: the example's own defaults work."""
@@ -211,7 +238,7 @@ def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Exam
 
     return _values_task(code, example.name, defaults, choices,
                         adapt_messages(instruction, procedure, example, robot, defaults, revise),
-                        constrained=constrained, agent=agent, fallbacks=fallbacks)
+                        constrained=constrained, agent=agent, fallbacks=fallbacks, pinned=pinned)
 
 
 # --- edit -------------------------------------------------------------------------------------------------------
@@ -261,11 +288,13 @@ def edit_task(instruction: str, feedback: str, change: str, code: str, entry: st
 
 
 def assemble_task(instruction: str, procedure: RobotProcedure, robot: RobotDescription, learned: list[Skill], *,
-                  constrained: bool = True, agent: str = "codegen", exclude: tuple[str, ...] = ()) -> CodeTask:
+                  constrained: bool = True, agent: str = "codegen", exclude: tuple[str, ...] = (),
+                  grounding: Grounding | None = None, expose: frozenset[str] = frozenset()) -> CodeTask:
     """A program assembled from the procedure's steps (genem.pipeline.assemble), its values chosen by the model
     as in copy-and-adapt; ``example`` is the assembled function's name."""
-    code, name, defaults, choices = assemble(instruction, procedure, robot, learned, exclude)
+    code, name, defaults, choices = assemble(instruction, procedure, robot, learned, exclude, expose)
+    defaults, choices, pinned = _bind(code, defaults, choices, grounding)
     question = fill("adapt_question", instruction=instruction, procedure=procedure.r_exp)
     messages = _values_messages(instruction, procedure.r_exp, signature(code, name), defaults, question)
     return _values_task(code, name, defaults, choices, messages, constrained=constrained, agent=agent,
-                        fallbacks=lambda values: [dict(defaults)])
+                        fallbacks=lambda values: [dict(defaults)], pinned=pinned)

@@ -23,13 +23,15 @@ from genem.pipeline.behaviour import (Behaviour, BehaviourRecord, Candidate, Cod
                                      current_round, run_summary)
 from genem.pipeline.codegen import CodeTask
 from genem.pipeline.critic import critique
-from genem.pipeline.edits import EditError, EditPlan
+from genem.pipeline.edits import Edit, EditError, EditPlan, apply_edits, learned_uses
+from genem.pipeline.grounding import Grounding, ground
 from genem.pipeline.examples import Example, RobotExample, load_examples
 from genem.pipeline.grammars import code_grammar, instruction_grammar, procedure_grammar
 from genem.pipeline.parsing import HumanExpression, RobotProcedure
 from genem.pipeline.prompts import fill
 from genem.pipeline.retrieval import ExampleIndex, TextIndex
-from genem.robots.description import RobotDescription
+from genem.robots.description import RobotDescription, Skill
+from genem.robots.motifs import motif_code, motif_skills
 from genem.skills import LearnedSkill, SkillLibrary
 from genem.skills.preferences import Preferences
 from genem.robots import load_robot
@@ -49,12 +51,19 @@ class BadInstruction(ValueError):
     pass
 
 
-def capabilities(robot: RobotDescription, learned: list[LearnedSkill]) -> str:
-    """The procedure agent's capability text: the robot's own skills, then the learned ones offered."""
+def capabilities(robot: RobotDescription, learned: list[LearnedSkill], motifs: list[Skill] = (),
+                 refused: set[str] | frozenset[str] = frozenset()) -> str:
+    """The procedure agent's capability text: the robot's own skills, the expressive motifs and learned skills
+    offered, and what the instruction rules out."""
     text = robot.capability_text()
+    if motifs:
+        text += "Expressive motifs (small behaviours, callable like skills):\n" + "".join(
+            f"- {s.name}: {s.doc}\n" for s in motifs)
     if learned:
         text += "Learned skills (behaviours made before, callable like skills):\n" + "".join(
             f"- {s.name}: {s.doc}\n" for s in learned)
+    if refused:
+        text += "Not allowed in this behaviour: " + ", ".join(sorted(refused)) + "\n"
     return text
 
 
@@ -64,6 +73,23 @@ def api_listing(robot: RobotDescription, learned: list[LearnedSkill]) -> str:
     if learned:
         text += "\n# --- learned skills ---\n" + "\n\n".join(s.as_skill().listing() for s in learned) + "\n"
     return text
+
+
+class MotifIndex:
+    """Ranks the robot's motifs by relevance to a query (BM25 over name and docstring line)."""
+
+    def __init__(self, motifs: list[Skill]):
+        self.motifs = motifs
+        self.index = TextIndex(f"{m.name.replace('_', ' ')} {m.doc}" for m in motifs) if motifs else None
+
+    def rank(self, query: str, k: int, refused: set[str] | frozenset[str] = frozenset(),
+             uses: dict[str, set[str]] | None = None) -> list[Skill]:
+        allowed = [i for i, m in enumerate(self.motifs) if not ((uses or {}).get(m.name, set()) & set(refused))]
+        if self.index is None or not allowed:
+            return []
+        scores = self.index.scores(query)
+        best = sorted(allowed, key=lambda i: (-scores[i], i))[:k]
+        return [self.motifs[i] for i in best if scores[i] > 0]
 
 
 class LearnedIndex:
@@ -109,6 +135,7 @@ class Session:
     examples: list[Example] | None = None
     library: SkillLibrary | None = None  # learned skills offered to the agents and callable by the code
     skill_budget: int = 5  # at most this many learned skills in a prompt: the most relevant ones
+    motif_budget: int = 6  # at most this many motifs in the procedure prompt: the most relevant ones
     preferences: Preferences | None = None  # the user's remembered preferences, told to every agent
 
     def __post_init__(self) -> None:
@@ -125,6 +152,11 @@ class Session:
         self.learned = self.library.list(self.robot.name) if self.library else []
         self.learned_code = self.library.executable(self.robot.name) if self.library else []
         self.learned_index = LearnedIndex(self.learned)
+        own = {s.name for s in self.learned}  # a learned skill of the same name overrides a built-in motif
+        self.motifs = [m for m in motif_skills(self.robot.name) if m.name not in own]
+        self.learned_code = self.learned_code + [c for c in motif_code(self.robot.name) if c.name not in own]
+        self.motif_index = MotifIndex(self.motifs)
+        self.motif_uses = learned_uses(self.learned_code, self.robot)
         self.notes = ("\n" + self.preferences.prompt_text()) if self.preferences and self.preferences.list() else ""
         bank = [e for e in (self.examples or load_examples()) if self.robot.name in e.robots]
         self.by_instruction = ExampleIndex(bank)
@@ -244,7 +276,8 @@ class Session:
         cand = result = None
         try:
             task = codegen.edit_task(record.instruction, text, change, prev.code, example.name, self.robot,
-                                     learned=self.learned_code, refused=refused, constrained=self.constrained,
+                                     learned=self._callable(prev.code), refused=refused,
+                                     constrained=self.constrained,
                                      exclude=tuple(self.exclude)) if redo == "procedure" else None
         except EditError:  # nothing in the program to edit (it performs no actions): values only
             task = None
@@ -257,7 +290,7 @@ class Session:
             if cand.ok and cand.code == prev.code:  # "keep": only how things are done changes
                 cand = None
         if cand is None:
-            signatures = {lc.name: lc.signature for lc in self.learned_code}
+            signatures = {lc.name: lc.signature for lc in self._callable(prev.code)}
             current = validate(prev.code, self.robot, name=example.name, learned=signatures).params
             task = codegen.adapt_task(f"{record.instruction} ({text})", r, example, self.robot,
                                       constrained=self.constrained, revise=(current, change), code=prev.code,
@@ -292,6 +325,12 @@ class Session:
     def _round(self, rnd: Round, text: str, scenario: str | None, record: BehaviourRecord, on_stage):
         exclude = set(self.exclude)
         h = r = None
+        grounding = ground(text, self.robot)
+        refused = grounding.refused(self.robot)
+        rnd.grounding = grounding.model_dump()
+        rnd.refused = sorted(refused)
+        on_stage("grounding", rnd)
+        motifs: list[Skill] = []
         if self.mode == "modular":
             ex = self.by_instruction.rank(text, self.k, exclude)
             rnd.retrieved["instruction"] = [e.name for e in ex]
@@ -304,9 +343,14 @@ class Session:
             rnd.retrieved["procedure"] = [e.name for e in ex]
             offered = self.learned_index.rank(f"{text} {h.h_exp}", self.skill_budget)
             rnd.retrieved["learned"] = [s.name for s in offered]
+            motifs = self.motif_index.rank(f"{text} {h.h_exp}", self.motif_budget, refused, self.motif_uses)
+            rnd.retrieved["motifs"] = [m.name for m in motifs]
+            names = [n for n in self.robot.skill_names if n not in refused]
             r, rnd.stages["procedure"] = procedure.run(self.llm, text, h, self.robot, ex,
-                                                       skill_names=self.robot.skill_names + [s.name for s in offered],
-                                                       capabilities=capabilities(self.robot, offered),
+                                                       skill_names=names + [m.name for m in motifs]
+                                                       + [s.name for s in offered],
+                                                       capabilities=capabilities(self.robot, offered, motifs,
+                                                                                 refused),
                                                        constrained=self.constrained, notes=self.notes,
                                                        seed=self._seed, temperature=self._temperature)
             rnd.r = r.model_dump()
@@ -321,16 +365,20 @@ class Session:
         scenario = scenario or code_examples[0].scenario
         record.scenario = scenario
         wanted = r.skills if r is not None else []
-        # copy-and-adapt never calls a learned skill the procedure chose: assemble a candidate from the steps too
-        learned_named = [s for s in self.learned if s.name in wanted] if self.strategy == "adapt" else []
+        # copy-and-adapt never calls a learned skill or motif the procedure chose: assemble a candidate from the
+        # steps too
+        learned_named = [s for s in [*self.learned, *motifs] if s.name in wanted] \
+            if self.strategy == "adapt" else []
         best: tuple[float, int, RunResult | None] | None = None
         for i in range(self.samples + (1 if learned_named else 0)):
             assembled = i == self.samples
-            task = codegen.assemble_task(text, r, self.robot, [s.as_skill() for s in self.learned],
-                                         constrained=self.constrained, exclude=tuple(self.exclude)) if assembled else \
-                self._task(text, h, r, code_examples, i)
+            task = codegen.assemble_task(text, r, self.robot, [s.as_skill() for s in self.learned] + self.motifs,
+                                         constrained=self.constrained, exclude=tuple(self.exclude),
+                                         grounding=grounding, expose=frozenset(m.name for m in self.motifs)
+                                         ) if assembled else \
+                self._task(text, h, r, code_examples, i, grounding, refused)
             try:
-                cand, result = self._candidate(i, task, scenario, seed=self._seed * 1000 + i)
+                cand, result = self._candidate(i, task, scenario, seed=self._seed * 1000 + i, refused=refused)
             except StageFailed as e:  # this candidate's answers were unusable; others may still work
                 cand, result = Candidate(index=i, example=task.example,
                                          attempts=[CodeAttempt(code=None, stage=e.record)]), None
@@ -357,16 +405,43 @@ class Session:
             rnd.run = run_summary(result)
         return result
 
-    def _task(self, text, h, r, examples: list[Example], i: int) -> CodeTask:
+    def _task(self, text, h, r, examples: list[Example], i: int, grounding: Grounding | None = None,
+              refused: set[str] | frozenset[str] = frozenset()) -> CodeTask:
+        if self.strategy == "adapt":
+            example = examples[i % len(examples)]
+            code = self._without(example.robots[self.robot.name].code, example.name, refused)
+            if self.mode == "end-to-end":
+                return codegen.adapt_task(text, None, example, self.robot, constrained=self.constrained,
+                                          agent="end_to_end", grounding=grounding, code=code)
+            return codegen.adapt_task(text, r, example, self.robot, constrained=self.constrained,
+                                      grounding=grounding, code=code)
         if self.mode == "end-to-end":
             ordered = examples[i % len(examples):] + examples[:i % len(examples)]
             return end_to_end.task(text, self.robot, ordered, self.strategy, constrained=self.constrained)
-        if self.strategy == "adapt":
-            return codegen.adapt_task(text, r, examples[i % len(examples)], self.robot, constrained=self.constrained)
         offered = self.learned_index.rank(f"{text} {h.h_exp if h else ''} {r.r_exp if r else ''}", self.skill_budget)
         messages = codegen.write_messages(text, h, r, self.robot, examples[:2], api=api_listing(self.robot, offered))
         return codegen.write_task(messages, self.robot, learned=[s.as_skill() for s in offered],
                                   constrained=self.constrained)
+
+    def _callable(self, code: str) -> list:
+        """The learned skills and motifs a program can call: all but those it defines itself (its own function of
+        the same name wins, as when it runs)."""
+        own = {n.name for n in ast.parse(code).body if isinstance(n, ast.FunctionDef)}
+        return [lc for lc in self.learned_code if lc.name not in own]
+
+    def _without(self, code: str, entry: str, refused: set[str] | frozenset[str]) -> str:
+        """An example's program with the calls of skills the instruction rules out removed (as ``remove``
+        feedback would); the program unchanged when that is not possible."""
+        groups = sorted({s.group for s in self.robot.skills if s.name in refused})
+        if not groups:
+            return code
+        uses = learned_uses(self._callable(code), self.robot)
+        for group in groups:
+            try:
+                code, _ = apply_edits(code, [Edit(op="remove", capability=group)], self.robot, entry, uses)
+            except EditError:
+                continue
+        return code
 
     def _candidate(self, index: int, task: CodeTask, scenario: str, seed: int,
                    refused: set[str] | frozenset[str] = frozenset()) -> tuple[Candidate, RunResult | None]:

@@ -1,0 +1,318 @@
+"""Grounding: a deterministic reading of what an instruction states outright, which binds the later stages.
+
+What it reads: counts ("three times", "twice", "four blinks"), colours (the robot's colour names), directions,
+distances and angles with units ("one metre", "60 cm", "90 degrees", "half a turn"), durations ("for 3 seconds"),
+speech the robot is told to say (quoted, or reported: "tell them the taxi has arrived") and prohibitions ("you
+cannot speak", "without a sound", "don't move your head", "no lights", "stand completely still").
+
+Number words go through text2num (``alpha2digit``). Measured here, it misses "twice"/"once"/"thrice", "and a
+half", "half a turn", "a quarter turn" and "a metre", and turns "one second" into "1 2nd" (ordinal); those are
+handled before it runs.
+"""
+
+from __future__ import annotations
+
+import re
+
+from pydantic import BaseModel, Field
+
+from genem.robots.common import COLORS, SOUNDS
+from genem.robots.description import RobotDescription
+
+# action words a count can belong to, and the canonical action
+ACTIONS = {"nod": "nod", "nods": "nod", "nodding": "nod", "shake": "shake", "shakes": "shake", "blink": "blink",
+           "blinks": "blink", "flash": "blink", "flashes": "blink", "beep": "beep", "beeps": "beep", "wave": "wave",
+           "waves": "wave", "bow": "bow", "bows": "bow", "chime": "chime", "chimes": "chime", "spin": "spin",
+           "spins": "spin", "say": "say", "repeat": "say", "look": "look", "glance": "look", "turn": "turn",
+           "play": "sound", "sound": "sound", "sounds": "sound", "alert": "sound", "pulse": "blink"}
+UNITS = {"metre": ("m", 1.0), "metres": ("m", 1.0), "meter": ("m", 1.0), "meters": ("m", 1.0), "m": ("m", 1.0),
+         "centimetre": ("m", 0.01), "centimetres": ("m", 0.01), "centimeter": ("m", 0.01),
+         "centimeters": ("m", 0.01), "cm": ("m", 0.01), "degree": ("deg", 1.0), "degrees": ("deg", 1.0),
+         "turn": ("deg", 360.0), "turns": ("deg", 360.0), "second": ("s", 1.0), "seconds": ("s", 1.0),
+         "sec": ("s", 1.0), "secs": ("s", 1.0), "minute": ("s", 60.0), "minutes": ("s", 60.0)}
+DIRECTIONS = {"left": "left", "right": "right", "up": "up", "upwards": "up", "down": "down", "downwards": "down",
+              "forward": "forward", "forwards": "forward", "ahead": "forward", "backward": "backward",
+              "backwards": "backward", "back": "backward", "around": "around", "towards": "towards",
+              "toward": "towards", "away": "away"}
+# words that name a capability group after a negation ("without moving your head", "no lights")
+GROUP_OF = {"speak": ["speech"], "speaking": ["speech"], "talk": ["speech"], "talking": ["speech"],
+            "say": ["speech"], "saying": ["speech"], "words": ["speech"], "word": ["speech"], "voice": ["speech"],
+            "speech": ["speech"], "sound": ["sound"], "sounds": ["sound"], "beep": ["sound"], "beeps": ["sound"],
+            "noise": ["sound"], "noises": ["sound"], "chime": ["sound"], "audio": ["sound"],
+            "light": ["light"], "lights": ["light"], "led": ["light"], "leds": ["light"], "lamp": ["light"],
+            "glow": ["light"], "head": ["head"], "body": ["body"], "wheels": ["base"], "drive": ["base"],
+            "driving": ["base"], "walk": ["base"], "walking": ["base"]}
+NEGATIONS = {"not", "no", "never", "without", "cannot", "can't", "don't", "dont", "won't", "nor"}
+SPEECH_VERBS = r"(?:say|tell\s+(?:them|him|her|me|everyone|the\s+\w+)|announce|reply|answer|ask|shout|whisper|speak)"
+PARTICIPLE = re.compile(r"\b(?:saying|says|said|asks|asked|tells|told)\b")
+SILENT = re.compile(r"\b(?:silent(?:ly)?|quiet(?:ly)?|in silence|without a (?:sound|word))\b")
+STILL = re.compile(r"\b(?:stand|stay|keep|remain|hold|standing|staying|keeping|remaining)\s+(?:\w+\s+){0,2}?"
+                   r"(perfectly|completely|totally)?\s*still\b")
+
+
+class Grounding(BaseModel):
+    """What an instruction states outright (see the module docstring)."""
+
+    counts: list[tuple[str, int]] = Field(default_factory=list)  # (action or "", n)
+    colours: list[str] = Field(default_factory=list)
+    directions: list[str] = Field(default_factory=list)
+    distances_m: list[float] = Field(default_factory=list)
+    angles_deg: list[float] = Field(default_factory=list)
+    durations_s: list[float] = Field(default_factory=list)
+    speech: list[str] = Field(default_factory=list)
+    sounds: list[str] = Field(default_factory=list)  # the robot's sound names mentioned
+    prohibited: list[str] = Field(default_factory=list)  # capability groups ruled out
+
+    def empty(self) -> bool:
+        return not any(self.model_dump().values())
+
+    def count_for(self, action: str) -> int | None:
+        """The stated count of ``action`` (or the only unattached count)."""
+        hits = [n for a, n in self.counts if a == action]
+        if hits:
+            return hits[0]
+        loose = [n for a, n in self.counts if a == ""]
+        return loose[0] if len(loose) == 1 and len(self.counts) == 1 else None
+
+    def refused(self, robot: RobotDescription) -> set[str]:
+        """The robot's skills in the prohibited groups."""
+        return {s.name for s in robot.skills if s.group in self.prohibited}
+
+    def summary(self) -> str:
+        parts = []
+        if self.counts:
+            parts.append("counts " + ", ".join(f"{a or 'times'} x{n}" for a, n in self.counts))
+        for label, values, unit in (("colours", self.colours, ""), ("directions", self.directions, ""),
+                                    ("distances", self.distances_m, " m"), ("angles", self.angles_deg, " deg"),
+                                    ("durations", self.durations_s, " s")):
+            if values:
+                parts.append(f"{label} " + ", ".join(f"{v:g}{unit}" if isinstance(v, float) else str(v)
+                                                     for v in values))
+        if self.sounds:
+            parts.append("sounds " + ", ".join(self.sounds))
+        if self.speech:
+            parts.append("say " + "; ".join(repr(s) for s in self.speech))
+        if self.prohibited:
+            parts.append("no " + ", ".join(self.prohibited))
+        return "; ".join(parts) or "nothing stated outright"
+
+
+# --- reading -------------------------------------------------------------------------------------------------------
+
+
+def _quotes(text: str) -> list[tuple[int, int, str]]:
+    """Quoted spans (start, end, inner text): double quotes, curly quotes, and single quotes not inside words."""
+    spans = []
+    for pattern in (r'"([^"]+)"', r"\u201c([^\u201d]+)\u201d", r"\u2018([^\u2019]+)\u2019",
+                    r"(?<![A-Za-z])'([^']+?)'(?![A-Za-z])"):
+        spans += [(m.start(), m.end(), m.group(1).strip()) for m in re.finditer(pattern, text)]
+    return sorted(spans)
+
+
+def _speech(text: str) -> list[str]:
+    out = []
+    low = text.lower()
+    for start, _end, inner in _quotes(text):
+        before = low[max(0, start - 60):start]
+        clause = re.split(r"[.;!?]", before)[-1]
+        if re.search(rf"\b{SPEECH_VERBS}\b", clause) and not PARTICIPLE.search(clause):
+            out.append(inner.rstrip())
+    if not out:  # reported speech: "tell them (that) the taxi has arrived", "announce that ..."
+        m = re.search(rf"\b(?:tell\s+(?:them|him|her|everyone)|announce)\s+(?:that\s+)?"
+                      rf"([^.;!?\"]+)", text, re.IGNORECASE)
+        if m and not PARTICIPLE.search(low[max(0, m.start() - 20):m.start()]):
+            words = m.group(1).strip()
+            words = re.split(r",?\s+(?:and\s+)?then\b", words)[0].strip()
+            if len(words.split()) >= 2:
+                out.append(words[0].upper() + words[1:] + ".")
+    return out
+
+
+def _prepare_numbers(text: str) -> str:
+    """Rewrite what text2num misses, then let it turn number words into digits."""
+    t = text.lower().replace("\u2019", "'")
+    t = re.sub(r"\btwice\b", "2 times", t)
+    t = re.sub(r"\bthrice\b", "3 times", t)
+    t = re.sub(r"\bonce\b(?!\s+(?:they|the|you|he|she|it|a|an|everyone|someone|people|we|i)\b)", "1 times", t)
+    t = re.sub(r"\b(?:a\s+)?quarter(?:\s+of\s+a)?\s+turn\b", "0.25 turn", t)
+    t = re.sub(r"\bhalf\s+(?:a\s+)?turn\b", "0.5 turn", t)
+    t = re.sub(r"\b(?:a\s+)?full\s+(?:turn|circle)\b|\ball\s+the\s+way\s+(?:a)?round\b", "1 turn", t)
+    t = re.sub(r"\bhalf\s+(?:a\s+)?(metre|meter|second|minute)\b", r"0.5 \1", t)
+    t = re.sub(r"\b(?:a|one)\s+(metre|meter|second|minute)\b", r"1 \1", t)
+    t = re.sub(r"\bseconds\b", "SECSUNIT", t)  # text2num reads "second" as an ordinal
+    t = re.sub(r"\bsecond\b", "SECUNIT", t)
+    try:
+        from text_to_num import alpha2digit
+
+        t = alpha2digit(t, "en", threshold=0)
+    except ImportError:  # pragma: no cover - an install without text2num reads digits only
+        pass
+    t = t.replace("SECSUNIT", "seconds").replace("SECUNIT", "second")
+    t = re.sub(r"\b(\d+)\s+and\s+a\s+half\b", lambda m: f"{int(m.group(1)) + 0.5}", t)
+    return t
+
+
+def _actions_before(words: list[str], i: int) -> str:
+    for w in reversed(words[max(0, i - 8):i]):
+        if w in ACTIONS:
+            return ACTIONS[w]
+    return ""
+
+
+def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding:
+    """Read ``instruction`` (see the module docstring)."""
+    g = Grounding()
+    g.speech = _speech(instruction)
+    plain = instruction
+    for start, end, inner in reversed(_quotes(instruction)):  # words to say are not instructions
+        if inner.rstrip() in g.speech:
+            plain = plain[:start] + " QUOTE " + plain[end:]
+    t = _prepare_numbers(plain)
+    words = re.findall(r"\d+(?:\.\d+)?|[a-z]+(?:'t)?|[,.;]", t)
+    for i, w in enumerate(words):
+        nxt = words[i + 1] if i + 1 < len(words) else ""
+        if re.fullmatch(r"\d+(?:\.\d+)?", w):
+            n = float(w)
+            if nxt == "times" or nxt == "time":
+                g.counts.append((_actions_before(words, i), int(n)))
+            elif nxt in UNITS:
+                kind, k = UNITS[nxt]
+                value = round(n * k, 4)
+                {"m": g.distances_m, "deg": g.angles_deg, "s": g.durations_s}[kind].append(value)
+            elif nxt.rstrip("s") in ACTIONS and n == int(n):  # "three nods", "two beeps"
+                g.counts.append((ACTIONS[nxt.rstrip("s")], int(n)))
+        elif w in DIRECTIONS and DIRECTIONS[w] not in g.directions:
+            if w == "back" and nxt not in ("up", "to", "away", ",", ".", "") and nxt not in UNITS:
+                continue  # "come back to", "back up": handled as words, not a direction of travel
+            g.directions.append(DIRECTIONS[w])
+    if re.search(r"\bturn\s+(?:a)?round\b", t) and not g.angles_deg:
+        g.angles_deg.append(180.0)
+    g.colours = sorted((c for c in COLORS if re.search(rf"\b{c}\b", t)), key=lambda c: t.index(c))
+    hits = [(m.start(), m.group(1)) for m in re.finditer(rf"\b({'|'.join(SOUNDS)})s?\b", t)]
+    g.sounds = [name for _, name in sorted(hits)]  # in the order said, repeats kept
+    g.prohibited = sorted(_prohibited(t))
+    if robot is not None:
+        groups = {s.group for s in robot.skills}
+        g.prohibited = [p for p in g.prohibited if p in groups]
+    return g
+
+
+def _prohibited(t: str) -> set[str]:
+    out: set[str] = set()
+    words = re.findall(r"[a-z]+(?:'t)?", t)
+    for i, w in enumerate(words):
+        if w in NEGATIONS or (w == "t" and i and words[i - 1] in ("don", "can", "won")):
+            for v in words[i + 1:i + 6]:
+                if v in ("then", "but", "so", "while", "instead"):
+                    break
+                out.update(GROUP_OF.get(v, []))
+    if SILENT.search(t):
+        out.update(["speech", "sound"])
+    m = STILL.search(t)
+    if m:
+        out.add("base")
+        if m.group(1):
+            out.update(["head", "body"])
+    if re.search(r"\blights?\s+off\b", t) and re.search(r"\bkeep(?:ing)?\b[^.]*\blights?\s+off\b", t):
+        out.add("light")
+    return out
+
+
+__all__ = ["Grounding", "ground"]
+
+
+# --- binding: stated values into a program's parameters ------------------------------------------------------------
+
+_COUNT_NAMES = re.compile(r"^(?:times|count|n|repeats|reps)$|_(?:times|count)$|^n_|^times_|_times_|^(?:nods|blinks|"
+                          r"beeps|waves|flashes|shakes|bows|chimes|spins|turns)$")
+_SECONDS_NAMES = re.compile(r"seconds|duration|_s$|^s$|hold|_time$|^time$|length")
+_DIST_NAMES = re.compile(r"distance|metres|meters|_m$|^m$")
+_ANGLE_NAMES = re.compile(r"angle|degrees|_deg$")
+_SECONDS_ARGS = {("set_light", "duration"), ("set_leds", "duration"), ("wait", "seconds")}
+_DIST_ARGS = {("move_forward", "distance"), ("walk", "distance")}
+
+
+def feeds(tree, params: dict) -> dict[str, list[tuple[str, str]]]:
+    """For each behaviour parameter, the (callee, argument) pairs it is passed to as is."""
+    import ast
+
+    out: dict[str, list[tuple[str, str]]] = {p: [] for p in params}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
+            for kw in node.keywords:
+                if kw.arg and isinstance(kw.value, ast.Name) and kw.value.id in out:
+                    out[kw.value.id].append((node.func.id, kw.arg))
+                if kw.arg and isinstance(kw.value, ast.UnaryOp) and isinstance(kw.value.operand, ast.Name) \
+                        and kw.value.operand.id in out:
+                    out[kw.value.operand.id].append((node.func.id, f"-{kw.arg}"))
+    return out
+
+
+def bind(g: Grounding, tree, defaults: dict, choices: dict[str, list[str]],
+         sound_names: list[str]) -> tuple[dict, dict[str, list[str]], list[str]]:
+    """The values the instruction states, put into the behaviour's parameters: (fixed values, narrowed choices,
+    one line per binding). A parameter is bound when what it feeds (or its name) says what it is and the
+    instruction states exactly one value of that kind (colours and words to say go in order)."""
+    import math
+
+    fixed: dict = {}
+    narrowed: dict[str, list[str]] = {}
+    notes: list[str] = []
+    uses = feeds(tree, defaults)
+    colours, speech = list(g.colours), list(g.speech)
+    sides = [d for d in g.directions if d in ("left", "right")]
+    sounds = [s for s in g.sounds if s in sound_names]
+    colour_params = [p for p in defaults if any(a in ("color", "colour") for _, a in uses[p])
+                     or (p in choices and set(choices[p]) >= set(colours or ["red"]) and "color" in p)]
+    for i, p in enumerate(colour_params):
+        if colours:
+            value = colours[i] if i < len(colours) else colours[-1]
+            if p not in choices or value in choices[p]:
+                fixed[p] = value
+    for p, default in defaults.items():
+        if p in fixed:
+            continue
+        args = uses[p]
+        names = {a.lstrip("-") for _, a in args}
+        callees = {c for c, _ in args}
+        if isinstance(default, str) and ("text" in names or p.endswith("text") or "say" in callees) and speech:
+            fixed[p] = speech.pop(0)
+        elif isinstance(default, str) and ("sound" in names) and sounds:
+            value = sounds.pop(0) if len(sounds) > 1 else sounds[0]
+            if p not in choices or value in choices[p]:
+                fixed[p] = value
+        elif isinstance(default, str) and "side" in names | {p} and len(set(sides)) == 1:
+            fixed[p] = sides[0]
+        elif isinstance(default, int) and not isinstance(default, bool) and (
+                _COUNT_NAMES.search(p) or "times" in names):
+            action = next((c for c in callees if c in ACTIONS.values()), None) or next(
+                (a for a in ACTIONS.values() if a in p), None)
+            n = g.count_for(action) if action else None
+            if n is None and len(g.counts) == 1:
+                n = g.counts[0][1]
+            if n is not None:
+                fixed[p] = n
+        elif isinstance(default, float) and (names & {"seconds", "duration"} or _SECONDS_NAMES.search(p)) \
+                and len(g.durations_s) == 1 and (set(args) & _SECONDS_ARGS or _SECONDS_NAMES.search(p)
+                                                 or names & {"seconds"}):
+            fixed[p] = float(g.durations_s[0])
+        elif isinstance(default, float) and (set((c, a.lstrip("-")) for c, a in args) & _DIST_ARGS
+                                             or names & {"metres", "distance"} or _DIST_NAMES.search(p)) \
+                and len(g.distances_m) == 1:
+            back = "backward" in g.directions and ("move_forward", "distance") in args or (
+                "walk", "distance") in args and "backward" in g.directions
+            fixed[p] = -float(g.distances_m[0]) if back else float(g.distances_m[0])
+        elif isinstance(default, float) and len(g.angles_deg) == 1 and (
+                ("rotate", "angle") in args or names & {"degrees"} or _ANGLE_NAMES.search(p)):
+            deg = float(g.angles_deg[0])
+            if ("rotate", "angle") in args:
+                sign = -1.0 if sides == ["right"] else 1.0
+                fixed[p] = round(sign * math.radians(deg), 4)
+            else:
+                fixed[p] = deg
+    for p, value in fixed.items():
+        notes.append(f"{p} = {value!r} (stated in the instruction)")
+    for p in colour_params:
+        if p not in fixed and colours and p in choices:
+            narrowed[p] = [c for c in choices[p] if c in colours] or choices[p]
+    return fixed, narrowed, notes

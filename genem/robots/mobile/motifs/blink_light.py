@@ -1,0 +1,11 @@
+def blink_light(color: str = "yellow", times: int = 2, on_s: float = 0.25, off_s: float = 0.25):
+    """Blink the light: separate quick flashes of a colour, to signal or catch the eye (the robot stays still).
+
+    color: colour
+    times: 1..10
+    on_s: 0.1..2.0 s
+    off_s: 0.1..2.0 s
+    """
+    for i in range(times):
+        set_light(color=color, pattern="solid", brightness=1.0, duration=on_s)
+        wait(seconds=on_s if i == times - 1 else on_s + off_s)

@@ -1,0 +1,11 @@
+def watch_person(seconds: float = 3.0, speed: float = 2.0):
+    """Watch the person: keep eye contact with the nearest person for a while, following them with the head.
+
+    seconds: 0.5..30.0 s
+    speed: 0.5..3.0 rad/s
+    """
+    for i in range(max(1, int(round(seconds / 0.5)))):
+        person = nearest_person()
+        if person is not None:
+            look_at_person(person=person, speed=speed)
+        wait(seconds=0.5)
