@@ -55,6 +55,22 @@ def resolve_model_path(model: str | os.PathLike | None) -> Path:
     return path
 
 
+def _bounded_cache(llama_cpp):
+    """llama-cpp-python's RAM cache of prompt states, counting what each state really holds.
+
+    Its own size counts only the KV state and leaves out the logits kept beside it (tokens x vocabulary floats,
+    about 0.3 GB for a 1,500-token prompt of SmolLM2): measured here, a benchmark's process grew by 4 GB in
+    eight minutes under a 1 GB capacity."""
+
+    class BoundedRAMCache(llama_cpp.LlamaRAMCache):
+        @property
+        def cache_size(self) -> int:
+            return sum(state.llama_state_size + getattr(state.scores, "nbytes", 0)
+                       + getattr(state.input_ids, "nbytes", 0) for state in self.cache_state.values())
+
+    return BoundedRAMCache
+
+
 class LocalBackend:
     name = "local"
 
@@ -73,7 +89,7 @@ class LocalBackend:
                                        verbose=False)
         except (ValueError, RuntimeError) as e:
             raise LLMError(f"cannot load model {self.path}: {e}") from e
-        self.llm.set_cache(llama_cpp.LlamaRAMCache(capacity_bytes=CACHE_BYTES))
+        self.llm.set_cache(_bounded_cache(llama_cpp)(capacity_bytes=CACHE_BYTES))
         self._grammars: dict[str, object] = {}
         self._lock = threading.Lock()  # one llama context: one generation at a time
 
