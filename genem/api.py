@@ -21,8 +21,10 @@ def open_library(library: SkillLibrary | str | Path | bool | None) -> SkillLibra
 
 
 def default_strategy(backend: str) -> str:
-    """Copy-and-adapt for the small embedded model (and replays of it); whole programs for remote models."""
-    return "write" if backend == "openai" else "adapt"
+    """Whole programs for remote models; for the small embedded model (and the null baseline) both
+    value-choosing strategies, composition from the instruction's clauses and copy-and-adapt, the critic picking;
+    replays play transcripts recorded under copy-and-adapt."""
+    return {"openai": "write", "replay": "adapt"}.get(backend, "both")
 
 
 class GenEM:

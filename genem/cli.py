@@ -272,7 +272,7 @@ def bench(
                                  "retrieval (the labelled exception to leave-one-out)."),
     split: Optional[str] = typer.Option(None, "--split", help="generalize: dev or test (default both)."),
     cases: str = typer.Option("", "--cases", help="Only these behaviours or cases (comma-separated)."),
-    strategy: Optional[str] = typer.Option(None, "--strategy", help="adapt or write (default: adapt for local, "
+    strategy: Optional[str] = typer.Option(None, "--strategy", help="both, adapt, compose or write (default: both for local, "
                                            "write for openai; the null baseline always adapts)."),
 ) -> None:
     """Measure the paper's experiments so that they can fail: every figure beside the null baseline."""

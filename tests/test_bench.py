@@ -70,7 +70,7 @@ def test_study1_on_null_writes_the_three_outputs_and_marks_fallbacks(tmp_path):
     assert all(s.example not in ("nod", "follow") for s in e2e)  # leave-one-out
     assert all(s.dtw is not None and s.dtw > 0 for s in e2e)
     modular = [s for s in samples if s.mode == "modular"]
-    assert all(not s.executed and s.error for s in modular)  # the instruction agent gave nothing usable
+    assert all(s.fallback and not s.generated for s in modular)  # no agent gave anything usable
     report = (out / "report.md").read_text()
     assert "## Study 1" in report and "| nod |" in report
     assert (out / "study1_mobile_end-to-end.png").stat().st_size > 1000

@@ -49,13 +49,16 @@ def test_repair_loop_fixes_a_rejected_program():
     assert b.record.last.candidates[0].critique.missing == []
 
 
-def test_unparseable_answers_are_retried_then_reported():
+def test_unparseable_answers_are_retried_then_recorded_and_the_code_stage_goes_on():
     llm = Scripted({"instruction": ["", "still nothing"]})
     b = Session("mobile", llm).generate("Nod your head.")
-    assert not b.ok and b.record.last.error_kind == "llm"
     stage = b.record.last.stages["instruction"]
     assert [a.raw for a in stage.attempts] == ["", "still nothing"]
     assert "Human expression" in stage.error
+    assert b.record.last.h is None and b.record.last.r is None and "procedure" not in b.record.last.stages
+    # with no usable answer anywhere, the structure alone gives a program: the composed nod, values defaulted
+    assert b.ok and "nod(" in b.code
+    assert b.record.last.candidates[b.record.last.chosen].attempts[-1].stage.agent == "fallback"
 
 
 def test_answer_with_no_code_is_an_error_after_repairs():

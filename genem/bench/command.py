@@ -35,8 +35,8 @@ def bench(options: Options, out: Path, *, concurrency: int = 1, resume: bool = F
         raise BenchError(f"unknown suite {options.suite!r}; choose one of: {', '.join(SUITES)}")
     if options.backend not in BACKENDS or options.backend == "replay":
         raise BenchError(f"--backend must be one of: {', '.join(b for b in BACKENDS if b != 'replay')}")
-    if options.strategy not in (None, "adapt", "write"):
-        raise BenchError(f"--strategy must be adapt or write, not {options.strategy!r}")
+    if options.strategy not in (None, "both", "adapt", "compose", "write"):
+        raise BenchError(f"--strategy must be both, adapt, compose or write, not {options.strategy!r}")
     if options.samples < 1 or concurrency < 1:
         raise BenchError("--samples and --concurrency must be at least 1")
     for robot in options.robots:

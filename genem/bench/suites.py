@@ -91,7 +91,8 @@ class Engines:
             strategy = self.options.strategy if backend == self.options.backend else None
             llm = self.llm(backend)
             cache[key] = GenEM(robot, backend=llm, mode=mode, library=library or False,
-                               strategy=strategy or ("adapt" if backend == "null" else None))
+                               strategy=strategy or (("both" if self.options.strategy in (None, "write") else
+                                                      self.options.strategy) if backend == "null" else None))
         return cache[key]
 
 

@@ -27,6 +27,7 @@ class Candidate(BaseModel):
     index: int
     example: str | None = None  # the worked example adapted (or, when assembled, the assembled function's name)
     assembled: bool = False  # built from the procedure's steps (genem.pipeline.assemble)
+    composed: bool = False  # built from the instruction's clauses (genem.pipeline.compose)
     attempts: list[CodeAttempt] = Field(default_factory=list)
     code: str | None = None
     ok: bool = False

@@ -36,7 +36,7 @@ from genem.robots import load_robot
 from genem.robots.common import SOUNDS
 from genem.robots.description import RobotDescription, Skill
 
-STRATEGIES = ("adapt", "write")
+STRATEGIES = ("both", "adapt", "compose", "write")
 
 
 @dataclass
@@ -296,5 +296,21 @@ def assemble_task(instruction: str, procedure: RobotProcedure, robot: RobotDescr
     defaults, choices, pinned = _bind(code, defaults, choices, grounding)
     question = fill("adapt_question", instruction=instruction, procedure=procedure.r_exp)
     messages = _values_messages(instruction, procedure.r_exp, signature(code, name), defaults, question)
+    return _values_task(code, name, defaults, choices, messages, constrained=constrained, agent=agent,
+                        fallbacks=lambda values: [dict(defaults)], pinned=pinned)
+
+
+# --- compose ----------------------------------------------------------------------------------------------------
+
+
+def compose_task(instruction: str, procedure: RobotProcedure | None, name: str, code: str, defaults: dict,
+                 choices: dict[str, list[str]], pinned: dict, plan: list[str], *, constrained: bool = True,
+                 agent: str = "codegen") -> CodeTask:
+    """A program composed from the instruction's clauses (genem.pipeline.compose); the values it does not
+    state are chosen by the model as in copy-and-adapt."""
+    shown_plan = "\n".join(plan)
+    question = fill("adapt_question", instruction=instruction,
+                    procedure=procedure.r_exp if procedure else shown_plan)
+    messages = _values_messages(instruction, shown_plan, signature(code, name), defaults, question)
     return _values_task(code, name, defaults, choices, messages, constrained=constrained, agent=agent,
                         fallbacks=lambda values: [dict(defaults)], pinned=pinned)

@@ -15,8 +15,38 @@ class Critique(BaseModel):
     note: str
 
 
-def critique(result: RunResult | None, procedure_skills: list[str]) -> Critique:
-    """Did the skills the procedure names run, in that order? (An ordered-subsequence match on the trace.)"""
+def honoured(result: RunResult, grounding) -> tuple[int, int]:
+    """How many of the values the instruction states (genem.pipeline.grounding) show in the run's calls: words
+    said, colours lit, sounds played, counts, distances, angles and durations passed to a skill or motif."""
+    import math
+    import re
+
+    calls = result.trace
+    args = [c.get("args", {}) for c in calls]
+
+    def norm(t) -> str:
+        return " ".join(re.findall(r"[a-z0-9']+", str(t).lower()))
+
+    said = [norm(a.get("text", "")) for c, a in zip(calls, args) if c["skill"] == "say"]
+    lit = {a.get("color") for c, a in zip(calls, args) if "color" in a}
+    played = [a.get("sound") for c, a in zip(calls, args) if c["skill"] == "play_sound"]
+    numbers = [v for a in args for v in a.values() if isinstance(v, (int, float)) and not isinstance(v, bool)]
+    checks = [any(norm(s) in t for t in said) for s in grounding.speech]
+    checks += [c in lit for c in grounding.colours]
+    checks += [s in played for s in dict.fromkeys(grounding.sounds)]
+    for _action, n in grounding.counts:
+        same = [c["skill"] for c in calls]
+        checks.append(n in numbers or any(same.count(k) == n for k in set(same)))
+    checks += [any(abs(abs(v) - d) <= 0.05 for v in numbers) for d in grounding.distances_m]
+    checks += [any(abs(abs(v) - a) <= 1.0 or abs(abs(v) - math.radians(a)) <= 0.02 for v in numbers)
+               for a in grounding.angles_deg]
+    checks += [any(abs(v - s) <= 0.05 for v in numbers) for s in grounding.durations_s]
+    return sum(checks), len(checks)
+
+
+def critique(result: RunResult | None, procedure_skills: list[str], grounding=None) -> Critique:
+    """Did the skills the procedure names run, in that order? (An ordered-subsequence match on the trace.) And
+    do the run's calls carry what the instruction states (its grounding)?"""
     if result is None or not result.ok:
         why = result.error.message if result is not None and result.error else "did not run"
         return Critique(score=0.0, ran=False, matched=[], missing=procedure_skills, note=why)
@@ -33,6 +63,12 @@ def critique(result: RunResult | None, procedure_skills: list[str]) -> Critique:
     # a run that did something beats one that only waited
     acted = any(c["skill"] not in ("wait", "get_people", "nearest_person", "listen", "wait_for_person") for c in
                 result.trace)
-    score = 0.5 + 0.45 * coverage + (0.05 if acted else 0.0)
+    kept, stated = honoured(result, grounding) if grounding is not None else (0, 0)
+    if stated:
+        score = 0.5 + 0.2 * coverage + 0.25 * kept / stated + (0.05 if acted else 0.0)
+    else:
+        score = 0.5 + 0.45 * coverage + (0.05 if acted else 0.0)
     note = "all procedure steps ran in order" if not missing else f"not run in order: {', '.join(missing)}"
+    if stated:
+        note += f"; {kept}/{stated} stated values in the calls"
     return Critique(score=round(score, 4), ran=True, matched=matched, missing=missing, note=note)

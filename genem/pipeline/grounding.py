@@ -61,6 +61,7 @@ class Grounding(BaseModel):
     durations_s: list[float] = Field(default_factory=list)
     speech: list[str] = Field(default_factory=list)
     sounds: list[str] = Field(default_factory=list)  # the robot's sound names mentioned
+    brightness: list[float] = Field(default_factory=list)  # "half brightness", "at 30% brightness", "dimly"
     prohibited: list[str] = Field(default_factory=list)  # capability groups ruled out
 
     def empty(self) -> bool:
@@ -125,7 +126,24 @@ def _speech(text: str) -> list[str]:
             words = re.split(r",?\s+(?:and\s+)?then\b", words)[0].strip()
             if len(words.split()) >= 2:
                 out.append(words[0].upper() + words[1:] + ".")
+    if not out:  # speech acts named, not quoted: "wish them a happy birthday", "say goodbye", "apologise"
+        for pattern, words in SPEECH_ACTS:
+            m = re.search(pattern, low)
+            if m and not PARTICIPLE.search(low[max(0, m.start() - 20):m.start()]):
+                out.append(words(m) if callable(words) else words)
+                break
     return out
+
+
+# conventional words for speech acts an instruction names without quoting them
+SPEECH_ACTS = [
+    (r"\bwish\s+(?:them|him|her|everyone|the\s+\w+)\s+(?:a\s+|an\s+)?([a-z' ]+?)(?=[.,;!?]|\s+and\b|\s+then\b|$)",
+     lambda m: m.group(1).strip().capitalize() + "!"),
+    (r"\bsay\s+(?:a\s+)?(hello|hi|goodbye|good\s?bye|bye|sorry|thank\s+you|thanks|yes|no|good\s+night|"
+     r"good\s+morning|welcome)\b", lambda m: m.group(1).capitalize() + "!"),
+    (r"\bapologi[sz]e\b", "I am sorry."),
+    (r"\bthank\s+(?:them|him|her|the\s+\w+)\b", "Thank you!"),
+]
 
 
 def _prepare_numbers(text: str) -> str:
@@ -190,6 +208,13 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
     g.colours = sorted((c for c in COLORS if re.search(rf"\b{c}\b", t)), key=lambda c: t.index(c))
     hits = [(m.start(), m.group(1)) for m in re.finditer(rf"\b({'|'.join(SOUNDS)})s?\b", t)]
     g.sounds = [name for _, name in sorted(hits)]  # in the order said, repeats kept
+    for m in re.finditer(r"\b(half|full|low|(\d+(?:\.\d+)?)\s*(?:%|percent))\s+brightness\b|\b(dim|dimly|faint|faintly)\b",
+                         t):
+        word = m.group(1) or m.group(4)
+        value = {"half": 0.5, "full": 1.0, "low": 0.3, "dim": 0.3, "dimly": 0.3, "faint": 0.2,
+                 "faintly": 0.2}.get(word) if not m.group(2) else float(m.group(2)) / 100
+        if value is not None and 0.0 < value <= 1.0:
+            g.brightness.append(value)
     g.prohibited = sorted(_prohibited(t))
     if robot is not None:
         groups = {s.group for s in robot.skills}
@@ -199,11 +224,11 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
 
 def _prohibited(t: str) -> set[str]:
     out: set[str] = set()
-    words = re.findall(r"[a-z]+(?:'t)?", t)
+    words = re.findall(r"[a-z]+(?:'t)?|[.,;!?]", t)
     for i, w in enumerate(words):
         if w in NEGATIONS or (w == "t" and i and words[i - 1] in ("don", "can", "won")):
             for v in words[i + 1:i + 6]:
-                if v in ("then", "but", "so", "while", "instead"):
+                if v in ("then", "but", "so", "while", "instead", ".", ",", ";", "!", "?"):
                     break
                 out.update(GROUP_OF.get(v, []))
     if SILENT.search(t):
@@ -292,6 +317,8 @@ def bind(g: Grounding, tree, defaults: dict, choices: dict[str, list[str]],
                 n = g.counts[0][1]
             if n is not None:
                 fixed[p] = n
+        elif isinstance(default, float) and ("brightness" in names or "brightness" in p) and len(g.brightness) == 1:
+            fixed[p] = g.brightness[0]
         elif isinstance(default, float) and (names & {"seconds", "duration"} or _SECONDS_NAMES.search(p)) \
                 and len(g.durations_s) == 1 and (set(args) & _SECONDS_ARGS or _SECONDS_NAMES.search(p)
                                                  or names & {"seconds"}):

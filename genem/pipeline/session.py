@@ -24,6 +24,8 @@ from genem.pipeline.behaviour import (Behaviour, BehaviourRecord, Candidate, Cod
 from genem.pipeline.codegen import CodeTask
 from genem.pipeline.critic import critique
 from genem.pipeline.edits import Edit, EditError, EditPlan, apply_edits, learned_uses
+from genem.pipeline.assemble import behaviour_name
+from genem.pipeline.compose import Composer
 from genem.pipeline.grounding import Grounding, ground
 from genem.pipeline.examples import Example, RobotExample, load_examples
 from genem.pipeline.grammars import code_grammar, instruction_grammar, procedure_grammar
@@ -157,6 +159,7 @@ class Session:
         self.learned_code = self.learned_code + [c for c in motif_code(self.robot.name) if c.name not in own]
         self.motif_index = MotifIndex(self.motifs)
         self.motif_uses = learned_uses(self.learned_code, self.robot)
+        self.composer = Composer(self.robot, self.motifs, self.motif_uses)
         self.notes = ("\n" + self.preferences.prompt_text()) if self.preferences and self.preferences.list() else ""
         bank = [e for e in (self.examples or load_examples()) if self.robot.name in e.robots]
         self.by_instruction = ExampleIndex(bank)
@@ -244,7 +247,7 @@ class Session:
         refused = set(prev.refused)
         chosen = prev.candidates[prev.chosen] if prev.chosen is not None else None
         example = self._adapted_example(record, prev, chosen)
-        if self.strategy == "adapt" and example is not None:
+        if self.strategy != "write" and example is not None:
             cand, result = self._revise_adapted(rnd, prev, record, example, plan.redo, text, change, r, refused)
         else:
             examples = self.by_robot.rank([(record.instruction, 1.0), (text, 1.0)], 2, set(self.exclude))
@@ -334,28 +337,34 @@ class Session:
         if self.mode == "modular":
             ex = self.by_instruction.rank(text, self.k, exclude)
             rnd.retrieved["instruction"] = [e.name for e in ex]
-            h, rnd.stages["instruction"] = instruction.run(self.llm, text, ex, constrained=self.constrained,
-                                                          notes=self.notes, seed=self._seed,
-                                                          temperature=self._temperature)
-            rnd.h = h.model_dump()
-            on_stage("instruction", rnd)
-            ex = self.by_robot.rank([(text, 1.0), (h.h_exp, H_WEIGHT)], self.k, exclude)
-            rnd.retrieved["procedure"] = [e.name for e in ex]
-            offered = self.learned_index.rank(f"{text} {h.h_exp}", self.skill_budget)
-            rnd.retrieved["learned"] = [s.name for s in offered]
-            motifs = self.motif_index.rank(f"{text} {h.h_exp}", self.motif_budget, refused, self.motif_uses)
-            rnd.retrieved["motifs"] = [m.name for m in motifs]
-            names = [n for n in self.robot.skill_names if n not in refused]
-            r, rnd.stages["procedure"] = procedure.run(self.llm, text, h, self.robot, ex,
-                                                       skill_names=names + [m.name for m in motifs]
-                                                       + [s.name for s in offered],
-                                                       capabilities=capabilities(self.robot, offered, motifs,
-                                                                                 refused),
-                                                       constrained=self.constrained, notes=self.notes,
-                                                       seed=self._seed, temperature=self._temperature)
-            rnd.r = r.model_dump()
-            on_stage("procedure", rnd)
-            query = [(text, 1.0), (h.h_exp, H_WEIGHT), (r.r_exp, R_WEIGHT)]
+            try:
+                h, rnd.stages["instruction"] = instruction.run(self.llm, text, ex, constrained=self.constrained,
+                                                              notes=self.notes, seed=self._seed,
+                                                              temperature=self._temperature)
+            except StageFailed as e:  # recorded; the code stage goes on from the instruction alone
+                rnd.stages["instruction"] = e.record
+            if h is not None:
+                rnd.h = h.model_dump()
+                on_stage("instruction", rnd)
+                ex = self.by_robot.rank([(text, 1.0), (h.h_exp, H_WEIGHT)], self.k, exclude)
+                rnd.retrieved["procedure"] = [e.name for e in ex]
+                offered = self.learned_index.rank(f"{text} {h.h_exp}", self.skill_budget)
+                rnd.retrieved["learned"] = [s.name for s in offered]
+                motifs = self.motif_index.rank(f"{text} {h.h_exp}", self.motif_budget, refused, self.motif_uses)
+                rnd.retrieved["motifs"] = [m.name for m in motifs]
+                names = [n for n in self.robot.skill_names if n not in refused]
+                try:
+                    r, rnd.stages["procedure"] = procedure.run(
+                        self.llm, text, h, self.robot, ex, skill_names=names + [m.name for m in motifs]
+                        + [s.name for s in offered], capabilities=capabilities(self.robot, offered, motifs, refused),
+                        constrained=self.constrained, notes=self.notes, seed=self._seed,
+                        temperature=self._temperature)
+                except StageFailed as e:
+                    rnd.stages["procedure"] = e.record
+            if r is not None:
+                rnd.r = r.model_dump()
+                on_stage("procedure", rnd)
+            query = [(text, 1.0)] + ([(h.h_exp, H_WEIGHT)] if h else []) + ([(r.r_exp, R_WEIGHT)] if r else [])
         else:
             query = [(text, 1.0)]
         pool = max(self.samples, 2)
@@ -367,23 +376,33 @@ class Session:
         wanted = r.skills if r is not None else []
         # copy-and-adapt never calls a learned skill or motif the procedure chose: assemble a candidate from the
         # steps too
-        learned_named = [s for s in [*self.learned, *motifs] if s.name in wanted] \
-            if self.strategy == "adapt" else []
+        values_based = self.strategy in ("adapt", "compose", "both")
+        learned_named = [s for s in [*self.learned, *motifs] if s.name in wanted] if values_based else []
+        kinds = ["adapt"] * (self.samples if self.strategy != "compose" else 0)
+        kinds += ["assembled"] if learned_named else []
+        composed = self._compose(text, refused) if self.strategy in ("compose", "both") else None
+        kinds += ["composed"] if composed is not None else []
+        if not kinds:  # compose found no clause to act on: copy-and-adapt after all
+            kinds = ["adapt"]
         best: tuple[float, int, RunResult | None] | None = None
-        for i in range(self.samples + (1 if learned_named else 0)):
-            assembled = i == self.samples
-            task = codegen.assemble_task(text, r, self.robot, [s.as_skill() for s in self.learned] + self.motifs,
-                                         constrained=self.constrained, exclude=tuple(self.exclude),
-                                         grounding=grounding, expose=frozenset(m.name for m in self.motifs)
-                                         ) if assembled else \
-                self._task(text, h, r, code_examples, i, grounding, refused)
+        for i, kind in enumerate(kinds):
+            assembled = kind == "assembled"
+            if kind == "composed":
+                task = codegen.compose_task(text, r, *composed, constrained=self.constrained,
+                                            agent="end_to_end" if self.mode == "end-to-end" else "codegen")
+            elif assembled:
+                task = codegen.assemble_task(text, r, self.robot, [s.as_skill() for s in self.learned] + self.motifs,
+                                             constrained=self.constrained, exclude=tuple(self.exclude),
+                                             grounding=grounding, expose=frozenset(m.name for m in self.motifs))
+            else:
+                task = self._task(text, h, r, code_examples, i, grounding, refused)
             try:
                 cand, result = self._candidate(i, task, scenario, seed=self._seed * 1000 + i, refused=refused)
             except StageFailed as e:  # this candidate's answers were unusable; others may still work
                 cand, result = Candidate(index=i, example=task.example,
                                          attempts=[CodeAttempt(code=None, stage=e.record)]), None
-            cand.assembled = assembled
-            cand.critique = critique(result, wanted)
+            cand.assembled, cand.composed = assembled, kind == "composed"
+            cand.critique = critique(result, wanted, grounding)
             rnd.candidates.append(cand)
             if best is None or cand.critique.score > best[0]:
                 best = (cand.critique.score, i, result)
@@ -407,7 +426,7 @@ class Session:
 
     def _task(self, text, h, r, examples: list[Example], i: int, grounding: Grounding | None = None,
               refused: set[str] | frozenset[str] = frozenset()) -> CodeTask:
-        if self.strategy == "adapt":
+        if self.strategy != "write":
             example = examples[i % len(examples)]
             code = self._without(example.robots[self.robot.name].code, example.name, refused)
             if self.mode == "end-to-end":
@@ -422,6 +441,15 @@ class Session:
         messages = codegen.write_messages(text, h, r, self.robot, examples[:2], api=api_listing(self.robot, offered))
         return codegen.write_task(messages, self.robot, learned=[s.as_skill() for s in offered],
                                   constrained=self.constrained)
+
+    def _compose(self, text: str, refused: set[str]):
+        """The compose strategy's program for ``text`` (genem.pipeline.compose), or None if no clause acts."""
+        allowed = {m.name for m in self.composer.motifs if m.name not in refused
+                   and not (self.motif_uses.get(m.name, set()) & refused)}
+        name = behaviour_name(text, self.robot, {s.name for s in self.composer.motifs}
+                              | {e.name for e in self.by_robot.examples})
+        made = self.composer.compose(text, allowed, name)
+        return None if made is None else (name, *made)
 
     def _callable(self, code: str) -> list:
         """The learned skills and motifs a program can call: all but those it defines itself (its own function of

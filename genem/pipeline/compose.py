@@ -1,0 +1,263 @@
+"""The compose strategy: a program built from the instruction's own clauses, one expressive motif per clause.
+
+Each imperative clause of the instruction ("Flash your lights yellow twice", "then turn left 90 degrees") is
+matched to the robot's most relevant motif (BM25 over the motifs' names and docstring lines, among those the
+instruction does not rule out); the clause's grounding (genem.pipeline.grounding) fills that motif's parameters,
+and the model chooses the rest under the typed grammar, as in copy-and-adapt. Clauses that describe the situation
+("A person walks past you") are not actions and are skipped. The program is one call per clause, in order.
+"""
+
+from __future__ import annotations
+
+import ast
+import re
+
+from genem.pipeline.grounding import Grounding, bind, ground
+from genem.pipeline.retrieval import TextIndex
+from genem.robots.common import SOUNDS
+from genem.robots.description import RobotDescription, Skill
+
+# a clause that starts like this describes the situation rather than asking for an action
+_DESCRIPTIVE = re.compile(r"^(?:a|an|the|someone|somebody|some|they|he|she|it|there|this|that|these|those|your|my|"
+                          r"his|her|their|people|everyone|nobody|when|if|while|as|you\s+(?:are|were|have|cannot|"
+                          r"can't|can|need|must|know|see|hear|made|make))\b")
+_SPLIT = re.compile(r"(?:,\s*(?:and\s+)?(?:then\s+)?|\s+and\s+then\s+|\s+then\s+|\s+before\s+|\s+while\s+|"
+                    r"\s+after\s+that\s+|\s+followed\s+by\s+)", re.IGNORECASE)
+_SENTENCE = re.compile(r"[.;!?:]+(?:\s+|$)")
+# a clause that starts like this modifies another one ("keeping your lights off", "one second apart")
+_MODIFIER = re.compile(r"^(?:no|not|nothing|none|without|with|keeping|keep\s+\w+\s+off|facing|each|every|all|"
+                       r"for|in|on|but|so|until|twice|once|instead|starting|ending|finish(?:ing)?\s+where|"
+                       r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten|half|a)\s+(?:\w+\s+)?"
+                       r"(?:apart|each|times|seconds?|metres?|meters?|degrees?)\b)\b")
+# a clause that starts like this has lost its verb ("look down, then up at the ceiling"): it takes the verb of
+# the clause before it
+_ELLIPTIC = re.compile(r"^(?:up|down|left|right|forward|back|backwards|ahead|around|at|to|into|a|an|the|one|two|"
+                       r"three|four|five|another)\b")
+# words that stand for a kind of value in an instruction: the query names the kind, so motifs with such a
+# parameter match ("purple" -> color, "'lunch is ready'" -> say text words)
+_UNIT_WORDS = {"m": "metres distance", "deg": "degrees turn", "s": "seconds"}
+MIN_SCORE = 0.5  # BM25 score below which a clause names no motif
+KIND_BONUS = 2.0  # per kind of stated value (colour, count, distance...) the motif has (or lacks) a parameter for
+
+
+def clauses(instruction: str) -> list[tuple[str, bool]]:
+    """The instruction's clauses, in order, quoted words kept whole, each with whether its sentence asks for
+    an action (a sentence that opens by describing the situation does not)."""
+    protected = []
+
+    def keep(m: re.Match) -> str:
+        protected.append(m.group(0))
+        return f"QUOTED{len(protected) - 1}X"
+
+    text = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', keep, instruction)
+    out = []
+    for sentence in _SENTENCE.split(text):
+        parts = [p.strip(" ,.") for p in _SPLIT.split(sentence) if p and p.strip(" ,.")]
+        if not parts:
+            continue
+        acting = imperative(parts[0])
+        out += [(re.sub(r"QUOTED(\d+)X", lambda m: protected[int(m.group(1))], p), acting) for p in parts]
+    return out
+
+
+def imperative(clause: str) -> bool:
+    return not _DESCRIPTIVE.match(clause.strip().lower())
+
+
+def query(clause: str) -> str:
+    """The clause as a motif query: quoted words become 'say text', colours 'color', numbers with units the
+    kind of value."""
+    from genem.robots.common import COLORS
+
+    q = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', " say text words ", clause)
+    g = ground(clause)
+    extra = []
+    if g.colours:
+        extra.append("color light")
+    if g.counts:
+        extra.append("times")
+    for kind, values in (("m", g.distances_m), ("deg", g.angles_deg), ("s", g.durations_s)):
+        if values:
+            extra.append(_UNIT_WORDS[kind])
+    q = re.sub(rf"\b({'|'.join(COLORS)})\b", " ", q, flags=re.IGNORECASE)
+    return f"{q} {' '.join(extra)}"
+
+
+class Composer:
+    """Matches clauses to a robot's motifs."""
+
+    def __init__(self, robot: RobotDescription, motifs: list[Skill], uses: dict[str, set[str]] | None = None):
+        """``uses``: the robot skills each motif calls (their groups' everyday words are indexed with it)."""
+        self.robot = robot
+        own = [s for s in robot.skills if s.group != "perception"
+               and not any(p.type == "person" and p.required for p in s.params)]
+        self.motifs = [*motifs, *own]
+        group_of = {s.name: s.group for s in robot.skills}
+        words = robot.group_words or {}
+
+        def text(m: Skill) -> str:
+            called = (uses or {}).get(m.name, set()) if m.group == "motif" else {m.name}
+            groups = {group_of.get(c) for c in called}
+            params = " ".join(p.name.replace("_", " ") for p in m.params)
+            name = m.name.replace("_", " ")
+            return f"{name} {name} {m.doc} {params} " + " ".join(words.get(g, "") for g in groups if g)
+
+        self.index = TextIndex(text(m) for m in self.motifs) if self.motifs else None
+
+    def pick(self, clause: str, allowed: set[str]) -> Skill | None:
+        if self.index is None:
+            return None
+        raw = self.index.scores(query(clause), ignore=("not",))
+        kinds = _stated_kinds(ground(clause, self.robot))
+        # a stated value needs a home: a motif with a parameter for each kind of value the clause states ranks up
+        scores = [r + KIND_BONUS * (len(kinds & _param_kinds(m)) - len(kinds - _param_kinds(m) - {"count"}))
+                  if r > 0 else 0.0 for r, m in zip(raw, self.motifs)]
+        order = sorted((i for i, m in enumerate(self.motifs) if m.name in allowed), key=lambda i: (-scores[i], i))
+        if not order or scores[order[0]] < MIN_SCORE:
+            return None
+        return self.motifs[order[0]]
+
+    def plan(self, instruction: str, allowed: set[str]) -> list[tuple[str, Skill, Grounding]]:
+        """(clause, motif, the clause's grounding) for every imperative clause that names a motif."""
+        steps = []
+        verb = ""
+        for clause, acting in clauses(instruction):
+            if not acting:
+                continue
+            if _MODIFIER.match(clause.lower()):  # "one second apart": it qualifies the step before
+                if steps:
+                    last_clause, last_motif, last_g = steps[-1]
+                    merged = ground(f"{last_clause}, {clause}", self.robot)
+                    if last_g.speech and not merged.speech:  # "'hola', and nothing else"
+                        merged = merged.model_copy(update={"speech": last_g.speech})
+                    steps[-1] = (last_clause, last_motif, merged)
+                continue
+            if _ELLIPTIC.match(clause.lower()) and verb:
+                clause = f"{verb} {clause}"
+            verb = clause.split()[0] if clause.split() else verb
+            g = ground(clause, self.robot)
+            quoted = re.fullmatch(r"""\s*(?:and\s+)?['"\u201c\u2018](.+)['"\u201d\u2019]\s*""", clause)
+            if quoted and steps and any(p.name == "text" for p in steps[-1][1].params):
+                g = g.model_copy(update={"speech": [quoted.group(1).strip()]})  # "say 'a', then 'b'"
+                steps.append((clause, steps[-1][1], g))
+                continue
+            motif = self.pick(clause, allowed)
+            if motif is not None:
+                steps.append((clause, motif, g))
+        return steps
+
+    @staticmethod
+    def _addresses_someone(steps) -> bool:
+        first = steps[0][1].name
+        if first in ("turn_to_person", "approach_person", "watch_person", "look_at_person", "listen_and_nod"):
+            return False
+        return any(re.search(r"\b(?:them|him|her|person|someone|somebody|everyone|visitor|child|they)\b",
+                             clause.lower()) for clause, _, _ in steps)
+
+    def compose(self, instruction: str, allowed: set[str], name: str
+                ) -> tuple[str, dict, dict[str, list[str]], dict, list[str]] | None:
+        """(source, defaults, choices, pinned values, the plan as procedure lines), or None if no clause names
+        a motif."""
+        steps = self.plan(instruction, allowed)
+        if not steps:
+            return None
+        defaults: dict = {}
+        choices: dict[str, list[str]] = {}
+        pinned: dict = {}
+        types: dict[str, str] = {}
+        body, lines = [], []
+        for i, (clause, motif, g) in enumerate(steps, start=1):
+            keys = {}
+            for p in motif.params:
+                if p.type == "person" or (motif.group != "motif" and not p.required
+                                          and p.name not in ("color", "sound", "text", "pattern", "duration")):
+                    continue  # a skill's optional details stay at their defaults
+                key = f"{motif.name}_{p.name}"
+                n = 2
+                while key in defaults:
+                    key = f"{motif.name}_{p.name}_{n}"
+                    n += 1
+                keys[p.name] = key
+                defaults[key] = p.default if p.default is not None else _start_value(p)
+                types[key] = {"float": "float", "int": "int", "bool": "bool"}.get(p.type, "str")
+                if p.choices:
+                    choices[key] = list(p.choices)
+            call = f"{motif.name}({', '.join(f'{p}={k}' for p, k in keys.items())})"
+            step_defaults = {k: defaults[k] for k in keys.values()}
+            fixed, narrowed, _ = bind(g, ast.parse(call), step_defaults, {k: choices[k] for k in keys.values()
+                                                                          if k in choices}, SOUNDS)
+            pinned.update(fixed)
+            choices.update(narrowed)
+            text = re.sub(r'["\\]', "'", clause)
+            body.append(f"    # {i}. {text}")
+            counted = any(p.name in ("times", "turns") for p in motif.params)
+            if g.counts and not counted:  # "play the alert sound three times": the call, repeated
+                key = f"{motif.name}_repeats"
+                while key in defaults:
+                    key += "_"
+                defaults[key] = pinned[key] = int(g.counts[0][1])
+                types[key] = "int"
+                body += [f"    for i in range({key}):", f"        {call}"]
+            else:
+                body.append(f"    {call}")
+            lines.append(f"{i}. {clause} (`{motif.name}`).")
+        defaults.update(pinned)
+        if self._addresses_someone(steps) and "turn_to_person" in allowed:
+            # acting towards a person: wait until they are near, and face them, first
+            body[:0] = ["    # 0. wait until the person is near, then face them",
+                        "    wait_for_person(max_distance=3.0, timeout=10.0)", "    turn_to_person()"]
+            lines.insert(0, "0. Wait for the person to come near and face them (`wait_for_person`, "
+                            "`turn_to_person`).")
+        signature = ", ".join(f"{k}: {types[k]} = {v!r}" for k, v in defaults.items())
+        doc = re.sub(r'["\\]', "'", instruction.strip().splitlines()[0])[:150]
+        source = "\n".join([f"def {name}({signature}):", f'    """{doc}"""', *body, ""])
+        return source, defaults, choices, pinned, lines
+
+
+def _stated_kinds(g: Grounding) -> set[str]:
+    kinds = set()
+    for kind, present in (("color", g.colours), ("count", g.counts), ("distance", g.distances_m),
+                          ("angle", g.angles_deg), ("duration", g.durations_s), ("text", g.speech),
+                          ("sound", g.sounds), ("side", [d for d in g.directions if d in ("left", "right")])):
+        if present:
+            kinds.add(kind)
+    return kinds
+
+
+def _param_kinds(m: Skill) -> set[str]:
+    kinds = set()
+    for p in m.params:
+        n = p.name
+        if n in ("color", "colour"):
+            kinds.add("color")
+        elif n in ("times", "turns") or n.endswith("_times"):
+            kinds.add("count")
+        elif n in ("metres", "distance"):
+            kinds.add("distance")
+        elif n in ("degrees", "angle"):
+            kinds.add("angle")
+        elif n in ("seconds", "duration"):
+            kinds.add("duration")
+        elif n == "text":
+            kinds.add("text")
+        elif n == "sound":
+            kinds.add("sound")
+        elif n == "side":
+            kinds.add("side")
+    return kinds
+
+
+def _start_value(p):
+    if p.choices:
+        return p.choices[0]
+    if p.type == "str":
+        return "Hello."
+    if p.type == "bool":
+        return False
+    lo = p.min if p.min is not None else 0.0
+    hi = p.max if p.max is not None else lo + 1.0
+    value = 0.0 if lo <= 0.0 <= hi else (lo + hi) / 2
+    return int(round(value)) if p.type == "int" else float(value)
+
+
+__all__ = ["Composer", "clauses", "imperative", "query"]

@@ -1,0 +1,97 @@
+"""Grounding (what an instruction states outright), its binding into parameters, and composition from clauses."""
+
+from __future__ import annotations
+
+import ast
+
+import pytest
+
+from genem.pipeline.compose import Composer, clauses
+from genem.pipeline.edits import learned_uses
+from genem.pipeline.grounding import bind, ground
+from genem.robots import load_robot
+from genem.robots.common import SOUNDS
+from genem.robots.motifs import motif_code, motif_skills
+
+MOBILE = load_robot("mobile")
+
+
+@pytest.mark.parametrize("text, field, value", [
+    ("Nod three times.", "counts", [("nod", 3)]),
+    ("Flash your lights yellow twice.", "counts", [("blink", 2)]),
+    ("Beep five times, one second apart.", "durations_s", [1.0]),
+    ("Drive forward one and a half metres", "distances_m", [1.5]),
+    ("Drive 60 centimetres forward", "distances_m", [0.6]),
+    ("Turn right a quarter turn", "angles_deg", [90.0]),
+    ("Spin all the way around", "angles_deg", [360.0]),
+    ("Turn left ninety degrees", "directions", ["left"]),
+    ("Glow blue for three seconds", "colours", ["blue"]),
+    ("Say 'lunch is ready'", "speech", ["lunch is ready"]),
+    ("Tell them the meeting starts at noon.", "speech", ["The meeting starts at noon."]),
+    ("Play a beep, then a chime, then one more beep.", "sounds", ["beep", "chime", "beep"]),
+])
+def test_reads_what_is_stated(text, field, value):
+    assert getattr(ground(text, MOBILE), field) == value
+
+
+@pytest.mark.parametrize("text, prohibited", [
+    ("Acknowledge a person walking by. You cannot speak.", ["speech"]),
+    ("Greet them without moving your head", ["head"]),
+    ("Wave at them but stay silent", ["sound", "speech"]),
+    ("No lights, please. Say hello.", ["light"]),
+    ("Play the alert sound three times while standing completely still.", ["base", "head"]),
+    ('Respond to a person saying, "Come here. You cannot speak."', ["speech"]),
+    ("Do not distract them, and keep out of their way.", []),
+    ("You made a mistake that you cannot recover from.", []),
+])
+def test_reads_prohibitions(text, prohibited):
+    assert ground(text, MOBILE).prohibited == prohibited
+
+
+def test_a_persons_words_are_not_the_robots():
+    assert ground('Respond to a person saying, "Come here."', MOBILE).speech == []
+    assert ground("Once they stop, nod", MOBILE).counts == []
+
+
+def test_prohibited_groups_refuse_their_skills():
+    refused = ground("You cannot speak.", MOBILE).refused(MOBILE)
+    assert refused == {"say"}
+
+
+def test_binding_puts_stated_values_into_the_parameters_they_feed():
+    code = ('def b(c: str = "red", n: int = 1, words: str = "hi", d: float = 0.2):\n    """b."""\n'
+            '    for i in range(n):\n        set_light(color=c)\n    say(text=words)\n    move_forward(distance=d)\n')
+    g = ground("Blink green three times, say 'on my way' and drive backwards two metres", MOBILE)
+    fixed, _, notes = bind(g, ast.parse(code), {"c": "red", "n": 1, "words": "hi", "d": 0.2},
+                           {"c": ["red", "green"]}, SOUNDS)
+    assert fixed == {"c": "green", "n": 3, "words": "on my way", "d": -2.0}
+    assert len(notes) == 4
+
+
+def test_clauses_keep_quotes_whole_and_mark_descriptions():
+    parts = clauses("A person waves at you. Say 'hello, then goodbye', then nod twice.")
+    assert parts == [("A person waves at you", False), ("Say 'hello, then goodbye'", True), ("nod twice", True)]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_composer_picks_motifs_whose_parameters_take_the_stated_values(robot):
+    desc = load_robot(robot)
+    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
+    allowed = {m.name for m in composer.motifs}
+    plan = composer.plan("Drive 60 centimetres forward, then turn 45 degrees to your left.", allowed)
+    assert [m.name for _, m, _ in plan] == ["drive_forward", "turn"]
+    source, defaults, _, pinned, lines = composer.compose("Blink yellow twice.", allowed, "blink_twice")
+    assert pinned == {"blink_light_color": "yellow", "blink_light_times": 2} and "`blink_light`" in lines[0]
+
+
+def test_composed_program_runs_and_shows_the_stated_values():
+    from genem.bench.predicates import evaluate
+    from genem.execution import run_program
+
+    composer = Composer(MOBILE, motif_skills("mobile"), learned_uses(motif_code("mobile"), MOBILE))
+    source, *_ = composer.compose("Blink purple four times, then turn right 90 degrees.",
+                                  {m.name for m in composer.motifs}, "b")
+    result = run_program(source, "mobile", "empty", name="b", learned=motif_code("mobile"))
+    verdict = evaluate(result, [{"is": "light_flashes", "color": "purple", "count": 4},
+                                {"is": "turns", "angle_deg": -90}])
+    assert verdict.passed, verdict
