@@ -244,7 +244,9 @@ class Session:
                                                        notes=self.notes, seed=self._seed,
                                                        temperature=self._temperature)
         rnd.h, rnd.r = prev.h, (r.model_dump() if r else None)
-        refused = set(prev.refused)
+        said = ground(text, self.robot)  # feedback states values and prohibitions too ("use blue", "no sounds")
+        rnd.grounding = said.model_dump()
+        refused = set(prev.refused)  # (a prohibition in feedback is carried out as a `remove` edit)
         chosen = prev.candidates[prev.chosen] if prev.chosen is not None else None
         example = self._adapted_example(record, prev, chosen)
         if self.strategy != "write" and example is not None:
@@ -297,7 +299,7 @@ class Session:
             current = validate(prev.code, self.robot, name=example.name, learned=signatures).params
             task = codegen.adapt_task(f"{record.instruction} ({text})", r, example, self.robot,
                                       constrained=self.constrained, revise=(current, change), code=prev.code,
-                                      learned=signatures)
+                                      learned=signatures, grounding=ground(text, self.robot))
             cand, result = self._candidate(0, task, scenario, seed=seed, refused=refused)
         return cand, result
 
