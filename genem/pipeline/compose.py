@@ -186,6 +186,8 @@ class Composer:
             step_defaults = {k: defaults[k] for k in keys.values()}
             fixed, narrowed, _ = bind(g, ast.parse(call), step_defaults, {k: choices[k] for k in keys.values()
                                                                           if k in choices}, SOUNDS)
+            params = {keys[p.name]: p for p in motif.params if p.name in keys}
+            fixed = {k: v for k, v in fixed.items() if _in_range(params.get(k), v)}  # no value the motif refuses
             pinned.update(fixed)
             choices.update(narrowed)
             text = re.sub(r'["\\]', "'", clause)
@@ -245,6 +247,12 @@ def _param_kinds(m: Skill) -> set[str]:
         elif n == "side":
             kinds.add("side")
     return kinds
+
+
+def _in_range(p, value) -> bool:
+    if p is None or isinstance(value, (str, bool)):
+        return True
+    return (p.min is None or value >= p.min) and (p.max is None or value <= p.max)
 
 
 def _start_value(p):

@@ -137,7 +137,11 @@ class Session:
     examples: list[Example] | None = None
     library: SkillLibrary | None = None  # learned skills offered to the agents and callable by the code
     skill_budget: int = 5  # at most this many learned skills in a prompt: the most relevant ones
-    motif_budget: int = 6  # at most this many motifs in the procedure prompt: the most relevant ones
+    # motifs offered to the procedure agent (the most relevant ones). 0 by default: measured with the 135M model,
+    # they lengthened the procedure prompt (1,106 -> 1,399 tokens) and an assembled candidate cost a 36 s values
+    # call, while the model named none of them in its procedures; composition from the instruction's clauses
+    # (compose) uses them instead. A capable model can be given some with Session(motif_budget=k).
+    motif_budget: int = 0
     preferences: Preferences | None = None  # the user's remembered preferences, told to every agent
 
     def __post_init__(self) -> None:
