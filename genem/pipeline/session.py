@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from genem.execution import Limits, ProgramRejected, run_program, validate
 from genem.execution.errors import ProgramError
 from genem.execution.runner import RunResult
-from genem.llm.base import LLM, Message
+from genem.llm.base import LLM, LLMError, Message
 from genem.pipeline import codegen, end_to_end, instruction, procedure
 from genem.pipeline import feedback as feedback_agent
 from genem.pipeline.agent import StageFailed, StageRecord, ask
@@ -111,6 +111,12 @@ class LearnedIndex:
 
 
 
+
+
+def _backend_failed(e: StageFailed) -> bool:
+    """Whether the backend failed (unreachable server, missing model) rather than answered unusably: that
+    ends the round with the backend's message instead of being worked around."""
+    return isinstance(e.__cause__, LLMError)
 
 
 def check_instruction(text: str) -> str:
@@ -348,6 +354,8 @@ class Session:
                                                               notes=self.notes, seed=self._seed,
                                                               temperature=self._temperature)
             except StageFailed as e:  # recorded; the code stage goes on from the instruction alone
+                if _backend_failed(e):
+                    raise
                 rnd.stages["instruction"] = e.record
             if h is not None:
                 rnd.h = h.model_dump()
@@ -366,6 +374,8 @@ class Session:
                         constrained=self.constrained, notes=self.notes, seed=self._seed,
                         temperature=self._temperature)
                 except StageFailed as e:
+                    if _backend_failed(e):
+                        raise
                     rnd.stages["procedure"] = e.record
             if r is not None:
                 rnd.r = r.model_dump()
@@ -405,6 +415,8 @@ class Session:
             try:
                 cand, result = self._candidate(i, task, scenario, seed=self._seed * 1000 + i, refused=refused)
             except StageFailed as e:  # this candidate's answers were unusable; others may still work
+                if _backend_failed(e):
+                    raise
                 cand, result = Candidate(index=i, example=task.example,
                                          attempts=[CodeAttempt(code=None, stage=e.record)]), None
             cand.assembled, cand.composed = assembled, kind == "composed"
