@@ -126,6 +126,14 @@ def test_table4_rows_per_kind_and_phrasing(tmp_path, scripted):
     assert "Table 4" in (tmp_path / "t4" / "report.md").read_text()
 
 
+def test_table3_counts_learned_skills_and_leaves_the_behaviour_out(tmp_path, scripted):
+    report = bench(Options(suite="table3", cases=("confusion",)), tmp_path / "t3")
+    ours = next(s for s in report.samples if s.backend == "local")
+    assert ours.robot == "quadruped" and "learned_called" in ours.extra
+    assert ours.example != "express_confusion"  # its own worked example is left out
+    assert "Table 3" in (tmp_path / "t3" / "report.md").read_text()
+
+
 def test_leave_one_out_reaches_every_retrieval():
     session = Session("mobile", Scripted(), exclude=("nod",))
     b = session.generate("Nod your head.", scenario="empty")
