@@ -168,7 +168,9 @@ def test_green_feedback_recorded_from_the_real_model_inserts_the_light_before_th
     assert b.record.last.plan["redo"] == "code" and not b.record.last.edits
     after = replay("mobile_nod_feedback_green", "mobile").feedback(b, "Blink the light green before you nod.")
     rnd = after.record.last
-    assert rnd.plan["redo"] == "procedure" and rnd.edits and rnd.edits[0].startswith("insert set_light(")
+    # the edit inserts a light: the skill, or (as recorded) the blink_light motif, which lights the strip
+    assert rnd.plan["redo"] == "procedure" and rnd.edits and rnd.edits[0].startswith(("insert set_light(",
+                                                                                     "insert blink_light("))
     calls = [c["skill"] for c in after.result.trace]
     assert calls.index("set_light") < calls.index("tilt_head")
 
