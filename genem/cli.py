@@ -188,8 +188,9 @@ def generate(
     replay: Optional[Path] = typer.Option(None, "--replay", help="Transcript to play back (backend replay)."),
     record: Optional[Path] = typer.Option(None, "--record", help="Write every LLM call to this transcript."),
     mode: str = typer.Option("modular", "--mode", help="modular (the four agents) or end-to-end (one call)."),
-    strategy: Optional[str] = typer.Option(None, "--strategy", help="adapt (copy-and-adapt) or write (whole "
-                                           "programs); default: adapt for local, write for openai."),
+    strategy: Optional[str] = typer.Option(None, "--strategy", help="both (compose + adapt, the critic picks), "
+                                           "adapt (copy-and-adapt), compose (from the instruction's clauses) or "
+                                           "write (whole programs); default: both for local, write for openai."),
     samples: int = typer.Option(1, "--samples", "-n", help="Candidates to generate; the critic keeps the best."),
     max_repairs: int = typer.Option(3, "--max-repairs", help="Repair attempts after a rejected program."),
     out: Path = typer.Option(Path("out/behaviour"), "--out", "-o", help="Folder for the results."),
