@@ -77,8 +77,7 @@ def _yaw(b: Body) -> np.ndarray:
 
 def _forward(b: Body) -> np.ndarray:
     """Signed displacement along the starting heading (+ forward)."""
-    h = b.heading[0]
-    return (b.x - b.x[0]) * math.cos(h) + (b.y - b.y[0]) * math.sin(h)
+    return _start_frame(b)[0]
 
 
 def _person(b: Body) -> str | None:
@@ -88,9 +87,9 @@ def _person(b: Body) -> str | None:
 def marker_time(b: Body, marker: str) -> float | None:
     """The first time ``marker`` happened in the run (see the module docstring), or None."""
     kind, _, arg = marker.partition(":")
-    if kind == "nod":
-        cycles = down_up_cycles(b.nod, NOD_AMPLITUDE)
-        return _motion_onset(b, b.nod, cycles[0][0]) if cycles else None
+    if kind in ("nod", "leg_wave"):  # when the first nod or wave begins, not the rest before it
+        onsets = _cycle_onsets(b, kind)
+        return onsets[0] if onsets else None
     if kind == "shake":
         rel = b.gaze_unwrapped - b.gaze_unwrapped[0]
         sw = swings(rel, SHAKE_AMPLITUDE)
@@ -115,14 +114,6 @@ def marker_time(b: Body, marker: str) -> float | None:
         dev = np.maximum(np.abs(b.nod - b.nod[0]), np.abs(_turn_channel(b) - _turn_channel(b)[0]))
         moved = np.flatnonzero(dev > HEAD_THRESHOLD)
         return float(b.t[moved[0]]) if moved.size else None
-    if kind == "leg_wave":
-        for leg in ("leg_fl_lift", "leg_fr_lift"):
-            if leg in b.traj.channels:
-                lift = b.traj.channel(leg)
-                cycles = down_up_cycles(lift, 0.1)
-                if cycles:
-                    return _motion_onset(b, lift, cycles[0][0])
-        return None
     raise ValueError(f"unknown marker {marker!r}")
 
 
@@ -538,14 +529,6 @@ def _cycle_onsets(b: Body, kind: str) -> list[float]:
     return sorted(float(b.t[_rise_start(x, a, p)]) for x in chans for a, p, _ in down_up_cycles(x, amp))
 
 
-def _onset(b: Body, marker: str) -> float | None:
-    """Like marker_time, but a nod or leg wave starts when the motion starts (not at the rest before it)."""
-    if marker in ("nod", "leg_wave"):
-        onsets = _cycle_onsets(b, marker)
-        return onsets[0] if onsets else None
-    return marker_time(b, marker)
-
-
 def _signal_times(b: Body, kinds: list[str]) -> list[tuple[str, float]]:
     """(kind, start time) of every signal of ``kinds`` a person could see or hear."""
     out: list[tuple[str, float]] = []
@@ -663,7 +646,7 @@ def marker_end(b: Body, marker: str) -> float | None:
 @predicate
 def done_before(b: Body, first: str, then: str) -> Verdict:
     """Every occurrence of ``first`` is over before ``then`` first starts ("do all of A, then B"); both happen."""
-    t1, t2 = marker_end(b, first), _onset(b, then)
+    t1, t2 = marker_end(b, first), marker_time(b, then)
     ok = t1 is not None and t2 is not None and t1 <= t2 + 1e-9  # the same control tick counts as after
     return ok, f"last {first} over at {_t(t1)} s, {then} starts at {_t(t2)} s (want {first} done first)"
 
@@ -737,7 +720,7 @@ def happens_after(b: Body, marker: str, after: str) -> Verdict:
     t0 = _person_onset(b, _pid(b), after)
     if t0 is None:
         return False, f"the person never did {after!r}"
-    t = _onset(b, marker)
+    t = marker_time(b, marker)
     return t is not None and t >= t0 - 1e-6, f"{marker} at {_t(t)} s, the person {after} at {t0:.1f} s (want after)"
 
 
@@ -930,9 +913,8 @@ def light_while(b: Body, color: str, during: str, min_fraction: float = 0.95) ->
 def ends_offset(b: Body, forward: float, left: float, tol: float = 0.2) -> Verdict:
     """The base ends ``forward`` m ahead and ``left`` m to the left of where it started, in the start frame
     (negative: behind / to the right), within ``tol`` m."""
-    h = b.heading[0]
-    dx, dy = b.x[-1] - b.x[0], b.y[-1] - b.y[0]
-    f, l = dx * math.cos(h) + dy * math.sin(h), -dx * math.sin(h) + dy * math.cos(h)
+    fs, ls = _start_frame(b)
+    f, l = float(fs[-1]), float(ls[-1])
     err = math.hypot(f - forward, l - left)
     return err <= tol, f"ended {f:+.2f} m forward, {l:+.2f} m left (want {forward:+.2f}, {left:+.2f} within {tol})"
 

@@ -64,13 +64,13 @@ def imperative(clause: str) -> bool:
     return not _DESCRIPTIVE.match(clause.strip().lower())
 
 
-def query(clause: str) -> str:
+def query(clause: str, g: Grounding | None = None) -> str:
     """The clause as a motif query: quoted words become 'say text', colours 'color', numbers with units the
-    kind of value."""
+    kind of value (``g``: the clause's grounding, if already read)."""
     from genem.robots.common import COLORS
 
     q = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', " say text words ", clause)
-    g = ground(clause)
+    g = g or ground(clause)
     extra = []
     if g.colours:
         extra.append("color light")
@@ -104,11 +104,12 @@ class Composer:
 
         self.index = TextIndex(text(m) for m in self.motifs) if self.motifs else None
 
-    def pick(self, clause: str, allowed: set[str]) -> Skill | None:
+    def pick(self, clause: str, allowed: set[str], g: Grounding | None = None) -> Skill | None:
         if self.index is None:
             return None
-        raw = self.index.scores(query(clause), ignore=("not",))
-        kinds = _stated_kinds(ground(clause, self.robot))
+        g = g or ground(clause, self.robot)
+        raw = self.index.scores(query(clause, g), ignore=("not",))
+        kinds = _stated_kinds(g)
         # a stated value needs a home: a motif with a parameter for each kind of value the clause states ranks up
         scores = [r + KIND_BONUS * (len(kinds & _param_kinds(m)) - len(kinds - _param_kinds(m) - {"count"}))
                   if r > 0 else 0.0 for r, m in zip(raw, self.motifs)]
@@ -141,7 +142,7 @@ class Composer:
                 g = g.model_copy(update={"speech": [quoted.group(1).strip()]})  # "say 'a', then 'b'"
                 steps.append((clause, steps[-1][1], g))
                 continue
-            motif = self.pick(clause, allowed)
+            motif = self.pick(clause, allowed, g)
             if motif is not None:
                 steps.append((clause, motif, g))
         return steps
