@@ -44,31 +44,47 @@ def honoured(result: RunResult, grounding) -> tuple[int, int]:
     return sum(checks), len(checks)
 
 
-def critique(result: RunResult | None, procedure_skills: list[str], grounding=None) -> Critique:
-    """Did the skills the procedure names run, in that order? (An ordered-subsequence match on the trace.) And
-    do the run's calls carry what the instruction states (its grounding)?"""
-    if result is None or not result.ok:
-        why = result.error.message if result is not None and result.error else "did not run"
-        return Critique(score=0.0, ran=False, matched=[], missing=procedure_skills, note=why)
-    called = [c["skill"] for c in result.trace]
+def _in_order(wanted: list[str], called: list[str]) -> tuple[list[str], list[str]]:
+    """(matched, missing): an ordered-subsequence match of ``wanted`` on the calls."""
     matched, missing, i = [], [], 0
-    for skill in procedure_skills:
+    for skill in wanted:
         j = next((k for k in range(i, len(called)) if called[k] == skill), None)
         if j is None:
             missing.append(skill)
         else:
             matched.append(skill)
             i = j + 1
-    coverage = len(matched) / len(procedure_skills) if procedure_skills else 1.0
-    # a run that did something beats one that only waited
-    acted = any(c["skill"] not in ("wait", "get_people", "nearest_person", "listen", "wait_for_person") for c in
-                result.trace)
+    return matched, missing
+
+
+def critique(result: RunResult | None, procedure_skills: list[str], grounding=None,
+             clause_skills: list[str] | None = None) -> Critique:
+    """Did the skills the procedure names run, in that order? (An ordered-subsequence match on the trace.) Did
+    the actions the instruction's own clauses name (``clause_skills``: the motif each imperative clause reads as,
+    genem.pipeline.compose) run, in that order? And do the run's calls carry what the instruction states (its
+    grounding)? Each part present weighs the same; a run that did something beats one that only waited."""
+    if result is None or not result.ok:
+        why = result.error.message if result is not None and result.error else "did not run"
+        return Critique(score=0.0, ran=False, matched=[], missing=procedure_skills, note=why)
+    called = [c["skill"] for c in result.trace]
+    matched, missing = _in_order(procedure_skills, called)
+    parts = []
+    if procedure_skills or not clause_skills:
+        parts.append(len(matched) / len(procedure_skills) if procedure_skills else 1.0)
+    clause_note = ""
+    if clause_skills:
+        done, not_done = _in_order(clause_skills, called)
+        parts.append(len(done) / len(clause_skills))
+        clause_note = f"; {len(done)}/{len(clause_skills)} of the instruction's actions" + (
+            f" (not: {', '.join(not_done)})" if not_done else "")
     kept, stated = honoured(result, grounding) if grounding is not None else (0, 0)
     if stated:
-        score = 0.5 + 0.2 * coverage + 0.25 * kept / stated + (0.05 if acted else 0.0)
-    else:
-        score = 0.5 + 0.45 * coverage + (0.05 if acted else 0.0)
+        parts.append(kept / stated)
+    acted = any(c["skill"] not in ("wait", "get_people", "nearest_person", "listen", "wait_for_person") for c in
+                result.trace)
+    score = 0.5 + 0.45 * sum(parts) / len(parts) + (0.05 if acted else 0.0)
     note = "all procedure steps ran in order" if not missing else f"not run in order: {', '.join(missing)}"
+    note += clause_note
     if stated:
         note += f"; {kept}/{stated} stated values in the calls"
     return Critique(score=round(score, 4), ran=True, matched=matched, missing=missing, note=note)

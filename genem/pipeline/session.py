@@ -397,6 +397,7 @@ class Session:
         kinds = ["adapt"] * (self.samples if self.strategy != "compose" else 0)
         kinds += ["assembled"] if learned_named else []
         composed = self._compose(text, refused) if self.strategy in ("compose", "both") else None
+        clause_skills = self._clause_motifs(text, refused)
         kinds += ["composed"] if composed is not None else []
         if not kinds:  # compose found no clause to act on: copy-and-adapt after all
             kinds = ["adapt"]
@@ -420,7 +421,7 @@ class Session:
                 cand, result = Candidate(index=i, example=task.example,
                                          attempts=[CodeAttempt(code=None, stage=e.record)]), None
             cand.assembled, cand.composed = assembled, kind == "composed"
-            cand.critique = critique(result, wanted, grounding)
+            cand.critique = critique(result, wanted, grounding, clause_skills)
             rnd.candidates.append(cand)
             if best is None or cand.critique.score > best[0]:
                 best = (cand.critique.score, i, result)
@@ -460,10 +461,23 @@ class Session:
         return codegen.write_task(messages, self.robot, learned=[s.as_skill() for s in offered],
                                   constrained=self.constrained)
 
+    def _allowed_motifs(self, refused: set[str]) -> set[str]:
+        return {m.name for m in self.composer.motifs if m.name not in refused
+                and not (self.motif_uses.get(m.name, set()) & refused)}
+
+    def _clause_motifs(self, text: str, refused: set[str]) -> list[str]:
+        """The motif each imperative clause of ``text`` reads as: what the critic looks for in every candidate.
+        Only for a command (every sentence imperative): where a sentence sets out a social situation, the clauses
+        name only part of what a fitting response does."""
+        from genem.pipeline.compose import clauses
+
+        if not all(acting for _, acting in clauses(text)):
+            return []
+        return [m.name for _, m, _ in self.composer.plan(text, self._allowed_motifs(refused))]
+
     def _compose(self, text: str, refused: set[str]):
         """The compose strategy's program for ``text`` (genem.pipeline.compose), or None if no clause acts."""
-        allowed = {m.name for m in self.composer.motifs if m.name not in refused
-                   and not (self.motif_uses.get(m.name, set()) & refused)}
+        allowed = self._allowed_motifs(refused)
         name = behaviour_name(text, self.robot, {s.name for s in self.composer.motifs}
                               | {e.name for e in self.by_robot.examples})
         made = self.composer.compose(text, allowed, name)
