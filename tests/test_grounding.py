@@ -29,6 +29,9 @@ MOBILE = load_robot("mobile")
     ("Say 'lunch is ready'", "speech", ["lunch is ready"]),
     ("Tell them the meeting starts at noon.", "speech", ["The meeting starts at noon."]),
     ("Play a beep, then a chime, then one more beep.", "sounds", ["beep", "chime", "beep"]),
+    ("Drive a one-metre square", "distances_m", [1.0]),
+    ("Light up purple", "directions", []),
+    ("The person walks off, offended by something you said. Apologise to them.", "speech", ["I am sorry."]),
 ])
 def test_reads_what_is_stated(text, field, value):
     assert getattr(ground(text, MOBILE), field) == value
@@ -41,7 +44,10 @@ def test_reads_what_is_stated(text, field, value):
     ("No lights, please. Say hello.", ["light"]),
     ("Play the alert sound three times while standing completely still.", ["base", "head"]),
     ('Respond to a person saying, "Come here. You cannot speak."', ["speech"]),
-    ("Do not distract them, and keep out of their way.", []),
+    ("Do not distract them, and keep out of their way.", ["light", "sound", "speech"]),
+    ("Tidy the room without disturbing anyone.", ["light", "sound", "speech"]),
+    ("Wait for them to move aside instead of asking them.", ["speech"]),
+    ("Instead of speaking, nod.", ["speech"]),
     ("You made a mistake that you cannot recover from.", []),
 ])
 def test_reads_prohibitions(text, prohibited):
@@ -95,3 +101,42 @@ def test_composed_program_runs_and_shows_the_stated_values():
     verdict = evaluate(result, [{"is": "light_flashes", "color": "purple", "count": 4},
                                 {"is": "turns", "angle_deg": -90}])
     assert verdict.passed, verdict
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_colour_during_a_step_lights_up_before_it_without_waiting(robot):
+    desc = load_robot(robot)
+    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
+    allowed = {m.name for m in composer.motifs}
+    plan = composer.plan("Nod twice while glowing green, and turn the light off when you are done.", allowed)
+    light = next(s.name for s in desc.skills if s.group == "light" and not s.blocking and
+                 any(p.name == "color" for p in s.params))
+    assert [m.name for _, m, _ in plan][:2] == [light, "nod"]
+    assert plan[0][2].colours == ["green"] and "off" in plan[-1][1].name
+    # a "while" clause with no colour qualifies the step: it adds no step of its own
+    plan = composer.plan("Play the alert sound three times while standing completely still.", allowed)
+    assert len(plan) == 1 and "base" in plan[0][2].prohibited
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_particles_name_the_motif(robot):
+    desc = load_robot(robot)
+    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
+    allowed = {m.name for m in composer.motifs}
+    names = [m.name for _, m, _ in composer.plan("Look down at the floor, then up at the ceiling.", allowed)]
+    assert names == ["look_down", "look_up"]
+    names = [m.name for _, m, _ in composer.plan("Light up purple for five seconds, then switch your light off.",
+                                                 allowed)]
+    assert names[0] == "glow" and "off" in names[1]
+
+
+def test_the_critic_looks_for_a_commands_own_actions():
+    from genem.execution import run_program
+    from genem.pipeline.critic import critique
+
+    nods = run_program('def n():\n    """N."""\n    tilt_head(angle=0.3)\n    tilt_head(angle=0.0)\n', "mobile",
+                       "empty", name="n")
+    composed = run_program('def n():\n    """N."""\n    nod(times=2)\n', "mobile", "empty", name="n",
+                           learned=motif_code("mobile"))
+    plain, followed = critique(nods, [], None, ["nod"]), critique(composed, [], None, ["nod"])
+    assert followed.score > plain.score and "0/1 of the instruction's actions" in plain.note

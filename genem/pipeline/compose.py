@@ -21,7 +21,7 @@ from genem.robots.description import RobotDescription, Skill
 _DESCRIPTIVE = re.compile(r"^(?:a|an|the|someone|somebody|some|they|he|she|it|there|this|that|these|those|your|my|"
                           r"his|her|their|people|everyone|nobody|when|if|while|as|you\s+(?:are|were|have|cannot|"
                           r"can't|can|need|must|know|see|hear|made|make))\b")
-_SPLIT = re.compile(r"(?:,\s*(?:and\s+)?(?:then\s+)?|\s+and\s+then\s+|\s+then\s+|\s+before\s+|\s+while\s+|"
+_SPLIT = re.compile(r"(?:,\s*(?:and\s+)?(?:then\s+)?|\s+and\s+then\s+|\s+then\s+|\s+before\s+|\s+(?=while\s)|"
                     r"\s+after\s+that\s+|\s+followed\s+by\s+)", re.IGNORECASE)
 _SENTENCE = re.compile(r"[.;!?:]+(?:\s+|$)")
 # a clause that starts like this modifies another one ("keeping your lights off", "one second apart")
@@ -29,6 +29,8 @@ _MODIFIER = re.compile(r"^(?:no|not|nothing|none|without|with|keeping|keep\s+\w+
                        r"for|in|on|but|so|until|twice|once|instead|starting|ending|finish(?:ing)?\s+where|"
                        r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten|half|a)\s+(?:\w+\s+)?"
                        r"(?:apart|each|times|seconds?|metres?|meters?|degrees?)\b)\b")
+# a clause that happens during the step before it ("while glowing green", "keeping your light yellow")
+_CONCURRENT = re.compile(r"^(?:while|keeping|keep|with|in|glowing|lit|shining)\b")
 # a clause that starts like this has lost its verb ("look down, then up at the ceiling"): it takes the verb of
 # the clause before it
 _ELLIPTIC = re.compile(r"^(?:up|down|left|right|forward|back|backwards|ahead|around|at|to|into|a|an|the|one|two|"
@@ -36,6 +38,11 @@ _ELLIPTIC = re.compile(r"^(?:up|down|left|right|forward|back|backwards|ahead|aro
 # words that stand for a kind of value in an instruction: the query names the kind, so motifs with such a
 # parameter match ("purple" -> color, "'lunch is ready'" -> say text words)
 _UNIT_WORDS = {"m": "metres distance", "deg": "degrees turn", "s": "seconds"}
+# phrasal verbs whose particle would name the wrong motif
+_PHRASAL = [(r"\b(light|lights|glow|shine)\s+up\b", r"\1 glow"), (r"\bsettle\s+down\b", "settle"),
+            (r"\bcalm\s+down\b", "calm")]
+# words example retrieval skips but a motif's name turns on ("look up", "sit down", "lights off")
+MOTION_WORDS = frozenset({"up", "down", "off", "out", "over", "under", "again"})
 MIN_SCORE = 0.5  # BM25 score below which a clause names no motif
 KIND_BONUS = 2.0  # per kind of stated value (colour, count, distance...) the motif has (or lacks) a parameter for
 
@@ -80,6 +87,8 @@ def query(clause: str, g: Grounding | None = None) -> str:
         if values:
             extra.append(_UNIT_WORDS[kind])
     q = re.sub(rf"\b({'|'.join(COLORS)})\b", " ", q, flags=re.IGNORECASE)
+    for phrasal, meaning in _PHRASAL:  # "light up" is not "look up"
+        q = re.sub(phrasal, meaning, q, flags=re.IGNORECASE)
     return f"{q} {' '.join(extra)}"
 
 
@@ -102,7 +111,7 @@ class Composer:
             name = m.name.replace("_", " ")
             return f"{name} {name} {m.doc} {params} " + " ".join(words.get(g, "") for g in groups if g)
 
-        self.index = TextIndex(text(m) for m in self.motifs) if self.motifs else None
+        self.index = TextIndex((text(m) for m in self.motifs), plus=True, keep=MOTION_WORDS) if self.motifs else None
 
     def pick(self, clause: str, allowed: set[str], g: Grounding | None = None) -> Skill | None:
         if self.index is None:
@@ -119,13 +128,28 @@ class Composer:
         return self.motifs[order[0]]
 
     def plan(self, instruction: str, allowed: set[str]) -> list[tuple[str, Skill, Grounding]]:
-        """(clause, motif, the clause's grounding) for every imperative clause that names a motif."""
-        steps = []
+        """(clause, motif, the clause's grounding) for every imperative clause that names a motif. A clause that
+        happens during the step before it and states a colour ("while glowing green", "keeping your light yellow
+        the whole time") lights the light, without waiting, just before that step."""
+        steps: list[tuple[str, Skill, Grounding]] = []
         verb = ""
+        light = self._light_skill(allowed)
         for clause, acting in clauses(instruction):
             if not acting:
                 continue
-            if _MODIFIER.match(clause.lower()):  # "one second apart": it qualifies the step before
+            low = clause.lower()
+            concurrent = bool(_CONCURRENT.match(low))
+            during = low.startswith("while ")
+            if during:
+                clause, low = clause[6:].strip(), low[6:].strip()
+            g = ground(clause, self.robot)
+            if concurrent and g.colours and light is not None and "light" not in g.prohibited:
+                if steps and not any(p.name == "color" for p in steps[-1][1].params):
+                    steps.insert(len(steps) - 1, (clause, light, g))
+                else:
+                    steps.append((clause, light, g))
+                continue
+            if _MODIFIER.match(low) or during:  # "one second apart": it qualifies the step before
                 if steps:
                     last_clause, last_motif, last_g = steps[-1]
                     merged = ground(f"{last_clause}, {clause}", self.robot)
@@ -133,10 +157,10 @@ class Composer:
                         merged = merged.model_copy(update={"speech": last_g.speech})
                     steps[-1] = (last_clause, last_motif, merged)
                 continue
-            if _ELLIPTIC.match(clause.lower()) and verb:
+            if _ELLIPTIC.match(low) and verb:
                 clause = f"{verb} {clause}"
+                g = ground(clause, self.robot)
             verb = clause.split()[0] if clause.split() else verb
-            g = ground(clause, self.robot)
             quoted = re.fullmatch(r"""\s*(?:and\s+)?['"\u201c\u2018](.+)['"\u201d\u2019]\s*""", clause)
             if quoted and steps and any(p.name == "text" for p in steps[-1][1].params):
                 g = g.model_copy(update={"speech": [quoted.group(1).strip()]})  # "say 'a', then 'b'"
@@ -146,6 +170,11 @@ class Composer:
             if motif is not None:
                 steps.append((clause, motif, g))
         return steps
+
+    def _light_skill(self, allowed: set[str]) -> Skill | None:
+        """The robot's own skill that lights its light in a colour (it does not wait)."""
+        return next((s for s in self.robot.skills if s.group == "light" and s.name in allowed
+                     and any(p.name == "color" for p in s.params) and not s.blocking), None)
 
     @staticmethod
     def _addresses_someone(steps) -> bool:

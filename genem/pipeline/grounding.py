@@ -41,8 +41,12 @@ GROUP_OF = {"speak": ["speech"], "speaking": ["speech"], "talk": ["speech"], "ta
             "noise": ["sound"], "noises": ["sound"], "chime": ["sound"], "audio": ["sound"],
             "light": ["light"], "lights": ["light"], "led": ["light"], "leds": ["light"], "lamp": ["light"],
             "glow": ["light"], "head": ["head"], "body": ["body"], "wheels": ["base"], "drive": ["base"],
-            "driving": ["base"], "walk": ["base"], "walking": ["base"]}
-NEGATIONS = {"not", "no", "never", "without", "cannot", "can't", "don't", "dont", "won't", "nor"}
+            "driving": ["base"], "walk": ["base"], "walking": ["base"], "ask": ["speech"], "asking": ["speech"],
+            "call": ["speech"], "calling": ["speech"], "shout": ["speech"], "shouting": ["speech"],
+            # what it takes to distract or disturb someone: anything they would hear or see
+            "distract": ["speech", "sound", "light"], "distracting": ["speech", "sound", "light"],
+            "disturb": ["speech", "sound", "light"], "disturbing": ["speech", "sound", "light"]}
+NEGATIONS = {"not", "no", "never", "without", "cannot", "can't", "don't", "dont", "won't", "nor", "instead"}
 SPEECH_VERBS = r"(?:say|tell\s+(?:them|him|her|me|everyone|the\s+\w+)|announce|reply|answer|ask|shout|whisper|speak)"
 PARTICIPLE = re.compile(r"\b(?:saying|says|said|asks|asked|tells|told)\b")
 SILENT = re.compile(r"\b(?:silent(?:ly)?|quiet(?:ly)?|in silence|without a (?:sound|word))\b")
@@ -121,7 +125,7 @@ def _speech(text: str) -> list[str]:
     if not out:  # reported speech: "tell them (that) the taxi has arrived", "announce that ..."
         m = re.search(rf"\b(?:tell\s+(?:them|him|her|everyone)|announce)\s+(?:that\s+)?"
                       rf"([^.;!?\"]+)", text, re.IGNORECASE)
-        if m and not PARTICIPLE.search(low[max(0, m.start() - 20):m.start()]):
+        if m and not PARTICIPLE.search(_same_sentence(low, m.start())):
             words = m.group(1).strip()
             words = re.split(r",?\s+(?:and\s+)?then\b", words)[0].strip()
             if len(words.split()) >= 2:
@@ -129,10 +133,15 @@ def _speech(text: str) -> list[str]:
     if not out:  # speech acts named, not quoted: "wish them a happy birthday", "say goodbye", "apologise"
         for pattern, words in SPEECH_ACTS:
             m = re.search(pattern, low)
-            if m and not PARTICIPLE.search(low[max(0, m.start() - 20):m.start()]):
+            if m and not PARTICIPLE.search(_same_sentence(low, m.start())):
                 out.append(words(m) if callable(words) else words)
                 break
     return out
+
+
+def _same_sentence(low: str, start: int) -> str:
+    """The 20 characters before ``start``, cut at a sentence end ("...something you said. Apologise")."""
+    return re.split(r"[.;!?]", low[max(0, start - 20):start])[-1]
 
 
 # conventional words for speech acts an instruction names without quoting them
@@ -149,6 +158,7 @@ SPEECH_ACTS = [
 def _prepare_numbers(text: str) -> str:
     """Rewrite what text2num misses, then let it turn number words into digits."""
     t = text.lower().replace("\u2019", "'")
+    t = re.sub(r"\b(\w+)-(metres?|meters?|centimetres?|centimeters?|cm|degrees?|seconds?|minutes?)\b", r"\1 \2", t)
     t = re.sub(r"\btwice\b", "2 times", t)
     t = re.sub(r"\bthrice\b", "3 times", t)
     t = re.sub(r"\bonce\b(?!\s+(?:they|the|you|he|she|it|a|an|everyone|someone|people|we|i)\b)", "1 times", t)
@@ -199,7 +209,8 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                 {"m": g.distances_m, "deg": g.angles_deg, "s": g.durations_s}[kind].append(value)
             elif nxt.rstrip("s") in ACTIONS and n == int(n):  # "three nods", "two beeps"
                 g.counts.append((ACTIONS[nxt.rstrip("s")], int(n)))
-        elif w in DIRECTIONS and DIRECTIONS[w] not in g.directions:
+        elif w in DIRECTIONS and DIRECTIONS[w] not in g.directions and not (
+                w == "up" and i and words[i - 1] in ("light", "lights", "glow", "shine", "lit", "settle")):
             if w == "back" and nxt not in ("up", "to", "away", ",", ".", "") and nxt not in UNITS:
                 continue  # "come back to", "back up": handled as words, not a direction of travel
             g.directions.append(DIRECTIONS[w])
@@ -228,7 +239,7 @@ def _prohibited(t: str) -> set[str]:
     for i, w in enumerate(words):
         if w in NEGATIONS or (w == "t" and i and words[i - 1] in ("don", "can", "won")):
             for v in words[i + 1:i + 6]:
-                if v in ("then", "but", "so", "while", "instead", ".", ",", ";", "!", "?"):
+                if v in ("then", "but", "so", "while", ".", ",", ";", "!", "?") or (v == "instead" and w != "instead"):
                     break
                 out.update(GROUP_OF.get(v, []))
     if SILENT.search(t):

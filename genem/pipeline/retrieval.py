@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 from typing import Iterable, Sequence
 
-from rank_bm25 import BM25Okapi
+from rank_bm25 import BM25Okapi, BM25Plus
 
 from genem.pipeline.examples import Example
 
@@ -31,21 +31,26 @@ def _stem(word: str) -> str:
     return word
 
 
-def tokenize(text: str) -> list[str]:
+def tokenize(text: str, keep: frozenset[str] = frozenset()) -> list[str]:
+    """Stemmed content words; every negation becomes "not"; ``keep``: stop words that count here."""
     words = _WORD.findall(text.lower().replace("\u2019", "'"))
-    return ["not" if w in _NEGATIONS else _stem(w) for w in words if w not in _STOP or w in _NEGATIONS]
+    return ["not" if w in _NEGATIONS else _stem(w) for w in words
+            if w not in _STOP or w in _NEGATIONS or w in keep]
 
 
 class TextIndex:
     """BM25 over short texts: the one ranking used for examples, learned skills, worked feedback and actions."""
 
-    def __init__(self, texts: Iterable[str]):
-        self.bm25 = BM25Okapi([tokenize(t) or ["_"] for t in texts])
+    def __init__(self, texts: Iterable[str], plus: bool = False, keep: frozenset[str] = frozenset()):
+        """``plus``: BM25+, whose term weights never reach zero. Okapi's do for a word in half the texts or more,
+        which silences a word like "sit" among motifs that all share their skill group's words."""
+        self.keep = keep
+        self.bm25 = (BM25Plus if plus else BM25Okapi)([tokenize(t, keep) or ["_"] for t in texts])
 
     def scores(self, query: str, ignore: Iterable[str] = ()) -> list[float]:
         """One score per text; ``ignore`` drops query tokens (e.g. a negation that says what to do, not which)."""
         skip = set(ignore)
-        return list(self.bm25.get_scores([t for t in tokenize(query) if t not in skip] or ["_"]))
+        return list(self.bm25.get_scores([t for t in tokenize(query, self.keep) if t not in skip] or ["_"]))
 
 
 class ExampleIndex:

@@ -1,5 +1,5 @@
 def glow(color: str = "green", seconds: float = 2.0, brightness: float = 0.8):
-    """Glow: light the body in one steady colour for a while, to show a mood or state.
+    """Glow, light up, shine: light the body in one steady colour for a while, to show a mood or state.
 
     color: colour
     seconds: 0.2..30.0 s
