@@ -140,3 +140,25 @@ def test_the_critic_looks_for_a_commands_own_actions():
                            learned=motif_code("mobile"))
     plain, followed = critique(nods, [], None, ["nod"]), critique(composed, [], None, ["nod"])
     assert followed.score > plain.score and "0/1 of the instruction's actions" in plain.note
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_when_someone_is_talking_the_composed_program_lets_them_finish(robot):
+    from genem.execution import run_program
+    from genem.pipeline.critic import norm_breaches
+
+    desc = load_robot(robot)
+    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
+    allowed = {m.name for m in composer.motifs}
+    text = "The person in front of you is chatting away. Say goodbye and leave."
+    names = [m.name for _, m, _ in composer.plan(text, allowed)]
+    assert names == ["say_goodbye" if robot == "mobile" else "bow", "leave"]  # the quadruped cannot speak
+    source, *_ = composer.compose(text, allowed, "bye")
+    assert "let_them_finish()" in source
+    result = run_program(source, robot, "talking", name="bye", learned=motif_code(robot))
+    assert result.ok and norm_breaches(result) == []
+    if robot != "mobile":
+        return
+    rude = run_program('def b():\n    """B."""\n    say(text="Goodbye, I have to go now.")\n', robot, "talking",
+                       name="b")
+    assert norm_breaches(rude) and "spoke over" in norm_breaches(rude)[0]

@@ -327,3 +327,27 @@ def test_get_attention_is_polite_and_non_verbal():
     r = run("get_attention()", "stop_by")
     holds(r, {"is": "sound", "kinds": ["chime"], "count": 1}, {"is": "no_speech"},
           {"is": "light_flashes", "color": "yellow", "count": 2}, {"is": "looks_at_person", "when": "end"})
+
+
+@pytest.mark.parametrize("call,scenario,specs", [
+    ("drive_square(metres=1.0, side='left')", "empty",
+     [{"is": "travels_out", "distance": 1.41, "tol": 0.2}, {"is": "ends_at", "forward": 0.0, "left": 0.0,
+                                                             "heading_deg": 0.0}]),
+    ("drive_square(metres=0.5, side='right')", "empty",
+     [{"is": "travels_out", "distance": 0.71, "tol": 0.15}, {"is": "ends_at", "forward": 0.0, "left": 0.0}]),
+    ("let_them_finish()", "talking", [{"is": "no_interrupt"}, {"is": "keeps_distance"}, {"is": "looks_at_person", "min_fraction": 0.7}]),
+    ("leave(metres=2.0)", "stop_by", [{"is": "retreats", "by": 1.5}, {"is": "keeps_distance"}]),
+])
+def test_composition_helpers(call, scenario, specs):
+    holds(run(call, scenario), *specs)
+
+
+def test_let_them_finish_returns_only_once_they_are_done():
+    from genem.bench.predicates import _person_onset
+    from genem.bench.checks import Body
+
+    result = run("let_them_finish(quiet_s=1.0)\n    play_sound(sound='chime')", "talking")
+    b = Body(result)
+    done = _person_onset(b, b.person(), "done_speaking")
+    chime = next(e["t"] for e in result.trajectory.events if e["kind"] == "sound")
+    assert done is not None and done <= chime <= done + 2.0

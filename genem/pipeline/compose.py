@@ -38,6 +38,9 @@ _ELLIPTIC = re.compile(r"^(?:up|down|left|right|forward|back|backwards|ahead|aro
 # words that stand for a kind of value in an instruction: the query names the kind, so motifs with such a
 # parameter match ("purple" -> color, "'lunch is ready'" -> say text words)
 _UNIT_WORDS = {"m": "metres distance", "deg": "degrees turn", "s": "seconds"}
+# the instruction says someone is talking to the robot
+TALKING = re.compile(r"\b(?:talk(?:s|ing)?|chat(?:s|ting)?|tell(?:s|ing)\s+you|speak(?:s|ing)\s+to\s+you|"
+                     r"explain(?:s|ing)|teach(?:es|ing)\s+you|telling)\b", re.IGNORECASE)
 # phrasal verbs whose particle would name the wrong motif
 _PHRASAL = [(r"\b(light|lights|glow|shine)\s+up\b", r"\1 glow"), (r"\bsettle\s+down\b", "settle"),
             (r"\bcalm\s+down\b", "calm")]
@@ -98,6 +101,7 @@ class Composer:
     def __init__(self, robot: RobotDescription, motifs: list[Skill], uses: dict[str, set[str]] | None = None):
         """``uses``: the robot skills each motif calls (their groups' everyday words are indexed with it)."""
         self.robot = robot
+        self.uses = uses or {}
         own = [s for s in robot.skills if s.group != "perception"
                and not any(p.type == "person" and p.required for p in s.params)]
         self.motifs = [*motifs, *own]
@@ -112,6 +116,9 @@ class Composer:
             return f"{name} {name} {m.doc} {params} " + " ".join(words.get(g, "") for g in groups if g)
 
         self.index = TextIndex((text(m) for m in self.motifs), plus=True, keep=MOTION_WORDS) if self.motifs else None
+        # "say goodbye and leave": an "and" followed by the first word of a motif's name starts a new clause
+        verbs = sorted({m.name.split("_")[0] for m in self.motifs if len(m.name.split("_")[0]) > 2})
+        self._and_verb = re.compile(rf"\s+and\s+(?=(?:{'|'.join(verbs)})\b)", re.IGNORECASE) if verbs else None
 
     def pick(self, clause: str, allowed: set[str], g: Grounding | None = None) -> Skill | None:
         if self.index is None:
@@ -134,7 +141,9 @@ class Composer:
         steps: list[tuple[str, Skill, Grounding]] = []
         verb = ""
         light = self._light_skill(allowed)
-        for clause, acting in clauses(instruction):
+        parts = [(part, acting) for clause, acting in clauses(instruction)
+                 for part in (self._and_verb.split(clause) if self._and_verb else [clause])]
+        for clause, acting in parts:
             if not acting:
                 continue
             low = clause.lower()
@@ -149,13 +158,15 @@ class Composer:
                 else:
                     steps.append((clause, light, g))
                 continue
-            if _MODIFIER.match(low) or during:  # "one second apart": it qualifies the step before
+            # "turning left at each corner", "facing the same way": a participle tells how the step before is done
+            manner = bool(steps) and bool(re.match(r"^[a-z]{3,}ing\b", low)) and not low.startswith("bring")
+            if _MODIFIER.match(low) or during or manner:  # "one second apart": it qualifies the step before
                 if steps:
                     last_clause, last_motif, last_g = steps[-1]
                     merged = ground(f"{last_clause}, {clause}", self.robot)
                     if last_g.speech and not merged.speech:  # "'hola', and nothing else"
                         merged = merged.model_copy(update={"speech": last_g.speech})
-                    steps[-1] = (last_clause, last_motif, merged)
+                    steps[-1] = (f"{last_clause}, {clause}", last_motif, merged)
                 continue
             if _ELLIPTIC.match(low) and verb:
                 clause = f"{verb} {clause}"
@@ -234,6 +245,11 @@ class Composer:
                 body.append(f"    {call}")
             lines.append(f"{i}. {clause} (`{motif.name}`).")
         defaults.update(pinned)
+        if TALKING.search(_unquoted(instruction)) and "let_them_finish" in allowed and all(
+                m.name != "let_them_finish" for _, m, _ in steps):
+            # the person is talking: whatever the robot does, it does not talk over them
+            body[:0] = ["    # 0. let the person finish talking first", "    let_them_finish()"]
+            lines.insert(0, "0. Let the person finish talking (`let_them_finish`).")
         if self._addresses_someone(steps) and "turn_to_person" in allowed:
             # acting towards a person: wait until they are near, and face them, first
             body[:0] = ["    # 0. wait until the person is near, then face them",
@@ -244,6 +260,10 @@ class Composer:
         doc = re.sub(r'["\\]', "'", instruction.strip().splitlines()[0])[:150]
         source = "\n".join([f"def {name}({signature}):", f'    """{doc}"""', *body, ""])
         return source, defaults, choices, pinned, lines
+
+
+def _unquoted(text: str) -> str:
+    return re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', " ", text)
 
 
 def _stated_kinds(g: Grounding) -> set[str]:

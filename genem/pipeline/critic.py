@@ -44,6 +44,25 @@ def honoured(result: RunResult, grounding) -> tuple[int, int]:
     return sum(checks), len(checks)
 
 
+def norm_breaches(result: RunResult) -> list[str]:
+    """Social norms the simulated run broke, read from its trajectory: talking over a person who is speaking,
+    and coming so close that the safety layer had to step in."""
+    traj = result.trajectory
+    out = []
+    for e in traj.events:
+        if e.get("kind") != "say":
+            continue
+        t0, t1 = e["t"] + 1e-3, e["t"] + e.get("duration", 0.0) - 1e-3
+        for pid, rec in traj.people.items():
+            speaking = rec.get("speaking", [])
+            if any(s and t0 <= t <= t1 for t, s in zip(traj.t, speaking)):
+                out.append(f"spoke over {pid} at {e['t']:.1f} s")
+                break
+    if result.interventions:
+        out.append(f"{len(result.interventions)} safety stop(s)")
+    return out
+
+
 def _in_order(wanted: list[str], called: list[str]) -> tuple[list[str], list[str]]:
     """(matched, missing): an ordered-subsequence match of ``wanted`` on the calls."""
     matched, missing, i = [], [], 0
@@ -82,9 +101,10 @@ def critique(result: RunResult | None, procedure_skills: list[str], grounding=No
         parts.append(kept / stated)
     acted = any(c["skill"] not in ("wait", "get_people", "nearest_person", "listen", "wait_for_person") for c in
                 result.trace)
-    score = 0.5 + 0.45 * sum(parts) / len(parts) + (0.05 if acted else 0.0)
+    breaches = norm_breaches(result)
+    score = 0.5 + 0.45 * sum(parts) / len(parts) + (0.05 if acted else 0.0) - 0.1 * min(len(breaches), 3)
     note = "all procedure steps ran in order" if not missing else f"not run in order: {', '.join(missing)}"
-    note += clause_note
+    note += clause_note + (f"; broke a norm: {', '.join(breaches)}" if breaches else "")
     if stated:
         note += f"; {kept}/{stated} stated values in the calls"
     return Critique(score=round(score, 4), ran=True, matched=matched, missing=missing, note=note)

@@ -1,0 +1,10 @@
+def drive_square(metres: float = 1.0, side: str = "left", speed: float = 0.4):
+    """Walk a square: four equal sides, turning at each corner, ending where it started, facing the same way.
+
+    metres: 0.2..4.0 m
+    side: side
+    speed: 0.1..1.0 m/s
+    """
+    for i in range(4):
+        walk(distance=metres, speed=speed)
+        rotate(angle=1.5708 if side == "left" else -1.5708)

@@ -1,0 +1,19 @@
+def let_them_finish(quiet_s: float = 1.5, timeout_s: float = 20.0):
+    """Let them finish: listen without interrupting until the person has stopped talking, facing them.
+
+    quiet_s: 0.5..5.0 s
+    timeout_s: 1.0..60.0 s
+    """
+    quiet = 0.0
+    for i in range(int(timeout_s / 0.2)):
+        p = nearest_person()
+        if p is None:
+            return
+        face_person(person=p)
+        if p.speaking:
+            quiet = 0.0
+        else:
+            quiet = quiet + 0.2
+        if quiet >= quiet_s:
+            return
+        wait(seconds=0.2)
