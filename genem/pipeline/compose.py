@@ -42,7 +42,8 @@ _UNIT_WORDS = {"m": "metres distance", "deg": "degrees turn", "s": "seconds"}
 TALKING = re.compile(r"\b(?:talk(?:s|ing)?|chat(?:s|ting)?|tell(?:s|ing)\s+you|speak(?:s|ing)\s+to\s+you|"
                      r"explain(?:s|ing)|teach(?:es|ing)\s+you|telling)\b", re.IGNORECASE)
 # phrasal verbs whose particle would name the wrong motif
-_PHRASAL = [(r"\b(light|lights|glow|shine)\s+up\b", r"\1 glow"), (r"\bsettle\s+down\b", "settle"),
+_PHRASAL = [(r"\blet\s+(?:them|him|her|everyone|people|the\s+\w+)\s+know\b", "tell get attention"),
+            (r"\b(light|lights|glow|shine)\s+up\b", r"\1 glow"), (r"\bsettle\s+down\b", "settle"),
             (r"\bcalm\s+down\b", "calm")]
 # words example retrieval skips but a motif's name turns on ("look up", "sit down", "lights off")
 MOTION_WORDS = frozenset({"up", "down", "off", "out", "over", "under", "again"})
@@ -82,6 +83,8 @@ def query(clause: str, g: Grounding | None = None) -> str:
     q = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', " say text words ", clause)
     g = g or ground(clause)
     extra = []
+    if g.speech and q == clause:  # words to say, reported rather than quoted ("wish them a happy birthday")
+        extra.append("say text words")
     if g.colours:
         extra.append("color light")
     if g.counts:
@@ -188,12 +191,15 @@ class Composer:
                      and any(p.name == "color" for p in s.params) and not s.blocking), None)
 
     @staticmethod
-    def _addresses_someone(steps) -> bool:
+    def _addresses_someone(steps, instruction: str = "") -> bool:
+        """The behaviour is for a person (the instruction names one), and its first step does not find them."""
         first = steps[0][1].name
-        if first in ("turn_to_person", "approach_person", "watch_person", "look_at_person", "listen_and_nod"):
+        if first in ("turn_to_person", "approach_person", "watch_person", "look_at_person", "listen_and_nod",
+                     "let_them_finish"):
             return False
-        return any(re.search(r"\b(?:them|him|her|person|someone|somebody|everyone|visitor|child|they)\b",
-                             clause.lower()) for clause, _, _ in steps)
+        text = " ".join([instruction, *(clause for clause, _, _ in steps)]).lower()
+        return bool(re.search(r"\b(?:them|him|her|person|someone|somebody|everyone|visitor|child|they|man|woman|"
+                              r"guest|people)\b", _unquoted(text)))
 
     def compose(self, instruction: str, allowed: set[str], name: str
                 ) -> tuple[str, dict, dict[str, list[str]], dict, list[str]] | None:
@@ -250,7 +256,7 @@ class Composer:
             # the person is talking: whatever the robot does, it does not talk over them
             body[:0] = ["    # 0. let the person finish talking first", "    let_them_finish()"]
             lines.insert(0, "0. Let the person finish talking (`let_them_finish`).")
-        if self._addresses_someone(steps) and "turn_to_person" in allowed:
+        if self._addresses_someone(steps, instruction) and "turn_to_person" in allowed:
             # acting towards a person: wait until they are near, and face them, first
             body[:0] = ["    # 0. wait until the person is near, then face them",
                         "    wait_for_person(max_distance=3.0, timeout=10.0)", "    turn_to_person()"]

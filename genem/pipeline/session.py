@@ -467,12 +467,9 @@ class Session:
 
     def _clause_motifs(self, text: str, refused: set[str]) -> list[str]:
         """The motif each imperative clause of ``text`` reads as: what the critic looks for in every candidate.
-        Only for a command (every sentence imperative): where a sentence sets out a social situation, the clauses
-        name only part of what a fitting response does."""
-        from genem.pipeline.compose import clauses
-
-        if not all(acting for _, acting in clauses(text)):
-            return []
+        (Measured on the generalize suite's dev half with the null backend: looking for them in social situations
+        too, not only in commands, took the check from 16/20 to 19/20 on the mobile robot and 15/18 to 16/18 on
+        the quadruped.)"""
         return [m.name for _, m, _ in self.composer.plan(text, self._allowed_motifs(refused))]
 
     def _compose(self, text: str, refused: set[str]):
