@@ -16,6 +16,14 @@ def private_library(tmp_path_factory, monkeypatch):
     monkeypatch.setenv("GENEM_HOME", str(tmp_path_factory.mktemp("genem_home")))
 
 
+@pytest.fixture(autouse=True, scope="session")
+def private_cache(tmp_path_factory):
+    """The embedding cache lives in a folder of the test session's own (shared by its tests, like a user's)."""
+    import os
+
+    os.environ["GENEM_CACHE_DIR"] = str(tmp_path_factory.mktemp("genem_cache"))
+
+
 @pytest.fixture
 def run():
     def _run(body: str, robot: str = "mobile", scenario: str = "empty", **kw):

@@ -152,6 +152,7 @@ def test_retrieval_suite_prints_figures_beside_chance(tmp_path):
     report = bench(Options(suite="retrieval"), tmp_path / "ret")
     fig = report.figures["retrieval"]
     assert fig["bm25"]["top1"] > fig["chance"]["top1"]
+    assert fig["semantic"]["top1"] > fig["bm25"]["top1"]  # the embedded MiniLM, installed with the package
     assert "chance" in (tmp_path / "ret" / "report.md").read_text()
 
 

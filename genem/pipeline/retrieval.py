@@ -1,9 +1,11 @@
-"""Ranking worked examples by relevance to an instruction (lexical BM25, no model needed).
+"""Ranking worked examples by relevance to an instruction.
 
-Why BM25: it needs nothing beyond numpy, is instant on a laptop, and on the labelled paraphrase set it
-is measured against the alternative by ``scripts/bench_retrieval.py``. The text of an example that is
-indexed is its instruction plus the human expression (and, for the procedure and code stages, the
-robot procedure), so a query that shares no word with the instruction can still meet its reasoning.
+Two rankers. Semantic (the default where the embedding model is installed): the cosine between the query's and
+each example instruction's MiniLM embedding (genem.llm.embeddings, numpy only). Lexical BM25 (needs nothing beyond
+numpy, instant): over an example's instruction, its human expression and, for the procedure and code stages, its
+robot procedure, so a query that shares no word with the instruction can still meet its reasoning. Measured by
+``genem bench retrieval`` on the 138 labelled paraphrases: semantic top-1 0.81, BM25 0.47. Short lexical
+matching (motifs, learned skills, worked feedback) stays on BM25.
 """
 
 from __future__ import annotations
@@ -54,10 +56,21 @@ class TextIndex:
 
 
 class ExampleIndex:
-    """BM25 over the examples; ``fields`` picks what text of each example is indexed."""
+    """The examples, ranked semantically (their instructions' embeddings) or by BM25 (see the module docstring)."""
 
-    def __init__(self, examples: Sequence[Example], robot: str | None = None, with_procedure: bool = False):
+    def __init__(self, examples: Sequence[Example], robot: str | None = None, with_procedure: bool = False,
+                 semantic: bool | None = None):
+        """``semantic``: rank by embeddings (None: where the model is installed and GENEM_RETRIEVAL is not
+        "bm25")."""
+        import os
+
+        from genem.llm import embeddings
+
         self.examples = [e for e in examples if robot is None or robot in e.robots]
+        if semantic is None:
+            semantic = os.environ.get("GENEM_RETRIEVAL", "semantic") != "bm25" and embeddings.available()
+        self.encoder = embeddings.default_encoder() if semantic else None
+        self.vectors = self.encoder.encode([e.instruction for e in self.examples]) if self.encoder else None
         texts = []
         for e in self.examples:
             text = f"{e.name.replace('_', ' ')} {e.instruction} {e.h_exp}"
@@ -73,8 +86,12 @@ class ExampleIndex:
         parts = [(query, 1.0)] if isinstance(query, str) else query
         scores = [0.0] * len(self.examples)
         for text, weight in parts:
-            raw = self.index.scores(text)
-            top = max(raw) if len(raw) and max(raw) > 0 else 1.0
+            if self.encoder is not None:  # cosines, already on one scale
+                raw = list(self.vectors @ self.encoder.encode([text])[0]) if text.strip() else [0.0] * len(scores)
+                top = 1.0
+            else:  # BM25 scores, normalised by the best
+                raw = self.index.scores(text)
+                top = max(raw) if len(raw) and max(raw) > 0 else 1.0
             scores = [s + weight * r / top for s, r in zip(scores, raw)]
         order = sorted(range(len(self.examples)), key=lambda i: (-scores[i], i))
         return [self.examples[i] for i in order if self.examples[i].name not in skip][:k]
