@@ -14,6 +14,13 @@ from genem.bench.checks import run_check
 FIXTURES = Path(__file__).parent / "fixtures"
 
 
+@pytest.fixture(autouse=True)
+def lexical_retrieval(monkeypatch):
+    """The transcripts were recorded with BM25 example retrieval: a prompt names the examples retrieved, so the
+    replay must retrieve the same ones (GENEM_RETRIEVAL=bm25 also reaches the CLI processes started here)."""
+    monkeypatch.setenv("GENEM_RETRIEVAL", "bm25")
+
+
 def replay(name: str, robot: str, **kw) -> GenEM:
     return GenEM(robot, backend="replay", replay=FIXTURES / f"{name}.json", **kw)
 
@@ -131,8 +138,10 @@ def test_cli_generate_unreachable_server(tmp_path):
     assert "127.0.0.1:9" in record["rounds"][0]["error"]
 
 
-def test_live_embedded_model_end_to_end():
-    """The real embedded model, in process, on one instruction (about 20 s on 2 cores)."""
+def test_live_embedded_model_end_to_end(monkeypatch):
+    """The real embedded model, in process, on one instruction (about 20 s on 2 cores), with the default
+    (semantic) retrieval."""
+    monkeypatch.delenv("GENEM_RETRIEVAL")
     b = GenEM("mobile").generate("Nod your head.")
     assert b.ok, b.error
     assert b.record.model.startswith("SmolLM2-135M")
