@@ -27,6 +27,24 @@ def fail(message: str) -> None:
     raise typer.Exit(EXIT_BAD_INPUT)
 
 
+FORCE_OPTION = typer.Option(False, "--force", help="Write into a folder that already has files: genem replaces "
+                            "only the files it wrote there and keeps the rest.")
+
+
+def _check_out(out: Path, force: bool) -> None:
+    """Refuse an output folder before any work is done (the current folder, a file, a non-empty folder without
+    --force): bad input never touches a folder."""
+    from genem.execution.artifacts import FolderRefused, occupied, refuse_target
+
+    try:
+        refuse_target(out)
+    except FolderRefused as e:
+        fail(str(e))
+    if occupied(out) and not force:
+        fail(f"{out} already has files in it: pass --force to replace what genem wrote there (other files are "
+             "kept), or choose another --out")
+
+
 def _parse_value(text: str) -> Any:
     lowered = text.lower()
     if lowered in ("true", "false"):
@@ -118,8 +136,11 @@ def run(
     time_limit: float = typer.Option(60.0, "--time-limit", help="Simulated-time budget in seconds."),
     min_distance: float = typer.Option(0.5, "--min-distance", help="Closest the base may come to a person (m)."),
     as_json: bool = typer.Option(False, "--json", help="Print a JSON summary instead of tables."),
+    force: bool = FORCE_OPTION,
+    library: Optional[Path] = LIBRARY_OPTION,
 ) -> None:
-    """Check a behaviour program, run it in the simulator and write trajectory, trace and clips.
+    """Check a behaviour program, run it in the simulator and write trajectory, trace and clips. The program may
+    call the robot's motifs and the library's learned skills.
 
     Exit 0 on success, 1 if the program stopped with an error while running, 2 on bad input or a rejected program.
     """
@@ -151,16 +172,18 @@ def run(
         fail(f"unknown scenario {scenario!r}; choose one of: {', '.join(SCENARIOS)}")
     if time_limit <= 0 or min_distance < 0:
         fail("--time-limit must be positive and --min-distance not negative")
-    if out.exists() and not out.is_dir():
-        fail(f"output path {out} exists and is not a folder")
+    _check_out(out, force)
     params = parse_sets(set_)
+    from genem.skills.library import callable_code
+
     try:
         result = run_program(source, robot, scenario, name=name, params=params,
-                             limits=Limits(sim_time_s=time_limit), min_person_distance=min_distance)
+                             limits=Limits(sim_time_s=time_limit), min_person_distance=min_distance,
+                             learned=callable_code(robot, _library(library)))
     except ParameterRejected as e:
         fail("; ".join(err.message for err in e.errors))
     except ProgramRejected as e:
-        path = write_rejection(e.errors, out, source)
+        path = write_rejection(e.errors, out, source, replace=force)
         if as_json:
             out_console.print_json(json.dumps({"ok": False, "stage": "validate",
                                                "errors": [x.model_dump() for x in e.errors]}))
@@ -170,7 +193,7 @@ def run(
                 err_console.print(f"  {err}", highlight=False, soft_wrap=True)
             err_console.print(f"errors written to {path}", highlight=False)
         raise typer.Exit(EXIT_BAD_INPUT)
-    files = write_run(result, out, formats)
+    files = write_run(result, out, formats, replace=force)
     _report(result, files, as_json)
     if not result.ok:
         raise typer.Exit(EXIT_FAILED_RUN)
@@ -198,46 +221,42 @@ def generate(
     as_json: bool = typer.Option(False, "--json", help="Print a JSON summary instead of the stages."),
     library: Optional[Path] = typer.Option(None, "--library", help="Learned-skill library (default: GENEM_HOME or "
                                            "the user data folder)."),
+    seed: int = typer.Option(0, "--seed", help="0 decodes greedily (repeatable); another seed samples."),
+    force: bool = FORCE_OPTION,
 ) -> None:
     """Generate an expressive behaviour from language, run it in the simulator and save everything.
 
-    Exit 0 on success, 1 if no working program came out, 2 on bad input (the record is still written).
+    Exit 0 on success, 1 if no working program came out, 2 on bad input (then nothing is written).
     """
     from genem.api import GenEM
     from genem.execution.artifacts import parse_formats
     from genem.llm import BACKENDS, LLMError
-    from genem.pipeline.behaviour import Behaviour, BehaviourRecord, Round
     from genem.pipeline.session import MODES
     from genem.robots import ROBOTS
 
-    def give_up(message: str) -> None:
-        rec = BehaviourRecord(instruction=instruction, robot=robot, scenario=scenario, mode=mode,
-                              strategy=strategy or "", backend=backend, model=model or "")
-        rec.rounds.append(Round(index=0, text=instruction, error=message, error_kind="input"))
-        if not (out.exists() and not out.is_dir()):
-            Behaviour(rec, None).save(out)
-        fail(message)
-
+    _check_out(out, force)
     if robot not in ROBOTS:
-        give_up(f"unknown robot {robot!r}; choose one of: {', '.join(ROBOTS)}")
+        fail(f"unknown robot {robot!r}; choose one of: {', '.join(ROBOTS)}")
     if backend not in BACKENDS:
-        give_up(f"unknown backend {backend!r}; choose one of: {', '.join(BACKENDS)}")
+        fail(f"unknown backend {backend!r}; choose one of: {', '.join(BACKENDS)}")
     if mode not in MODES:
-        give_up(f"unknown mode {mode!r}; choose one of: {', '.join(MODES)}")
+        fail(f"unknown mode {mode!r}; choose one of: {', '.join(MODES)}")
     if samples < 1 or max_repairs < 0:
-        give_up("--samples must be at least 1 and --max-repairs not negative")
+        fail("--samples must be at least 1 and --max-repairs not negative")
     try:
         formats = parse_formats(render)
     except ValueError as e:
-        give_up(str(e))
+        fail(str(e))
     try:
         engine = GenEM(robot, backend=backend, model=model, mode=mode, strategy=strategy, samples=samples,
                        max_repairs=max_repairs, base_url=base_url, api_key=api_key, replay=replay, record=record,
                        library=library or True)
     except (LLMError, ValueError) as e:
-        give_up(str(e))
-    behaviour = engine.generate(instruction, scenario, on_stage=None if as_json else _show_stage)
-    files = behaviour.save(out, formats if behaviour.result is not None else None)
+        fail(str(e))
+    behaviour = engine.generate(instruction, scenario, on_stage=None if as_json else _show_stage, seed=seed)
+    if behaviour.record.last.error_kind == "input":  # the instruction itself was refused: nothing is written
+        fail(behaviour.error)
+    files = behaviour.save(out, formats if behaviour.result is not None else None, replace=force)
     rnd = behaviour.record.last
     if as_json:
         out_console.print_json(json.dumps({
@@ -296,12 +315,48 @@ def bench(
         fail(str(e))
 
 
-def _load_behaviour(folder: Path):
-    from genem.pipeline.behaviour import Behaviour, BehaviourError
+def _load_behaviour(folder: Path, library: Optional[Path] = None, absorb_edits: bool = False):
+    """A behaviour folder, loaded with the skill library its program may call. ``absorb_edits``: a program.py
+    changed by hand since genem wrote it becomes an "edit" round (validated, run, diffed) instead of being
+    overwritten by the next round."""
+    from genem.execution.artifacts import file_hash, manifest
+    from genem.execution.errors import ProgramRejected
+    from genem.pipeline.behaviour import Behaviour, BehaviourError, current_round
 
     try:
-        return Behaviour.load(folder)
+        behaviour = Behaviour.load(folder, library=_library(library))
     except BehaviourError as e:
+        fail(str(e))
+    program = folder / "program.py"
+    current = current_round(behaviour.record)
+    if not absorb_edits or current is None or not program.is_file():
+        return behaviour
+    written = manifest(folder).get("program.py")
+    try:
+        text = program.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as e:
+        fail(f"cannot read {program}: {e}")
+    edited = file_hash(program) != written if written else text.strip() != (current.code or "").strip()
+    if edited:
+        try:
+            rnd = behaviour.edit(text)
+        except ProgramRejected as e:
+            fail(f"{program} was edited by hand and does not pass the checks: "
+                 f"{'; '.join(str(x) for x in e.errors)}. Fix it (or restore it) and try again; nothing was changed")
+        except BehaviourError as e:
+            fail(f"{program} was edited by hand: {e}")
+        out_console.print(f"{program} was edited by hand: kept as round {rnd.index} (edit)", highlight=False)
+        if rnd.diff:
+            out_console.print(Syntax(rnd.diff, "diff", theme="ansi_dark"))
+    return behaviour
+
+
+def _formats(render: str):
+    from genem.execution.artifacts import parse_formats
+
+    try:
+        return parse_formats(render) if render else None  # None: the formats the folder already has
+    except ValueError as e:
         fail(str(e))
 
 
@@ -309,62 +364,77 @@ def _load_behaviour(folder: Path):
 def feedback(
     folder: Path = typer.Argument(..., help="A folder written by `genem generate`."),
     text: Optional[str] = typer.Argument(None, help="What to change, e.g. \"When you first see the person, nod\"."),
-    undo: bool = typer.Option(False, "--undo", help="Take back the last feedback or tune round instead."),
-    backend: str = typer.Option("local", "--backend", "-b", help="local, openai or replay."),
-    model: Optional[str] = typer.Option(None, "--model", "-m"),
-    base_url: Optional[str] = typer.Option(None, "--base-url"),
-    api_key: Optional[str] = typer.Option(None, "--api-key"),
-    replay: Optional[Path] = typer.Option(None, "--replay"),
-    record: Optional[Path] = typer.Option(None, "--record"),
-    render: str = typer.Option("", "--render", help="Comma-separated clips: mp4,gif,html,png."),
-    as_json: bool = typer.Option(False, "--json"),
+    undo: bool = typer.Option(False, "--undo", help="Take back the last feedback, tune or edit round instead."),
+    backend: Optional[str] = typer.Option(None, "--backend", "-b", help="local, openai or replay (default: the "
+                                          "backend that made the behaviour)."),
+    model: Optional[str] = typer.Option(None, "--model", "-m", help="Model (default: the one that made it)."),
+    base_url: Optional[str] = typer.Option(None, "--base-url", help="OpenAI-compatible server (default: the "
+                                           "behaviour's)."),
+    api_key: Optional[str] = typer.Option(None, "--api-key", help="API key (or OPENAI_API_KEY)."),
+    replay: Optional[Path] = typer.Option(None, "--replay", help="Transcript to play back (backend replay)."),
+    record: Optional[Path] = typer.Option(None, "--record", help="Write every LLM call to this transcript."),
+    render: str = typer.Option("", "--render", help="Comma-separated clips (default: the ones the folder has)."),
+    as_json: bool = typer.Option(False, "--json", help="Print a JSON summary."),
     library: Optional[Path] = LIBRARY_OPTION,
 ) -> None:
-    """Improve a behaviour from feedback (up to 10 rounds), or --undo the last round. The folder is rewritten whole."""
+    """Improve a behaviour from feedback (up to 10 rounds), or --undo the last round. Only the files genem wrote
+    in the folder are replaced; a program.py edited by hand first becomes a round of its own."""
     from genem.execution.artifacts import folder_lock
 
     with folder_lock(folder):
         _feedback(folder, text, undo, backend, model, base_url, api_key, replay, record, render, as_json, library)
 
 
-def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, record, render, as_json, library):
-    from genem.api import GenEM
-    from genem.execution.artifacts import parse_formats
+def _engine_for(rec, backend, model, base_url, api_key, replay, record, library):
+    """The backend, model, server and strategy that made the behaviour, unless the user names others."""
+    from genem.api import GenEM, default_strategy
     from genem.llm import LLMError
+
+    same = backend is None or backend == rec.backend
+    backend = backend or rec.backend
+    if backend == "replay" and replay is None:
+        fail("the behaviour was made with the replay backend: give --replay FILE, or --backend local|openai")
+    if model is None and same and rec.model:
+        model = rec.model if backend != "local" or Path(rec.model).is_file() else None
+    if base_url is None and same:
+        base_url = rec.base_url
+    strategy = rec.strategy if same and rec.strategy else default_strategy(backend)
+    try:
+        return GenEM(rec.robot, backend=backend, model=model, mode=rec.mode, strategy=strategy, base_url=base_url,
+                     api_key=api_key, replay=replay, record=record, library=library or True)
+    except (LLMError, ValueError) as e:
+        fail(str(e))
+
+
+def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, record, render, as_json, library):
     from genem.pipeline.behaviour import BehaviourError
 
-    try:
-        formats = parse_formats(render)
-    except ValueError as e:
-        fail(str(e))
-    behaviour = _load_behaviour(folder)
+    formats = _formats(render)
+    if undo and text:
+        fail("give feedback text or --undo, not both")
+    if not undo and (not text or not text.strip()):
+        fail("the feedback is empty")
+    behaviour = _load_behaviour(folder, library, absorb_edits=True)
     if undo:
-        if text:
-            fail("give feedback text or --undo, not both")
         try:
             taken = behaviour.undo()
         except BehaviourError as e:
             fail(str(e))
-        behaviour.save(folder, formats)
+        behaviour.save(folder, formats, replace=True)
         out_console.print(f"undid round {taken.index} ({taken.kind}: {taken.text})", highlight=False)
         return
-    if not text or not text.strip():
-        fail("the feedback is empty")
-    rec = behaviour.record
-    try:
-        engine = GenEM(rec.robot, backend=backend, model=model, mode=rec.mode, strategy=rec.strategy,
-                       base_url=base_url, api_key=api_key, replay=replay, record=record, library=library or True)
-    except (LLMError, ValueError) as e:
-        fail(str(e))
+    engine = _engine_for(behaviour.record, backend, model, base_url, api_key, replay, record, library)
+    before = behaviour.code
     behaviour = engine.feedback(behaviour, text)
     if behaviour.failed is not None:
         fail(behaviour.failed.error)
-    behaviour.save(folder, formats if behaviour.result is not None else None)
+    behaviour.save(folder, formats if behaviour.result is not None else None, replace=True)
     rnd = behaviour.record.last
+    unchanged = rnd.ok and (rnd.code or "").strip() == (before or "").strip()
     if as_json:
         out_console.print_json(json.dumps({"ok": behaviour.ok, "round": rnd.index, "plan": rnd.plan, "r": rnd.r,
                                            "edits": rnd.edits, "refused": rnd.refused, "diff": rnd.diff,
-                                           "error": rnd.error}))
+                                           "changed": not unchanged, "error": rnd.error}))
     else:
         if rnd.plan:
             out_console.rule(f"[bold]feedback round {rnd.index}: redo {rnd.plan['redo']}")
@@ -375,45 +445,60 @@ def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, rec
             out_console.print("no longer used: " + ", ".join(rnd.refused), highlight=False)
         if rnd.diff:
             out_console.print(Syntax(rnd.diff, "diff", theme="ansi_dark"))
+        if unchanged:
+            params = ", ".join(_param_names(rnd.code))
+            err_console.print("[yellow]warning:[/] this feedback changed nothing in the program. Rephrase it with "
+                              "the action and the value you want (e.g. \"nod three times\", \"use a blue light\"), "
+                              f"or set a value directly: genem tune {folder} --set NAME=VALUE"
+                              + (f" (parameters: {params})" if params else ""), highlight=False, soft_wrap=True)
     if not behaviour.ok:
         err_console.print(f"[bold red]error:[/] {behaviour.error}", highlight=False, soft_wrap=True)
         raise typer.Exit(EXIT_FAILED_RUN)
+
+
+def _param_names(code: str | None) -> list[str]:
+    import ast
+
+    try:
+        fn = next(n for n in ast.parse(code or "").body if isinstance(n, ast.FunctionDef))
+    except (SyntaxError, StopIteration):
+        return []
+    return [a.arg for a in fn.args.args]
 
 
 @app.command()
 def tune(
     folder: Path = typer.Argument(..., help="A folder written by `genem generate`."),
     set_: list[str] = typer.Option([], "--set", help="NAME=VALUE for a behaviour parameter (repeatable)."),
-    render: str = typer.Option("", "--render", help="Comma-separated clips: mp4,gif,html,png."),
+    render: str = typer.Option("", "--render", help="Comma-separated clips (default: the ones the folder has)."),
+    library: Optional[Path] = LIBRARY_OPTION,
 ) -> None:
-    """Change the behaviour function's parameters, with no LLM call; the folder is rewritten whole."""
+    """Change the behaviour function's parameters, with no LLM call. Only the files genem wrote in the folder are
+    replaced; a program.py edited by hand first becomes a round of its own."""
     from genem.execution.artifacts import folder_lock
 
     with folder_lock(folder):
-        _tune(folder, set_, render)
+        _tune(folder, set_, render, library)
 
 
-def _tune(folder: Path, set_: list[str], render: str) -> None:
+def _tune(folder: Path, set_: list[str], render: str, library: Optional[Path] = None) -> None:
     from genem.execution import ParameterRejected
-    from genem.execution.artifacts import parse_formats
+    from genem.pipeline.behaviour import BehaviourError
 
     if not set_:
         fail("nothing to tune: give --set NAME=VALUE")
-    try:
-        formats = parse_formats(render)
-    except ValueError as e:
-        fail(str(e))
+    formats = _formats(render)
     params = parse_sets(set_)
-    behaviour = _load_behaviour(folder)
+    behaviour = _load_behaviour(folder, library, absorb_edits=True)
     try:
         rnd = behaviour.tune(params)
     except ParameterRejected as e:
         fail("; ".join(err.message for err in e.errors))
-    behaviour.save(folder, formats)
-    out_console.print(Syntax(rnd.diff or "(no change)", "diff", theme="ansi_dark"))
-    if not rnd.ok:
-        err_console.print(f"[bold red]run stopped:[/] {rnd.error}", highlight=False)
+    except BehaviourError as e:
+        err_console.print(f"[bold red]run stopped:[/] {e}", highlight=False, soft_wrap=True)
         raise typer.Exit(EXIT_FAILED_RUN)
+    behaviour.save(folder, formats, replace=True)
+    out_console.print(Syntax(rnd.diff or "(no change)", "diff", theme="ansi_dark"))
 
 
 skills_app = typer.Typer(no_args_is_help=True, help="The learned-skill library (GENEM_HOME or --library).")
@@ -445,7 +530,7 @@ def skills_save(folder: Path = typer.Argument(..., help="A folder written by `ge
     """Save a generated behaviour as a learned skill (a new version if the name exists)."""
     from genem.pipeline.behaviour import current_round
 
-    behaviour = _load_behaviour(folder)
+    behaviour = _load_behaviour(folder, library)
     rec = behaviour.record
     current = current_round(rec)
     if current is None:

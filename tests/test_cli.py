@@ -98,12 +98,32 @@ def test_bad_input_one_clear_line_exit_2_no_output(args, fragment, tmp_path, pro
     if fragment != "syntax error":  # a rejected program gets errors.json, nothing else
         assert not out.exists()
     else:
-        assert sorted(p.name for p in out.iterdir()) == ["errors.json", "program.py"]
+        assert sorted(p.name for p in out.iterdir()) == [".genem.json", "errors.json", "program.py"]
 
 
-def test_rerun_replaces_output_folder_whole(program, tmp_path):
+def test_a_folder_with_files_is_refused_and_force_replaces_only_genems_files(program, tmp_path):
     out = tmp_path / "out"
-    assert genem("run", str(program), "--out", str(out)).returncode == 0
-    (out / "stale.txt").write_text("old")
-    assert genem("run", str(program), "--out", str(out)).returncode == 0
-    assert not (out / "stale.txt").exists()
+    assert genem("run", str(program), "--out", str(out), "--render", "png").returncode == 0
+    (out / "notes.txt").write_text("mine")
+    again = genem("run", str(program), "--out", str(out))
+    assert again.returncode == 2 and "--force" in again.stderr
+    assert (out / "paths.png").exists() and (out / "notes.txt").read_text() == "mine"
+    assert genem("run", str(program), "--out", str(out), "--force").returncode == 0
+    names = sorted(p.name for p in out.iterdir())
+    assert "notes.txt" in names and "paths.png" not in names, "genem's own stale clip goes, the user's file stays"
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "keep.py").write_text("x = 1\n")
+    assert genem("run", str(program), "--out", str(mine)).returncode == 2
+    assert genem("run", str(program), "--out", str(mine), "--force").returncode == 0
+    assert (mine / "keep.py").read_text() == "x = 1\n"
+
+
+def test_the_current_folder_is_never_a_target(program, tmp_path):
+    work = tmp_path / "work"
+    work.mkdir()
+    (work / "my.py").write_text(program.read_text())
+    for target in (".", str(work), ".."):
+        r = genem("run", "my.py", "--out", target, "--force", cwd=work)
+        assert r.returncode == 2 and "current folder" in r.stderr, (target, r.stderr)
+    assert sorted(p.name for p in work.iterdir()) == ["my.py"]

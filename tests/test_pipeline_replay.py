@@ -112,8 +112,17 @@ def test_cli_generate_bad_input(args, fragment, tmp_path):
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 2
     assert fragment in r.stderr
-    record = json.loads((out / "behaviour.json").read_text())
-    assert fragment in record["rounds"][0]["error"]
+    assert not out.exists(), "bad input writes nothing"
+    # nor does it touch a behaviour already there (a typo once replaced one with a failed record)
+    kept = tmp_path / "kept"
+    kept.mkdir()
+    (kept / "behaviour.json").write_text("{}")
+    (kept / "notes.txt").write_text("mine")
+    r = subprocess.run([sys.executable, "-m", "genem.cli", "generate", *args, "--out", str(kept), "--force"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and fragment in r.stderr
+    assert sorted(p.name for p in kept.iterdir()) == ["behaviour.json", "notes.txt"]
+    assert (kept / "behaviour.json").read_text() == "{}"
 
 
 def test_cli_generate_huge_instruction(tmp_path):
@@ -123,8 +132,7 @@ def test_cli_generate_huge_instruction(tmp_path):
                         "--replay", str(FIXTURES / "mobile_nod_modular.json"), "--out", str(out)],
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and "characters long" in r.stderr
-    assert json.loads((out / "behaviour.json").read_text())["rounds"][0]["error_kind"] == "input"
-    assert not big.exists()
+    assert not out.exists() and not big.exists()
 
 
 def test_cli_generate_unreachable_server(tmp_path):

@@ -1,7 +1,11 @@
-"""Writing a run's files: trajectory, trace, errors and clips, all-or-nothing.
+"""Writing a run's files (trajectory, trace, errors, clips) into a folder that stays the user's.
 
-Everything goes into a temporary sibling folder first and is renamed into place at the end, so an
-interrupted or failed write never leaves a half-written output folder behind.
+Everything is built in a temporary sibling folder first. A new folder is then renamed into place whole; into an
+existing one each file is moved in on its own (each move atomic) and a manifest, ``.genem.json``, lists what genem
+wrote there with each file's SHA-256. Genem only ever replaces or removes files its manifest lists: notes, clips
+or anything else a user put in the folder stay. A non-empty folder is written into only when asked (``replace``:
+`--force`, or a later round of the behaviour that lives there), the current working folder and its parents
+never, and a failed or interrupted write changes nothing.
 """
 
 from __future__ import annotations
@@ -31,12 +35,62 @@ def parse_formats(text: str | None) -> set[str]:
     return formats
 
 
-@contextmanager
-def atomic_dir(out: Path) -> Iterator[Path]:
-    """Yield a temporary folder that replaces ``out`` only if the block finishes without error."""
+MANIFEST = ".genem.json"
+# what genem writes into a behaviour or run folder (a folder written before the manifest existed is read by these)
+KNOWN_FILES = ("behaviour.json", "program.py", "trajectory.json", "trajectory.csv", "trace.json", "errors.json",
+               "clip.mp4", "clip.gif", "replay.html", "paths.png")
+
+
+class FolderRefused(ValueError):
+    """A folder genem will not write into as asked (it says why and what to do instead)."""
+
+
+def refuse_target(out: Path) -> None:
+    """The current working folder (or one above it) is never an output folder; a file is not a folder."""
     out = Path(out)
+    here = Path.cwd().resolve()
+    target = out.resolve()
+    if target == here or target in here.parents:
+        raise FolderRefused(f"{out} is the current folder{' or above it' if target != here else ''}: "
+                            "give --out a folder of its own, e.g. --out out/wave")
     if out.exists() and not out.is_dir():
-        raise FileExistsError(f"output path {out} exists and is not a folder")
+        raise FolderRefused(f"output path {out} exists and is not a folder")
+
+
+def manifest(out: Path) -> dict[str, str]:
+    """The files genem wrote in ``out`` (name -> SHA-256); {} if it keeps no manifest (or cannot be read)."""
+    try:
+        data = json.loads((Path(out) / MANIFEST).read_text(encoding="utf-8"))
+        return {str(k): str(v) for k, v in data.get("files", {}).items()}
+    except (OSError, ValueError, AttributeError):
+        return {}
+
+
+def file_hash(path: Path) -> str:
+    import hashlib
+
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def is_genem_folder(out: Path) -> bool:
+    return (Path(out) / MANIFEST).is_file() or (Path(out) / "behaviour.json").is_file()
+
+
+def occupied(out: Path) -> bool:
+    out = Path(out)
+    return out.is_dir() and any(out.iterdir())
+
+
+@contextmanager
+def user_folder(out: Path, replace: bool = False) -> Iterator[Path]:
+    """Yield a temporary folder; on success its files go into ``out`` (see the module docstring). ``replace``:
+    write into a folder that already has files, replacing only those genem wrote; without it such a folder is
+    refused before anything is built."""
+    out = Path(out)
+    refuse_target(out)
+    if occupied(out) and not replace:
+        raise FolderRefused(f"{out} already has files in it: pass --force to replace what genem wrote there "
+                            "(other files are kept), or choose another --out")
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent))
     umask = os.umask(0)
@@ -44,13 +98,20 @@ def atomic_dir(out: Path) -> Iterator[Path]:
     tmp.chmod(0o777 & ~umask)  # mkdtemp makes it private; the result is an ordinary folder
     try:
         yield tmp
-        if out.exists():
-            old = out.with_name(f".{out.name}.old-{os.getpid()}")
-            os.replace(out, old)
+        written = {p.name: file_hash(p) for p in sorted(tmp.iterdir()) if p.is_file() and p.name != MANIFEST}
+        _write_json(tmp / MANIFEST, {"files": written})
+        if not out.exists():
             os.replace(tmp, out)
-            shutil.rmtree(old, ignore_errors=True)
-        else:
-            os.replace(tmp, out)
+            return
+        before = manifest(out) or {n: "" for n in KNOWN_FILES if (out / n).is_file() and is_genem_folder(out)}
+        for name in written:
+            os.replace(tmp / name, out / name)
+        for name in set(before) - set(written):  # genem's own files this write no longer makes
+            stale = out / name
+            if stale.is_file() and not stale.is_symlink():
+                stale.unlink()
+        os.replace(tmp / MANIFEST, out / MANIFEST)
+        shutil.rmtree(tmp, ignore_errors=True)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
@@ -78,10 +139,11 @@ def _write_json(path: Path, data: object) -> None:
 
 
 def write_run(result: RunResult, out: Path, formats: set[str] | None = None, *, width: int = 320,
-              height: int = 240, fps: int = 30, extra: dict[str, str] | None = None) -> dict[str, Path]:
+              height: int = 240, fps: int = 30, extra: dict[str, str] | None = None,
+              replace: bool = False) -> dict[str, Path]:
     """Write trajectory.json, trajectory.csv, trace.json, program.py, the requested clips and any ``extra``
-    text files (name -> content) into ``out``."""
-    with atomic_dir(out) as tmp:
+    text files (name -> content) into ``out`` (``replace``: see :func:`user_folder`)."""
+    with user_folder(out, replace) as tmp:
         for name, text in (extra or {}).items():
             (tmp / name).write_text(text, encoding="utf-8")
         result.trajectory.save(tmp / "trajectory.json")
@@ -94,12 +156,18 @@ def write_run(result: RunResult, out: Path, formats: set[str] | None = None, *, 
             from genem.sim.render import render  # imported late: MuJoCo is only needed for clips
 
             render(result.trajectory, tmp, formats, width=width, height=height, fps=fps)
-    return {p.name: p for p in sorted(Path(out).iterdir())}
+    return _listing(out)
 
 
-def write_rejection(errors: list[ProgramError], out: Path, source: str | None = None) -> Path:
+def _listing(out: Path) -> dict[str, Path]:
+    """The files genem wrote in ``out``."""
+    return {name: Path(out) / name for name in sorted(manifest(out))}
+
+
+def write_rejection(errors: list[ProgramError], out: Path, source: str | None = None,
+                    replace: bool = False) -> Path:
     """Write errors.json (and the rejected program) for a program the validator refused."""
-    with atomic_dir(out) as tmp:
+    with user_folder(out, replace) as tmp:
         _write_json(tmp / "errors.json", {"stage": "validate", "errors": [e.model_dump() for e in errors]})
         if source is not None:
             (tmp / "program.py").write_text(source, encoding="utf-8")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import difflib
 import json
+import uuid
 from datetime import datetime, timezone
 from pathlib import Path
 
@@ -60,6 +61,7 @@ class Round(BaseModel):
 
 class BehaviourRecord(BaseModel):
     version: int = RECORD_VERSION
+    id: str = Field(default_factory=lambda: uuid.uuid4().hex)  # which behaviour a folder holds
     instruction: str
     robot: str
     scenario: str | None = None
@@ -67,6 +69,9 @@ class BehaviourRecord(BaseModel):
     strategy: str
     backend: str
     model: str
+    base_url: str | None = None  # the server, for an OpenAI-compatible backend: later rounds use the same one
+    seed: int = 0
+    render: list[str] = Field(default_factory=list)  # the clip formats the folder has: later rounds render them
     created: str = Field(default_factory=lambda: datetime.now(timezone.utc).isoformat(timespec="seconds"))
     rounds: list[Round] = Field(default_factory=list)
     undone: list[Round] = Field(default_factory=list)  # rounds taken back with --undo, newest last
@@ -99,6 +104,7 @@ class Behaviour:
         self.result = result
         self.failed = failed  # a feedback request refused before it became a round
         self.session = None  # set by the session that returns it
+        self.library = None  # the learned-skill library its program may call (set by load, or by the session)
 
     @property
     def ok(self) -> bool:
@@ -131,18 +137,36 @@ class Behaviour:
     def to_json(self) -> str:
         return json.dumps(self.record.model_dump(mode="json"), indent=1, ensure_ascii=False)
 
-    def save(self, out: str | Path, render: set[str] | None = None) -> dict[str, Path]:
-        """Write behaviour.json and (if the behaviour ran) its trajectory, trace, program and clips to ``out``."""
-        from genem.execution.artifacts import atomic_dir, write_run
+    def save(self, out: str | Path, render: set[str] | None = None, replace: bool | None = None) -> dict[str, Path]:
+        """Write behaviour.json and (if the behaviour ran) its trajectory, trace, program and clips to ``out``.
+        A folder that already has files is written into only with ``replace`` (None: only if the folder holds
+        this same behaviour, saved before), and then only the files genem wrote there are replaced
+        (genem.execution.artifacts.user_folder). The formats rendered are recorded, so later rounds render them
+        again."""
+        from genem.execution.artifacts import user_folder, write_run
 
         out = Path(out)
+        if replace is None:
+            replace = self._lives_in(out)
+        if render is not None:
+            self.record.render = sorted(render)
         if self.result is not None:
-            return write_run(self.result, out, render, extra={"behaviour.json": self.to_json()})
-        with atomic_dir(out) as tmp:
+            return write_run(self.result, out, set(self.record.render),
+                             extra={"behaviour.json": self.to_json()}, replace=replace)
+        with user_folder(out, replace) as tmp:
             (tmp / "behaviour.json").write_text(self.to_json(), encoding="utf-8")
             if self.code:
                 (tmp / "program.py").write_text(self.code, encoding="utf-8")
-        return {p.name: p for p in sorted(out.iterdir())}
+        from genem.execution.artifacts import manifest
+
+        return {name: out / name for name in sorted(manifest(out))}
+
+    def _lives_in(self, out: Path) -> bool:
+        try:
+            saved = self.load_record(out / "behaviour.json")
+        except (OSError, ValueError):
+            return False
+        return saved.id == self.record.id
 
     @classmethod
     def load_record(cls, path: str | Path) -> BehaviourRecord:
@@ -151,8 +175,9 @@ class Behaviour:
     # --- rounds without the model -------------------------------------------------------------------------
 
     @classmethod
-    def load(cls, folder: str | Path) -> "Behaviour":
-        """A saved behaviour, its current program run again in the simulator (runs are deterministic)."""
+    def load(cls, folder: str | Path, library=None) -> "Behaviour":
+        """A saved behaviour, its current program run again in the simulator (runs are deterministic), with the
+        motifs and the ``library``'s learned skills it may call."""
         path = Path(folder) / "behaviour.json"
         if not path.is_file():
             raise BehaviourError(f"no behaviour.json in {folder}")
@@ -161,8 +186,18 @@ class Behaviour:
         except (ValueError, OSError) as e:
             raise BehaviourError(f"{path} is not a readable behaviour record: {str(e).splitlines()[0]}") from None
         behaviour = cls(record, None)
+        behaviour.library = library
         behaviour.result = behaviour._run_current()
         return behaviour
+
+    def callable(self, code: str | None = None) -> list:
+        """The motifs and learned skills the program may call (but those ``code`` defines itself: its own
+        function of the same name wins, as when it runs)."""
+        from genem.execution.runner import defined_functions
+        from genem.skills.library import callable_code
+
+        own = defined_functions(code) if code else set()
+        return [c for c in callable_code(self.record.robot, self.library) if c.name not in own]
 
     def _current(self) -> Round:
         current = current_round(self.record)
@@ -175,7 +210,14 @@ class Behaviour:
             return None
         from genem.execution import run_program
 
-        return run_program(self._current().code, self.record.robot, self.record.scenario or "empty")
+        from genem.execution.errors import ProgramRejected
+
+        try:
+            return run_program(self._current().code, self.record.robot, self.record.scenario or "empty",
+                               learned=self.callable())
+        except ProgramRejected as e:
+            raise BehaviourError(f"the behaviour's program no longer passes the checks (a learned skill it calls "
+                                 f"may be missing: --library?): {'; '.join(str(x) for x in e.errors)}") from None
 
     def undo(self) -> Round:
         """Take back the last feedback or tune round (kept in ``record.undone``)."""
@@ -187,29 +229,57 @@ class Behaviour:
         return taken
 
     def tune(self, params: dict) -> Round:
-        """Change the behaviour function's parameters without any LLM call; a new round if the result runs."""
+        """Change the behaviour function's parameters without any LLM call. The round is kept only if the
+        program still runs to the end; otherwise BehaviourError says why and the behaviour is unchanged."""
         from genem.execution import validate
         from genem.execution.runner import check_params, run_program
         from genem.pipeline.codegen import apply_parameters
         from genem.robots import load_robot
 
         current = self._current()
-        program = validate(current.code, load_robot(self.record.robot))
+        learned = self.callable(current.code)
+        program = validate(current.code, load_robot(self.record.robot),
+                           learned={c.name: c.signature for c in learned})
         check_params(program, params)  # raises ParameterRejected naming what was wrong
         code = apply_parameters(current.code, program.entry, params)
-        result = run_program(code, self.record.robot, self.record.scenario or "empty")
+        result = run_program(code, self.record.robot, self.record.scenario or "empty", learned=learned)
+        if not result.ok:
+            raise BehaviourError(f"with {', '.join(f'{k}={v!r}' for k, v in params.items())} the program stops: "
+                                 f"{result.error}; nothing was changed")
         rnd = Round(index=len(self.record.rounds), kind="tune", text=", ".join(f"{k}={v!r}" for k, v in params.items()),
-                    h=current.h, r=current.r, code=code, ok=result.ok,
-                    error=str(result.error) if result.error else None, error_kind="code" if result.error else None,
-                    run=run_summary(result), refused=list(current.refused))
-        if current.chosen is not None and current.candidates:  # later feedback still knows what was adapted
-            was = current.candidates[current.chosen]
-            rnd.candidates = [Candidate(index=0, example=was.example, assembled=was.assembled, code=code, ok=result.ok)]
-            rnd.chosen = 0
+                    h=current.h, r=current.r, code=code, ok=True, run=run_summary(result),
+                    refused=list(current.refused), grounding=current.grounding)
+        self._keep_candidate(current, rnd, code)
         rnd.diff = code_diff(current.code, code, current.index, rnd.index)
         self.record.rounds.append(rnd)
         self.result = result
         return rnd
+
+    def edit(self, code: str, note: str = "program.py edited by hand") -> Round:
+        """A program written or changed by a person becomes the behaviour's next round: validated (with the
+        motifs and learned skills it may call), run, and diffed against the current one. Raises ProgramRejected
+        (naming every problem) or BehaviourError if it does not run to the end; the behaviour is then unchanged."""
+        from genem.execution.runner import run_program
+
+        current = self._current()
+        result = run_program(code, self.record.robot, self.record.scenario or "empty", learned=self.callable())
+        if not result.ok:
+            raise BehaviourError(f"the edited program stops: {result.error}; nothing was changed")
+        rnd = Round(index=len(self.record.rounds), kind="edit", text=note, h=current.h, r=current.r, code=code,
+                    ok=True, run=run_summary(result), refused=list(current.refused), grounding=current.grounding)
+        self._keep_candidate(current, rnd, code)
+        rnd.diff = code_diff(current.code, code, current.index, rnd.index)
+        self.record.rounds.append(rnd)
+        self.result = result
+        return rnd
+
+    @staticmethod
+    def _keep_candidate(current: Round, rnd: Round, code: str) -> None:
+        if current.chosen is not None and current.candidates:  # later feedback still knows what was adapted
+            was = current.candidates[current.chosen]
+            rnd.candidates = [Candidate(index=0, example=was.example, assembled=was.assembled,
+                                        composed=was.composed, code=code, ok=True)]
+            rnd.chosen = 0
 
 
 class BehaviourError(ValueError):

@@ -26,6 +26,7 @@ from genem.pipeline.critic import critique
 from genem.pipeline.edits import Edit, EditError, EditPlan, apply_edits, learned_uses
 from genem.pipeline.assemble import behaviour_name
 from genem.pipeline.compose import Composer
+from genem.skills.library import callable_code
 from genem.pipeline.grounding import Grounding, ground
 from genem.pipeline.examples import Example, RobotExample, load_examples
 from genem.pipeline.grammars import code_grammar, instruction_grammar, procedure_grammar
@@ -162,11 +163,10 @@ class Session:
             for text in (instruction_grammar(), procedure_grammar(self.robot.skill_names), code_grammar(self.robot)):
                 check(text)
         self.learned = self.library.list(self.robot.name) if self.library else []
-        self.learned_code = self.library.executable(self.robot.name) if self.library else []
         self.learned_index = LearnedIndex(self.learned)
         own = {s.name for s in self.learned}  # a learned skill of the same name overrides a built-in motif
         self.motifs = [m for m in motif_skills(self.robot.name) if m.name not in own]
-        self.learned_code = self.learned_code + [c for c in motif_code(self.robot.name) if c.name not in own]
+        self.learned_code = callable_code(self.robot.name, self.library)
         self.motif_index = MotifIndex(self.motifs)
         self.motif_uses = learned_uses(self.learned_code, self.robot)
         self.composer = Composer(self.robot, self.motifs, self.motif_uses)
@@ -184,7 +184,8 @@ class Session:
         self._seed = seed
         self._temperature = 0.0 if seed == 0 else SAMPLE_TEMPERATURE
         record = BehaviourRecord(instruction=text or "", robot=self.robot.name, scenario=scenario, mode=self.mode,
-                                 strategy=self.strategy, backend=self.llm.name, model=self.llm.model)
+                                 strategy=self.strategy, backend=self.llm.name, model=self.llm.model,
+                                 base_url=getattr(self.llm, "base_url", None), seed=seed)
         rnd = Round(index=0, text=text or "")
         record.rounds.append(rnd)
         started = time.perf_counter()
@@ -204,6 +205,7 @@ class Session:
 
     def _own(self, behaviour: Behaviour) -> Behaviour:
         behaviour.session = self
+        behaviour.library = self.library
         return behaviour
 
     def feedback(self, behaviour: Behaviour, text: str, seed: int = 0) -> Behaviour:

@@ -152,7 +152,12 @@ class SkillLibrary:
             return [v for (v,) in db.execute("SELECT version FROM skills WHERE name = ? ORDER BY version", (name,))]
 
     def signatures(self, robot: str, exclude: str | None = None) -> dict[str, Skill]:
-        return {s.name: s.as_skill() for s in self.list(robot) if s.name != exclude}
+        """What a skill's program may call beyond the robot's own skills: the built-in motifs and the other
+        learned skills (a learned skill of a motif's name wins)."""
+        from genem.robots.motifs import motif_skills
+
+        motifs = {m.name: m for m in motif_skills(robot) if m.name != exclude}
+        return {**motifs, **{s.name: s.as_skill() for s in self.list(robot) if s.name != exclude}}
 
     def executable(self, robot: str) -> list[LearnedCode]:
         """The robot's learned skills for the executor, each after the skills it calls."""
@@ -180,7 +185,7 @@ class SkillLibrary:
         source = rename_entry(source, program.entry, name)
         program = self._check(source, robot, name, exclude=name)
         calls = sorted({n.func.id for n in ast.walk(program.tree) if isinstance(n, ast.Call)
-                        and isinstance(n.func, ast.Name) and n.func.id in self.signatures(robot, exclude=name)})
+                        and isinstance(n.func, ast.Name) and n.func.id in self._callable(source, robot, name)})
         self._check_cycle(name, calls)
         robots = [r for r in ROBOTS if r == robot or self._fits(source, r, name)]
         skill = LearnedSkill(name=name, version=0, robots=robots, source=source, doc=program.docstring,
@@ -195,15 +200,22 @@ class SkillLibrary:
                         json.dumps(skill.feedback), skill.created))
         return skill
 
+    def _callable(self, source: str, robot: str, exclude: str) -> dict[str, Skill]:
+        """signatures() less the functions ``source`` defines itself (its own function of that name wins)."""
+        from genem.execution.runner import defined_functions
+
+        own = defined_functions(source)
+        return {k: v for k, v in self.signatures(robot, exclude=exclude).items() if k not in own}
+
     def _check(self, source: str, robot: str, entry: str | None, exclude: str):
         try:
-            return validate(source, load_robot(robot), name=entry, learned=self.signatures(robot, exclude=exclude))
+            return validate(source, load_robot(robot), name=entry, learned=self._callable(source, robot, exclude))
         except ProgramRejected as e:
             raise SkillError(f"the skill's program does not pass validation: {e}") from None
 
     def _fits(self, source: str, robot: str, name: str) -> bool:
         try:
-            validate(source, load_robot(robot), name=name, learned=self.signatures(robot, exclude=name))
+            validate(source, load_robot(robot), name=name, learned=self._callable(source, robot, name))
             return True
         except ProgramRejected:
             return False
@@ -298,7 +310,8 @@ class SkillLibrary:
         for n in order:  # check everything first: nothing is saved from a bad export
             check_name(n)
             robot = by_name[n]["robots"][0]
-            known = {**self.signatures(robot), **{d: _signature(by_name[d], files[d]) for d in order[:order.index(n)]}}
+            known = {**self._callable(files[n], robot, n),
+                     **{d: _signature(by_name[d], files[d]) for d in order[:order.index(n)]}}
             try:
                 validate(files[n], load_robot(robot), name=n, learned=known)
             except ProgramRejected as e:
@@ -310,3 +323,15 @@ class SkillLibrary:
 def _signature(meta: dict, source: str) -> Skill:
     return LearnedSkill(name=meta["name"], version=meta.get("version", 1), robots=meta["robots"], source=source,
                         doc=meta.get("doc", ""), params=meta.get("params", {}), calls=meta.get("calls", [])).as_skill()
+
+
+def callable_code(robot: str, library: "SkillLibrary | None") -> list[LearnedCode]:
+    """Everything a behaviour program for ``robot`` may call beyond the robot's own skills: the built-in motifs,
+    then the library's learned skills (a learned skill of a motif's name overrides the motif). Every place that
+    runs a behaviour (generate, load, tune, feedback, edit, run) runs it with this, so a behaviour works
+    wherever it was made."""
+    from genem.robots.motifs import motif_code
+
+    learned = library.executable(robot) if library is not None else []
+    own = {c.name for c in learned}
+    return [c for c in motif_code(robot) if c.name not in own] + learned
