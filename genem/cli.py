@@ -223,6 +223,8 @@ def generate(
                                            "the user data folder)."),
     seed: int = typer.Option(0, "--seed", help="0 decodes greedily (repeatable); another seed samples."),
     force: bool = FORCE_OPTION,
+    strict: bool = typer.Option(False, "--strict", help="Exit 1 when the program ran but the critic did not find "
+                                "in its trace everything that was asked (otherwise a warning)."),
 ) -> None:
     """Generate an expressive behaviour from language, run it in the simulator and save everything.
 
@@ -260,7 +262,8 @@ def generate(
     rnd = behaviour.record.last
     if as_json:
         out_console.print_json(json.dumps({
-            "ok": behaviour.ok, "error": behaviour.error, "robot": robot, "scenario": behaviour.record.scenario,
+            "ok": behaviour.ok, "ran": behaviour.ran, "missing": behaviour.missing, "error": behaviour.error,
+            "robot": robot, "scenario": behaviour.record.scenario,
             "mode": mode, "strategy": behaviour.record.strategy, "backend": engine.llm.name,
             "model": engine.llm.model, "h": rnd.h, "r": rnd.r, "code": behaviour.code, "seconds": rnd.seconds,
             "files": {k: str(v) for k, v in files.items()}}))
@@ -269,9 +272,21 @@ def generate(
             _report(behaviour.result, files, False)
         out_console.print(f"generated in {rnd.seconds:.1f} s with {engine.llm.name} ({engine.llm.model})",
                           highlight=False)
-    if not behaviour.ok:
+    if not behaviour.ran:
         err_console.print(f"[bold red]error:[/] {behaviour.error}", highlight=False, soft_wrap=True)
         raise typer.Exit(EXIT_BAD_INPUT if rnd.error_kind == "input" else EXIT_FAILED_RUN)
+    _say_missing(behaviour, strict)
+
+
+def _say_missing(behaviour, strict: bool) -> None:
+    """A program that ran but left out what was asked is not reported as a success."""
+    if not behaviour.missing:
+        return
+    level = "[bold red]not done:[/]" if strict else "[yellow]warning:[/] the program ran, but"
+    err_console.print(f"{level} the critic did not find in the run: " + "; ".join(behaviour.missing),
+                      highlight=False, soft_wrap=True)
+    if strict:
+        raise typer.Exit(EXIT_FAILED_RUN)
 
 
 @app.command()
@@ -376,13 +391,16 @@ def feedback(
     render: str = typer.Option("", "--render", help="Comma-separated clips (default: the ones the folder has)."),
     as_json: bool = typer.Option(False, "--json", help="Print a JSON summary."),
     library: Optional[Path] = LIBRARY_OPTION,
+    strict: bool = typer.Option(False, "--strict", help="Exit 1 when the program ran but the critic did not find "
+                                "in its trace everything that was asked (otherwise a warning)."),
 ) -> None:
     """Improve a behaviour from feedback (up to 10 rounds), or --undo the last round. Only the files genem wrote
     in the folder are replaced; a program.py edited by hand first becomes a round of its own."""
     from genem.execution.artifacts import folder_lock
 
     with folder_lock(folder):
-        _feedback(folder, text, undo, backend, model, base_url, api_key, replay, record, render, as_json, library)
+        _feedback(folder, text, undo, backend, model, base_url, api_key, replay, record, render, as_json, library,
+                  strict)
 
 
 def _engine_for(rec, backend, model, base_url, api_key, replay, record, library):
@@ -406,7 +424,8 @@ def _engine_for(rec, backend, model, base_url, api_key, replay, record, library)
         fail(str(e))
 
 
-def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, record, render, as_json, library):
+def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, record, render, as_json, library,
+              strict=False):
     from genem.pipeline.behaviour import BehaviourError
 
     formats = _formats(render)
@@ -432,7 +451,8 @@ def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, rec
     rnd = behaviour.record.last
     unchanged = rnd.ok and (rnd.code or "").strip() == (before or "").strip()
     if as_json:
-        out_console.print_json(json.dumps({"ok": behaviour.ok, "round": rnd.index, "plan": rnd.plan, "r": rnd.r,
+        out_console.print_json(json.dumps({"ok": behaviour.ok, "ran": behaviour.ran, "missing": behaviour.missing,
+                                           "round": rnd.index, "plan": rnd.plan, "r": rnd.r,
                                            "edits": rnd.edits, "refused": rnd.refused, "diff": rnd.diff,
                                            "changed": not unchanged, "error": rnd.error}))
     else:
@@ -451,9 +471,10 @@ def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, rec
                               "the action and the value you want (e.g. \"nod three times\", \"use a blue light\"), "
                               f"or set a value directly: genem tune {folder} --set NAME=VALUE"
                               + (f" (parameters: {params})" if params else ""), highlight=False, soft_wrap=True)
-    if not behaviour.ok:
+    if not behaviour.ran:
         err_console.print(f"[bold red]error:[/] {behaviour.error}", highlight=False, soft_wrap=True)
         raise typer.Exit(EXIT_FAILED_RUN)
+    _say_missing(behaviour, strict)
 
 
 def _param_names(code: str | None) -> list[str]:

@@ -103,3 +103,31 @@ def test_feedback_uses_the_backend_that_made_the_behaviour(made, tmp_path):
     (made / "behaviour.json").write_text(json.dumps(replayed))
     r = genem("feedback", str(made), "Nod three times.")
     assert r.returncode == 2 and "--replay" in r.stderr
+
+
+def test_ok_is_earned_what_the_critic_misses_is_said_and_strict_exits_1(tmp_path):
+    out = tmp_path / "q"
+    # the quadruped cannot speak: the stated words cannot be in its run
+    r = genem("generate", "Say 'hello' and beep twice.", "--robot", "quadruped", "--backend", "null", "--out",
+              str(out), "--json")
+    assert r.returncode == 0, r.stderr
+    summary = json.loads(r.stdout)
+    assert summary["ran"] and not summary["ok"] and any("hello" in m for m in summary["missing"])
+    assert "critic did not find" in r.stderr
+    r = genem("generate", "Say 'hello' and beep twice.", "--robot", "quadruped", "--backend", "null", "--out",
+              str(tmp_path / "q2"), "--strict")
+    assert r.returncode == 1 and "not done" in r.stderr
+    r = genem("generate", "Beep twice.", "--backend", "null", "--out", str(tmp_path / "b"), "--strict")
+    assert r.returncode == 0, r.stderr
+
+
+def test_a_run_that_only_waits_is_not_ok():
+    from genem.execution import run_program
+    from genem.pipeline.critic import critique
+
+    idle = run_program('def idle():\n    """I."""\n    for i in range(100):\n        p = nearest_person()\n'
+                       '        wait(seconds=0.1)\n', "quadruped", "stop_by", name="idle")
+    c = critique(idle, ["set_body_pose", "set_leds", "wait"])
+    assert idle.ok and c.shortfalls() == ["the procedure's set_body_pose did not run",
+                                          "the procedure's set_leds did not run",
+                                          "nothing expressive ran (only waiting and looking for people)"]

@@ -33,7 +33,7 @@ def recorded_instruction(name: str) -> str:
 def test_modular_nod_on_mobile_replays_exactly():
     engine = replay("mobile_nod_modular", "mobile")
     b = engine.generate("Nod your head.")
-    assert b.ok, b.error
+    assert b.ran, b.error
     assert engine.llm.loose == 0, "every request matched its recorded prompt"
     rnd = b.record.last
     assert set(rnd.stages) >= {"instruction", "procedure", "codegen"}
@@ -46,7 +46,7 @@ def test_modular_nod_on_mobile_replays_exactly():
 def test_modular_come_here_on_quadruped():
     engine = replay("quadruped_come_here_modular", "quadruped")
     b = engine.generate('Respond to a person saying, "Come here. You cannot speak."')
-    assert b.ok, b.error
+    assert b.ran, b.error
     assert engine.llm.loose == 0
     assert b.record.scenario == "come_here"
     assert run_check("approach", b.result).passed
@@ -56,7 +56,7 @@ def test_modular_come_here_on_quadruped():
 def test_end_to_end_makes_a_single_call():
     engine = replay("mobile_shake_end_to_end", "mobile", mode="end-to-end")
     b = engine.generate("Shake your head.")
-    assert b.ok, b.error
+    assert b.ran, b.error
     assert list(b.record.last.stages) == ["end_to_end"]
     assert b.record.last.candidates[0].example == "shake"  # retrieved by the instruction alone
     # (whether the small model's parameter choice still passes the shake check is the quality benchmark's job)
@@ -72,7 +72,7 @@ def test_write_strategy_record_replays():
     # whatever the small model wrote, each attempt was validated and errors were fed back
     for a in attempts[:-1]:
         assert a.errors
-    assert b.ok == (not attempts[-1].errors)
+    assert b.ran == (not attempts[-1].errors)
 
 
 def test_behaviour_json_holds_enough_to_replay(tmp_path):
@@ -94,7 +94,9 @@ def test_cli_generate_on_replay(tmp_path):
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     summary = json.loads(r.stdout)
-    assert summary["ok"] and summary["scenario"] == "empty" and "def nod" in summary["code"]
+    assert summary["ran"] and summary["scenario"] == "empty" and "def nod" in summary["code"]
+    # the model's procedure named speech the adapted nod does not use: the run is not called ok, and says why
+    assert summary["ok"] == (not summary["missing"])
 
 
 @pytest.mark.parametrize("args,fragment", [
@@ -151,7 +153,7 @@ def test_live_embedded_model_end_to_end(monkeypatch):
     (semantic) retrieval."""
     monkeypatch.delenv("GENEM_RETRIEVAL")
     b = GenEM("mobile").generate("Nod your head.")
-    assert b.ok, b.error
+    assert b.ran, b.error
     assert b.record.model.startswith("SmolLM2-135M")
     assert run_check("nod", b.result).passed
 
@@ -165,7 +167,7 @@ def test_feedback_round_replays_from_the_real_model(fixture, text, tmp_path):
     b.save(folder)
     if fixture.endswith("green"):  # recorded as the second round, after the slower one
         first = replay("mobile_nod_feedback_slower", "mobile").feedback(b, "Nod more slowly.")
-        assert first.ok
+        assert first.ran
         b = first
     engine = replay(fixture, "mobile")
     after = engine.feedback(b, text)
@@ -173,7 +175,7 @@ def test_feedback_round_replays_from_the_real_model(fixture, text, tmp_path):
     rnd = after.record.last
     assert rnd.kind == "feedback" and rnd.text == text
     assert rnd.plan["redo"] in ("procedure", "code") and rnd.plan["f_hat"]
-    assert "feedback" in rnd.stages and rnd.ok == after.ok
+    assert "feedback" in rnd.stages and rnd.ok == after.ran
     after.save(folder)
     assert json.loads((folder / "behaviour.json").read_text())["rounds"][-1]["kind"] == "feedback"
 
@@ -202,13 +204,13 @@ def test_structural_feedback_kinds_replay_from_the_real_model(kind):
     info = BEHAVIOURS["excuse"]
     engine = replay("mobile_excuse_modular", "mobile")
     b = engine.generate(info["instruction"], scenario=info["scenario"])
-    assert b.ok and engine.llm.loose == 0
+    assert b.ran and engine.llm.loose == 0
     case = feedback_cases()["excuse"][kind]
     engine = replay(f"mobile_excuse_feedback_{kind}", "mobile")
     after = engine.feedback(b, case["feedback"])
     assert engine.llm.loose == 0, "the feedback prompts are the recorded ones"
     rnd = after.record.last
-    assert after.ok and rnd.plan["redo"] == "procedure" and len(rnd.edits) == 1
+    assert after.ran and rnd.plan["redo"] == "procedure" and len(rnd.edits) == 1
     assert feedback_met(case, after.result.trace, b.result.trace)
     expected = {"swap": "first say then look_at_person", "loop": "repeat say 2 times", "remove": "remove light"}
     if kind in expected:

@@ -115,9 +115,9 @@ def speed(say: Say, backend: str = "local", model: str | None = None,
             t = time.perf_counter()
             b = engine.generate(instruction)
             runs[run] = time.perf_counter() - t
-            line(f"  {name:6} generate {run}: {runs[run]:.2f} s, ok={b.ok}; {_stages(b)}")
+            line(f"  {name:6} generate {run}: {runs[run]:.2f} s, ran={b.ran}; {_stages(b)}")
         t = time.perf_counter()
-        after = engine.feedback(b, "Do it a little more slowly.") if b.ok else None
+        after = engine.feedback(b, "Do it a little more slowly.") if b.ran else None
         fb = time.perf_counter() - t
         if after is not None:
             line(f"  {name:6} feedback round: {fb:.2f} s, redo={(after.record.last.plan or {}).get('redo')}, "

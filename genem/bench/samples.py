@@ -87,7 +87,7 @@ def finish(sample: Sample, behaviour: Behaviour, check: CheckResult | None, star
     prov = provenance(behaviour)
     sample.generated, sample.fallback, sample.valid = prov["generated"], prov["fallback"], prov["valid"]
     sample.example, sample.error = prov["example"], prov["error"]
-    sample.executed = bool(behaviour.ok and behaviour.result is not None and behaviour.result.ok)
+    sample.executed = bool(behaviour.ran and behaviour.result is not None and behaviour.result.ok)
     if check is not None:
         sample.check = check.passed
         sample.check_details = check.details

@@ -135,7 +135,7 @@ def _study1_run(o: Options, engines: Engines, proto: Sample):
         engine = engines.get(s.backend, s.robot, s.mode)
         b = _generate(engine, () if s.in_bank else (s.case,), info["instruction"], info["scenario"], s.seed)
         s.model = engine.llm.model
-        executed = b.ok and b.result is not None and b.result.ok
+        executed = b.ran and b.result is not None and b.result.ok
         check = run_check(s.case, b.result) if executed else None
         if b.result is not None and b.result.trajectory.t:
             s.dtw = round(oracle_dtw(s.robot, s.case, info["scenario"], b.result.trajectory), 4)
@@ -175,7 +175,7 @@ def _generalize_run(engines: Engines, proto: Sample, case):
         engine = engines.get(s.backend, s.robot, s.mode)
         b = _generate(engine, (), case.instruction, case.scenario, s.seed)
         s.model = engine.llm.model
-        executed = b.ok and b.result is not None and b.result.ok
+        executed = b.ran and b.result is not None and b.result.ok
         check = evaluate(b.result, case.specs(s.robot), case.name) if executed else None
         return finish(s, b, check, started)
 
@@ -223,7 +223,7 @@ def _table3_run(engines: Engines, proto: Sample, library):
         engine = engines.get(s.backend, "quadruped", "modular", library())
         b = _generate(engine, () if s.in_bank else examples, instruction, scenario, s.seed)
         s.model = engine.llm.model
-        executed = b.ok and b.result is not None and b.result.ok
+        executed = b.ran and b.result is not None and b.result.ok
         check = run_check(check_name, b.result) if executed and check_name else None
         called = sorted({c["skill"] for c in (b.result.trace if b.result else []) if c.get("learned")})
         s.extra = {"learned_called": called}
@@ -274,7 +274,7 @@ def _table4_run(engines: Engines, protos: list[Sample]):
             case = feedback_cases()[behaviour][s.kind]
             text = case[PHRASINGS[s.phrasing]]
             t0 = time.perf_counter()
-            if not (first.ok and first.result is not None and first.result.ok):
+            if not (first.ran and first.result is not None and first.result.ok):
                 s.error = f"the behaviour itself failed: {first.record.last.error}"
                 s.seconds = round(gen_seconds, 2)
                 out.append(s)
@@ -282,7 +282,7 @@ def _table4_run(engines: Engines, protos: list[Sample]):
             b = Behaviour(first.record.model_copy(deep=True), first.result)
             after = engine.feedback(b, text, seed=s.seed)
             rnd = after.record.rounds[-1]
-            executed = bool(after.ok and after.result is not None and after.result.ok)
+            executed = bool(after.ran and after.result is not None and after.result.ok)
             met = executed and feedback_met(case, after.result.trace, first.result.trace)
             s = finish(s, after, None, t0)
             s.check = bool(met)

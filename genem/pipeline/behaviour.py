@@ -57,6 +57,9 @@ class Round(BaseModel):
     edits: list[str] = Field(default_factory=list)  # feedback rounds: the structural edits applied, if any
     refused: list[str] = Field(default_factory=list)  # skills feedback ruled out: this and later rounds never call them
     grounding: dict | None = None  # what the instruction states outright (genem.pipeline.grounding)
+    # what the critic looked for in the run and did not find (genem.pipeline.critic.Critique.shortfalls): a
+    # program that ran but left something out is not "ok"
+    missing: list[str] = Field(default_factory=list)
 
 
 class BehaviourRecord(BaseModel):
@@ -107,8 +110,20 @@ class Behaviour:
         self.library = None  # the learned-skill library its program may call (set by load, or by the session)
 
     @property
-    def ok(self) -> bool:
+    def ran(self) -> bool:
+        """The current program ran to the end (it may still leave out something asked: see ``missing``)."""
         return self.failed is None and bool(self.record.rounds) and self.record.last.ok
+
+    @property
+    def missing(self) -> list[str]:
+        """What the critic looked for in the run and did not find (the procedure's skills, the instruction's
+        stated values and prohibitions, the social norms, any expressive action)."""
+        return list(self.record.last.missing) if self.ran else []
+
+    @property
+    def ok(self) -> bool:
+        """Earned: the program ran **and** the critic found in its trace what was asked."""
+        return self.ran and not self.missing
 
     @property
     def code(self) -> str | None:
@@ -250,6 +265,7 @@ class Behaviour:
                     h=current.h, r=current.r, code=code, ok=True, run=run_summary(result),
                     refused=list(current.refused), grounding=current.grounding)
         self._keep_candidate(current, rnd, code)
+        self._judge(rnd, result)
         rnd.diff = code_diff(current.code, code, current.index, rnd.index)
         self.record.rounds.append(rnd)
         self.result = result
@@ -268,10 +284,21 @@ class Behaviour:
         rnd = Round(index=len(self.record.rounds), kind="edit", text=note, h=current.h, r=current.r, code=code,
                     ok=True, run=run_summary(result), refused=list(current.refused), grounding=current.grounding)
         self._keep_candidate(current, rnd, code)
+        self._judge(rnd, result)
         rnd.diff = code_diff(current.code, code, current.index, rnd.index)
         self.record.rounds.append(rnd)
         self.result = result
         return rnd
+
+    @staticmethod
+    def _judge(rnd: Round, result: RunResult) -> None:
+        """What the critic misses in a round made without the model (tune, edit): the procedure's skills and the
+        instruction's stated values and prohibitions, looked for in the new run."""
+        from genem.pipeline.critic import critique
+        from genem.pipeline.grounding import Grounding
+
+        g = Grounding(**rnd.grounding) if rnd.grounding else None
+        rnd.missing = critique(result, (rnd.r or {}).get("skills", []), g).shortfalls(rnd.refused)
 
     @staticmethod
     def _keep_candidate(current: Round, rnd: Round, code: str) -> None:

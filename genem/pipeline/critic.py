@@ -7,17 +7,36 @@ from pydantic import BaseModel
 from genem.execution.runner import RunResult
 
 
+# skills that find people or pass time: a procedure naming them is not left undone when a program finds its
+# person another way
+NOT_EXPRESSIVE = frozenset({"wait", "get_people", "nearest_person", "listen", "wait_for_person"})
+
+
 class Critique(BaseModel):
     score: float  # 0..1, higher is better
     ran: bool
     matched: list[str]
-    missing: list[str]
+    missing: list[str]  # procedure skills that did not run in order
     note: str
+    missing_actions: list[str] = []  # the instruction's own actions (its clauses' motifs) that did not run
+    absent: list[str] = []  # procedure skills that never ran at all (in any order)
+    unmet: list[str] = []  # stated values not in the calls, prohibited capabilities used, norms broken
+
+    def shortfalls(self, refused: set[str] | frozenset[str] | list[str] = ()) -> list[str]:
+        """What the critic looked for and did not find, in words: the procedure's skills, the values the
+        instruction states and the capabilities it rules out, the norms, and any expressive action at all (empty:
+        the run did what was asked, as far as the critic can tell). The motifs the clauses read as only rank
+        candidates: a fitting program may express a clause another way."""
+        if not self.ran:
+            return [f"the program did not run: {self.note}"]
+        skip = NOT_EXPRESSIVE | set(refused)  # (a skill the instruction or feedback ruled out is rightly absent)
+        return [f"the procedure's {s} did not run" for s in self.absent if s not in skip] + self.unmet
 
 
-def honoured(result: RunResult, grounding) -> tuple[int, int]:
-    """How many of the values the instruction states (genem.pipeline.grounding) show in the run's calls: words
-    said, colours lit, sounds played, counts, distances, angles and durations passed to a skill or motif."""
+def value_checks(result: RunResult, grounding) -> list[tuple[str, bool]]:
+    """Each value the instruction states (genem.pipeline.grounding), and whether it shows in the run's calls:
+    words said, colours lit, sounds played, counts, distances, angles and durations passed to a skill or motif;
+    and each capability it rules out, and whether the run kept off it."""
     import math
     import re
 
@@ -30,18 +49,34 @@ def honoured(result: RunResult, grounding) -> tuple[int, int]:
     said = [norm(a.get("text", "")) for c, a in zip(calls, args) if c["skill"] == "say"]
     lit = {a.get("color") for c, a in zip(calls, args) if "color" in a}
     played = [a.get("sound") for c, a in zip(calls, args) if c["skill"] == "play_sound"]
-    numbers = [v for a in args for v in a.values() if isinstance(v, (int, float)) and not isinstance(v, bool)]
-    checks = [any(norm(s) in t for t in said) for s in grounding.speech]
-    checks += [c in lit for c in grounding.colours]
-    checks += [s in played for s in dict.fromkeys(grounding.sounds)]
-    for _action, n in grounding.counts:
-        same = [c["skill"] for c in calls]
-        checks.append(n in numbers or any(same.count(k) == n for k in set(same)))
-    checks += [any(abs(abs(v) - d) <= 0.05 for v in numbers) for d in grounding.distances_m]
-    checks += [any(abs(abs(v) - a) <= 1.0 or abs(abs(v) - math.radians(a)) <= 0.02 for v in numbers)
-               for a in grounding.angles_deg]
-    checks += [any(abs(v - s) <= 0.05 for v in numbers) for s in grounding.durations_s]
-    return sum(checks), len(checks)
+    # the numbers passed to skills and motifs, and the behaviour's own parameter values (a loop's count)
+    values = [*(v for a in args for v in a.values()), *{**result.program.params, **(result.params or {})}.values()]
+    numbers = [v for v in values if isinstance(v, (int, float)) and not isinstance(v, bool)]
+    out = [(f"the words {s!r}", any(norm(s) in t for t in said)) for s in grounding.speech]
+    out += [(f"the colour {c}", c in lit) for c in grounding.colours]
+    out += [(f"the {s} sound", s in played) for s in dict.fromkeys(grounding.sounds)]
+    names = [c["skill"] for c in calls]
+    for action, n in grounding.counts:
+        out.append((f"{action or 'something'} {n} time(s)", n in numbers or any(names.count(k) == n
+                                                                                 for k in set(names))))
+    out += [(f"{d:g} m", any(abs(abs(v) - d) <= 0.05 for v in numbers)) for d in grounding.distances_m]
+    out += [(f"{a:g} degrees", any(abs(abs(v) - a) <= 1.0 or abs(abs(v) - math.radians(a)) <= 0.02
+                                   for v in numbers)) for a in grounding.angles_deg]
+    out += [(f"{t:g} s", any(abs(v - t) <= 0.05 for v in numbers)) for t in grounding.durations_s]
+    if grounding.prohibited:
+        from genem.robots import load_robot
+
+        group = {sk.name: sk.group for sk in load_robot(result.robot).skills}
+        for g in grounding.prohibited:
+            used = sorted({n for n in names if group.get(n) == g})
+            out.append((f"no {g} (used {', '.join(used)})" if used else f"no {g}", not used))
+    return out
+
+
+def honoured(result: RunResult, grounding) -> tuple[int, int]:
+    """(kept, stated): how many of the instruction's stated values and prohibitions the run honours."""
+    checks = value_checks(result, grounding)
+    return sum(ok for _, ok in checks), len(checks)
 
 
 def norm_breaches(result: RunResult) -> list[str]:
@@ -90,21 +125,28 @@ def critique(result: RunResult | None, procedure_skills: list[str], grounding=No
     parts = []
     if procedure_skills or not clause_skills:
         parts.append(len(matched) / len(procedure_skills) if procedure_skills else 1.0)
-    clause_note = ""
+    clause_note, not_done = "", []
     if clause_skills:
         done, not_done = _in_order(clause_skills, called)
         parts.append(len(done) / len(clause_skills))
         clause_note = f"; {len(done)}/{len(clause_skills)} of the instruction's actions" + (
             f" (not: {', '.join(not_done)})" if not_done else "")
-    kept, stated = honoured(result, grounding) if grounding is not None else (0, 0)
+    checks = value_checks(result, grounding) if grounding is not None else []
+    kept, stated = sum(ok for _, ok in checks), len(checks)
     if stated:
         parts.append(kept / stated)
-    acted = any(c["skill"] not in ("wait", "get_people", "nearest_person", "listen", "wait_for_person") for c in
-                result.trace)
+    acted = any(c["skill"] not in NOT_EXPRESSIVE for c in result.trace)
     breaches = norm_breaches(result)
     score = 0.5 + 0.45 * sum(parts) / len(parts) + (0.05 if acted else 0.0) - 0.1 * min(len(breaches), 3)
     note = "all procedure steps ran in order" if not missing else f"not run in order: {', '.join(missing)}"
     note += clause_note + (f"; broke a norm: {', '.join(breaches)}" if breaches else "")
     if stated:
         note += f"; {kept}/{stated} stated values in the calls"
-    return Critique(score=round(score, 4), ran=True, matched=matched, missing=missing, note=note)
+    unmet = [f"not in the run: {label}" for label, ok in checks if not ok and not label.startswith("no ")]
+    unmet += [f"ruled out but used: {label[3:]}" for label, ok in checks if not ok and label.startswith("no ")]
+    unmet += [f"broke a norm: {b}" for b in breaches]
+    if not acted:
+        unmet.append("nothing expressive ran (only waiting and looking for people)")
+    absent = list(dict.fromkeys(k for k in procedure_skills if k not in called))
+    return Critique(score=round(score, 4), ran=True, matched=matched, missing=missing, note=note,
+                    missing_actions=not_done, unmet=unmet, absent=absent)

@@ -273,7 +273,8 @@ class Session:
                                       constrained=self.constrained)
             cand, result = self._candidate(0, task, record.scenario or "empty", seed=self._seed * 1000,
                                            refused=refused)
-        cand.critique = critique(result, r.skills if r else [])
+        cand.critique = critique(result, r.skills if r else [], said)
+        rnd.missing = cand.critique.shortfalls(refused) if cand.ok else []
         rnd.candidates, rnd.chosen = [cand], 0
         rnd.stages[cand.attempts[-1].stage.agent if cand.attempts else "codegen"] = cand.attempts[-1].stage
         rnd.code, rnd.ok = cand.code, cand.ok
@@ -431,6 +432,7 @@ class Session:
         rnd.chosen = best[1]
         chosen = rnd.candidates[best[1]]
         rnd.code, rnd.ok = chosen.code, chosen.ok
+        rnd.missing = chosen.critique.shortfalls(refused) if chosen.ok and chosen.critique else []
         asked = [a.stage for a in chosen.attempts if a.stage.agent != "fallback"]
         if asked:
             rnd.stages[asked[-1].agent] = asked[-1]
