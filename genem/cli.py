@@ -11,10 +11,64 @@ from rich.console import Console
 from rich.syntax import Syntax
 from rich.table import Table
 
-app = typer.Typer(add_completion=False, no_args_is_help=True,
+app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False, rich_markup_mode=None,
                   help="GenEM: generative expressive robot behaviours, offline.")
 out_console = Console()
 err_console = Console(stderr=True)
+VERBOSE = False
+
+
+def _version(value: bool) -> None:
+    if value:
+        from importlib.metadata import PackageNotFoundError, version
+
+        try:
+            out_console.print(f"genem {version('genem')}", highlight=False)
+        except PackageNotFoundError:  # pragma: no cover - running from a checkout that was never installed
+            out_console.print("genem (not installed)")
+        raise typer.Exit()
+
+
+@app.callback()
+def _options(
+    version: bool = typer.Option(False, "--version", callback=_version, is_eager=True, help="Print the version."),
+    verbose: bool = typer.Option(False, "--verbose", "-v", help="Show tracebacks of unexpected errors."),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="Print only results and errors."),
+) -> None:
+    """GenEM: generative expressive robot behaviours, offline."""
+    global VERBOSE
+    VERBOSE = verbose
+    if quiet:
+        out_console.quiet = True
+
+
+def _config():
+    """The settings (defaults, config file, GENEM_* variables); a bad file or variable is one clear error."""
+    from genem.config import ConfigError, load_config
+
+    import os
+
+    try:
+        settings = load_config().settings
+    except ConfigError as e:
+        fail(str(e))
+    if settings.threads and not os.environ.get("GENEM_THREADS"):  # the local backend reads it
+        os.environ["GENEM_THREADS"] = str(settings.threads)
+    return settings
+
+
+def main() -> None:
+    """The `genem` entry point: an unexpected error is one line (its traceback with --verbose)."""
+    import sys
+
+    try:
+        app()
+    except Exception as e:  # noqa: BLE001 - the last line of defence: typer.Exit and bad input never get here
+        if VERBOSE or "--verbose" in sys.argv or "-v" in sys.argv:
+            raise
+        err_console.print(f"[bold red]error:[/] {type(e).__name__}: {e} (run with --verbose for the traceback)",
+                          highlight=False, soft_wrap=True)
+        sys.exit(EXIT_FAILED_RUN)
 
 EXIT_FAILED_RUN = 1
 EXIT_BAD_INPUT = 2
@@ -68,7 +122,7 @@ def parse_sets(items: list[str]) -> dict[str, Any]:
 
 
 @app.command()
-def robots(name: Optional[str] = typer.Argument(None, help="Show this robot's API as the code agent sees it.")) -> None:
+def robots(name: Optional[str] = typer.Argument(None, metavar="NAME", help="Show this robot's API as the code agent sees it.")) -> None:
     """List the robots, or print one robot's API."""
     from genem.robots import ROBOTS, load_robot
 
@@ -125,7 +179,7 @@ def _read_program(path: Path) -> str:
 
 @app.command()
 def run(
-    program: Optional[Path] = typer.Argument(None, help="Behaviour program (.py) to run."),
+    program: Optional[Path] = typer.Argument(None, metavar="PROGRAM", help="Behaviour program (.py) to run."),
     robot: str = typer.Option("mobile", "--robot", "-r", help="mobile or quadruped."),
     scenario: Optional[str] = typer.Option(None, "--scenario", "-s", help="Scenario (default: the oracle's, or empty)."),
     out: Path = typer.Option(Path("out/run"), "--out", "-o", help="Folder for the results."),
@@ -201,12 +255,15 @@ def run(
 
 @app.command()
 def generate(
-    instruction: str = typer.Argument(..., help="What the robot should express, or the social situation."),
+    instruction: str = typer.Argument(..., metavar="INSTRUCTION", help="What the robot should express, or the social situation."),
     robot: str = typer.Option("mobile", "--robot", "-r", help="mobile or quadruped."),
     scenario: Optional[str] = typer.Option(None, "--scenario", "-s", help="Scenario (default: the one that fits)."),
-    backend: str = typer.Option("local", "--backend", "-b", help="local, openai or replay."),
-    model: Optional[str] = typer.Option(None, "--model", "-m", help="GGUF path (local) or model name (openai)."),
-    base_url: Optional[str] = typer.Option(None, "--base-url", help="OpenAI-compatible server (or OPENAI_BASE_URL)."),
+    backend: Optional[str] = typer.Option(None, "--backend", "-b", help="local, openai, replay or null (default: "
+                                          "the config's, or local)."),
+    model: Optional[str] = typer.Option(None, "--model", "-m", help="GGUF path (local) or model name (openai); "
+                                        "default: GENEM_LOCAL_MODEL / GENEM_REMOTE_MODEL or the config's."),
+    base_url: Optional[str] = typer.Option(None, "--base-url", help="OpenAI-compatible server (default: "
+                                           "GENEM_BASE_URL, OPENAI_BASE_URL or the config's)."),
     api_key: Optional[str] = typer.Option(None, "--api-key", help="API key (or OPENAI_API_KEY)."),
     replay: Optional[Path] = typer.Option(None, "--replay", help="Transcript to play back (backend replay)."),
     record: Optional[Path] = typer.Option(None, "--record", help="Write every LLM call to this transcript."),
@@ -237,6 +294,11 @@ def generate(
     from genem.robots import ROBOTS
 
     _check_out(out, force)
+    cfg = _config()
+    backend = backend or cfg.backend
+    model = model or cfg.model_for(backend)
+    base_url = base_url or cfg.base_url
+    strategy = strategy or cfg.strategy
     if robot not in ROBOTS:
         fail(f"unknown robot {robot!r}; choose one of: {', '.join(ROBOTS)}")
     if backend not in BACKENDS:
@@ -291,12 +353,13 @@ def _say_missing(behaviour, strict: bool) -> None:
 
 @app.command()
 def bench(
-    suite: str = typer.Argument(..., help="study1, generalize, table3, table4, retrieval, speed or foundations."),
+    suite: str = typer.Argument(..., metavar="SUITE", help="study1, generalize, table3, table4, retrieval, speed or foundations."),
     robots: str = typer.Option("mobile,quadruped", "--robots", help="Comma-separated robots."),
     modes: str = typer.Option("modular,end-to-end", "--modes", help="Comma-separated: modular, end-to-end."),
     samples: int = typer.Option(1, "--samples", "-n", help="Samples per case: 0 greedy, the others at T=0.7."),
-    backend: str = typer.Option("local", "--backend", "-b", help="local, openai or null (the null backend is "
-                                "always run beside the others as the baseline)."),
+    backend: Optional[str] = typer.Option(None, "--backend", "-b", help="local, openai or null (default: the "
+                                          "config's, or local; the null backend is always run beside the others "
+                                          "as the baseline)."),
     model: Optional[str] = typer.Option(None, "--model", "-m", help="GGUF path (local) or model name (openai)."),
     base_url: Optional[str] = typer.Option(None, "--base-url", help="OpenAI-compatible server (or OPENAI_BASE_URL)."),
     api_key: Optional[str] = typer.Option(None, "--api-key", help="API key (or OPENAI_API_KEY)."),
@@ -317,6 +380,10 @@ def bench(
     from genem.llm import LLMError
     from genem.robots import ROBOTS
 
+    cfg = _config()
+    backend = backend or cfg.backend
+    model = model or cfg.model_for(backend)
+    base_url = base_url or cfg.base_url
     try:
         if split is not None and split not in ("dev", "test"):
             raise BenchError(f"--split must be dev or test, not {split!r}")
@@ -377,8 +444,8 @@ def _formats(render: str):
 
 @app.command()
 def feedback(
-    folder: Path = typer.Argument(..., help="A folder written by `genem generate`."),
-    text: Optional[str] = typer.Argument(None, help="What to change, e.g. \"When you first see the person, nod\"."),
+    folder: Path = typer.Argument(..., metavar="FOLDER", help="A folder written by `genem generate`."),
+    text: Optional[str] = typer.Argument(None, metavar="TEXT", help="What to change, e.g. \"When you first see the person, nod\"."),
     undo: bool = typer.Option(False, "--undo", help="Take back the last feedback, tune or edit round instead."),
     backend: Optional[str] = typer.Option(None, "--backend", "-b", help="local, openai or replay (default: the "
                                           "backend that made the behaviour)."),
@@ -489,7 +556,7 @@ def _param_names(code: str | None) -> list[str]:
 
 @app.command()
 def tune(
-    folder: Path = typer.Argument(..., help="A folder written by `genem generate`."),
+    folder: Path = typer.Argument(..., metavar="FOLDER", help="A folder written by `genem generate`."),
     set_: list[str] = typer.Option([], "--set", help="NAME=VALUE for a behaviour parameter (repeatable)."),
     render: str = typer.Option("", "--render", help="Comma-separated clips (default: the ones the folder has)."),
     library: Optional[Path] = LIBRARY_OPTION,
@@ -522,6 +589,30 @@ def _tune(folder: Path, set_: list[str], render: str, library: Optional[Path] = 
     out_console.print(Syntax(rnd.diff or "(no change)", "diff", theme="ansi_dark"))
 
 
+config_app = typer.Typer(no_args_is_help=True, help="Settings: a TOML file, GENEM_* variables, flags over both.")
+app.add_typer(config_app, name="config")
+
+
+@config_app.command("show")
+def config_show(as_json: bool = typer.Option(False, "--json", help="Print JSON.")) -> None:
+    """Print every setting, its value and where it came from (default, the file, a variable)."""
+    from genem.config import ConfigError, load_config
+
+    try:
+        cfg = load_config()
+    except ConfigError as e:
+        fail(str(e))
+    values = cfg.settings.model_dump()
+    if as_json:
+        out_console.print_json(json.dumps({"file": str(cfg.path), "settings": values, "sources": cfg.sources}))
+        return
+    table = Table("setting", "value", "from", title=f"config file: {cfg.path}"
+                  + ("" if cfg.path.is_file() else " (none)"))
+    for key, value in values.items():
+        table.add_row(key, "" if value is None else str(value), cfg.sources[key])
+    out_console.print(table)
+
+
 skills_app = typer.Typer(no_args_is_help=True, help="The learned-skill library (GENEM_HOME or --library).")
 app.add_typer(skills_app, name="skills")
 
@@ -545,7 +636,7 @@ def _skill_call(fn, *args, **kwargs):
 
 
 @skills_app.command("save")
-def skills_save(folder: Path = typer.Argument(..., help="A folder written by `genem generate`."),
+def skills_save(folder: Path = typer.Argument(..., metavar="FOLDER", help="A folder written by `genem generate`."),
                 name: str = typer.Option(..., "--name", help="The skill's name (an identifier)."),
                 library: Optional[Path] = LIBRARY_OPTION) -> None:
     """Save a generated behaviour as a learned skill (a new version if the name exists)."""
@@ -602,7 +693,7 @@ def skills_rename(old: str, new: str, library: Optional[Path] = LIBRARY_OPTION) 
 
 
 @skills_app.command("export")
-def skills_export(target: Path = typer.Argument(..., help="A folder, or a file ending in .zip."),
+def skills_export(target: Path = typer.Argument(..., metavar="TARGET", help="A folder, or a file ending in .zip."),
                   name: list[str] = typer.Option([], "--name", help="Only these skills (repeatable)."),
                   library: Optional[Path] = LIBRARY_OPTION) -> None:
     """Export skills (sources and metadata) to a folder or a zip."""
@@ -611,7 +702,7 @@ def skills_export(target: Path = typer.Argument(..., help="A folder, or a file e
 
 
 @skills_app.command("import")
-def skills_import(source: Path = typer.Argument(..., help="A folder or zip written by `genem skills export`."),
+def skills_import(source: Path = typer.Argument(..., metavar="SOURCE", help="A folder or zip written by `genem skills export`."),
                   library: Optional[Path] = LIBRARY_OPTION) -> None:
     """Import skills; every one is validated before any is saved."""
     if not source.exists():
@@ -706,4 +797,4 @@ def _report(result, files: dict[str, Path], as_json: bool) -> None:
 
 
 if __name__ == "__main__":
-    app()
+    main()

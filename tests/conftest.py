@@ -22,6 +22,8 @@ def private_cache(tmp_path_factory):
     import os
 
     os.environ["GENEM_CACHE_DIR"] = str(tmp_path_factory.mktemp("genem_cache"))
+    # and no user's config file reaches the tests
+    os.environ["GENEM_CONFIG"] = str(tmp_path_factory.mktemp("genem_config") / "config.toml")
 
 
 @pytest.fixture

@@ -44,7 +44,8 @@ def default_threads() -> int:
 
 
 def resolve_model_path(model: str | os.PathLike | None) -> Path:
-    chosen = model or os.environ.get("GENEM_MODEL")
+    legacy = os.environ.get("GENEM_MODEL", "")
+    chosen = model or os.environ.get("GENEM_LOCAL_MODEL") or (legacy if legacy.lower().endswith(".gguf") else None)
     if not chosen:
         return embedded_model_path()
     path = Path(chosen).expanduser()

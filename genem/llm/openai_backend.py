@@ -123,7 +123,9 @@ class OpenAIBackend:
         self.strict_schema = strict_schema
         self.send_grammar = send_grammar
         self.verify_model = verify_model
-        self._model: str | None = model or os.environ.get("GENEM_MODEL") or None
+        legacy = os.environ.get("GENEM_MODEL", "")
+        self._model: str | None = (model or os.environ.get("GENEM_REMOTE_MODEL")
+                                   or (legacy if legacy and not legacy.lower().endswith(".gguf") else None))
         self._model_checked = False
         self._max_tokens_param = "max_tokens"
         #: first structured-output rung this server accepted; None until a schema request ran
@@ -154,11 +156,11 @@ class OpenAIBackend:
 
     def _resolve_model(self) -> str:
         if self._is_openai_cloud:
-            raise LLMError(f"no model given for {self.base_url}: pass model= or set GENEM_MODEL")
+            raise LLMError(f"no model given for {self.base_url}: pass model= or set GENEM_REMOTE_MODEL")
         ids = self.list_models()
         if not ids:
             raise LLMError(
-                f"no model given (pass model= or set GENEM_MODEL) and the server at "
+                f"no model given (pass model= or set GENEM_REMOTE_MODEL) and the server at "
                 f"{self.base_url} lists no models"
             )
         self._model_checked = True
