@@ -6,7 +6,7 @@ from pathlib import Path
 
 from genem.llm import LLM, make_backend
 from genem.pipeline.behaviour import Behaviour
-from genem.pipeline.session import Session
+from genem.pipeline.session import Session, StageEnd, StageStart
 from genem.skills import SkillLibrary
 from genem.skills.preferences import Preferences
 
@@ -28,6 +28,15 @@ def default_strategy(backend: str) -> str:
 
 
 class GenEM:
+    """The GenEM pipeline for one robot: ``generate`` turns an instruction into a :class:`Behaviour` (the four
+    agents, the critic, the simulator), ``feedback`` improves one.
+
+    ``backend``: "local" (the embedded SmolLM2 through llama.cpp, or ``model``: a GGUF path), "openai" (any
+    OpenAI-compatible server at ``base_url``, ``model`` a name), "replay" (a transcript) or "null" (the
+    benchmarks' baseline), or an LLM object. ``strategy``: both, adapt, compose or write (default: both for the
+    local model, write for a server). ``library``: the learned-skill library (True: the user's; a path; None).
+    """
+
     def __init__(self, robot: str = "mobile", *, backend: str | LLM = "local", model: str | None = None,
                  mode: str = "modular", strategy: str | None = None, samples: int = 1, max_repairs: int = 3,
                  base_url: str | None = None, api_key: str | None = None, replay: str | Path | None = None,
@@ -40,8 +49,13 @@ class GenEM:
                                library=(lib := open_library(library)),
                                preferences=Preferences(lib, user) if lib is not None else None)
 
-    def generate(self, instruction: str, scenario: str | None = None, on_stage=None, seed: int = 0) -> Behaviour:
-        return self.session.generate(instruction, scenario, on_stage, seed)
+    def generate(self, instruction: str, scenario: str | None = None, on_stage: StageEnd | None = None,
+                 seed: int = 0, on_start: StageStart | None = None) -> Behaviour:
+        """Make a behaviour from ``instruction`` and run it in ``scenario`` (default: the one that fits).
+        ``on_start(stage)`` and ``on_stage(stage, round)`` report each stage as it begins and ends; ``seed`` 0
+        decodes greedily. Never raises for bad input or a failed stage: check ``.ok``, ``.missing`` and
+        ``.error`` of the result."""
+        return self.session.generate(instruction, scenario, on_stage, seed, on_start=on_start)
 
     def feedback(self, behaviour: Behaviour, text: str, seed: int = 0) -> Behaviour:
         """A feedback round on ``behaviour`` (the paper's f_i); returns it with the round appended."""

@@ -311,13 +311,15 @@ def generate(
         formats = parse_formats(render)
     except ValueError as e:
         fail(str(e))
-    try:
-        engine = GenEM(robot, backend=backend, model=model, mode=mode, strategy=strategy, samples=samples,
-                       max_repairs=max_repairs, base_url=base_url, api_key=api_key, replay=replay, record=record,
-                       library=library or True)
-    except (LLMError, ValueError) as e:
-        fail(str(e))
-    behaviour = engine.generate(instruction, scenario, on_stage=None if as_json else _show_stage, seed=seed)
+    with _Progress(not as_json) as progress:
+        try:
+            engine = GenEM(robot, backend=backend, model=model, mode=mode, strategy=strategy, samples=samples,
+                           max_repairs=max_repairs, base_url=base_url, api_key=api_key, replay=replay,
+                           record=record, library=library or True)
+        except (LLMError, ValueError) as e:
+            fail(str(e))
+        behaviour = engine.generate(instruction, scenario, on_stage=None if as_json else progress.end, seed=seed,
+                                    on_start=progress.start)
     if behaviour.record.last.error_kind == "input":  # the instruction itself was refused: nothing is written
         fail(behaviour.error)
     files = behaviour.save(out, formats if behaviour.result is not None else None, replace=force)
@@ -509,9 +511,11 @@ def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, rec
         behaviour.save(folder, formats, replace=True)
         out_console.print(f"undid round {taken.index} ({taken.kind}: {taken.text})", highlight=False)
         return
-    engine = _engine_for(behaviour.record, backend, model, base_url, api_key, replay, record, library)
     before = behaviour.code
-    behaviour = engine.feedback(behaviour, text)
+    with _Progress(not as_json) as progress:
+        engine = _engine_for(behaviour.record, backend, model, base_url, api_key, replay, record, library)
+        progress.bar.update(progress.task, description="feedback round: reading the feedback, revising")
+        behaviour = engine.feedback(behaviour, text)
     if behaviour.failed is not None:
         fail(behaviour.failed.error)
     behaviour.save(folder, formats if behaviour.result is not None else None, replace=True)
@@ -743,6 +747,37 @@ def prefs_clear(user: Optional[str] = USER_OPTION, library: Optional[Path] = LIB
     """Forget every preference note and the feedback history they came from."""
     n = _prefs(library, user).clear()
     out_console.print(f"cleared {n} preference(s)")
+
+
+STAGE_LABELS = {"instruction": "stage 1/3: how a person would express it",
+                "procedure": "stage 2/3: planning what the robot will do",
+                "code": "stage 3/3: writing and checking the program"}
+
+
+class _Progress:
+    """A spinner line from the first moment (loading the model, each stage, its elapsed time), on the terminal
+    only; the stages' outputs print above it as they arrive."""
+
+    def __init__(self, enabled: bool):
+        from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+        self.bar = Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
+                            console=out_console, transient=True, disable=not enabled or out_console.quiet)
+        self.task = None
+
+    def __enter__(self):
+        self.bar.__enter__()
+        self.task = self.bar.add_task("loading the model and the worked examples", total=None)
+        return self
+
+    def __exit__(self, *exc):
+        self.bar.__exit__(*exc)
+
+    def start(self, stage: str) -> None:
+        self.bar.reset(self.task, description=STAGE_LABELS.get(stage, stage))
+
+    def end(self, stage: str, rnd) -> None:
+        _show_stage(stage, rnd)
 
 
 def _show_stage(stage: str, rnd) -> None:

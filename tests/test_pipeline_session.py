@@ -100,3 +100,14 @@ def test_samples_keep_the_critics_best():
     b = Session("mobile", llm, strategy="write", samples=2).generate("Nod your head.", scenario="empty")
     scores = [c.critique.score for c in b.record.last.candidates]
     assert scores[1] > scores[0] and b.record.last.chosen == 1 and b.code == GOOD
+
+
+def test_stages_are_reported_as_they_begin_and_end():
+    llm = Scripted({"instruction": [HUMAN], "procedure": [PROC], "codegen": [GOOD]})
+    began, ended = [], []
+    b = Session("mobile", llm, strategy="write").generate("Nod your head.", scenario="empty",
+                                                          on_stage=lambda s, r: ended.append(s),
+                                                          on_start=began.append)
+    assert b.ran, b.error
+    assert began == ["instruction", "procedure", "code"]
+    assert ended == ["grounding", "instruction", "procedure", "code"]

@@ -100,7 +100,12 @@ def run_summary(result: RunResult) -> dict:
 
 
 class Behaviour:
-    """What :meth:`GenEM.generate` returns: the record, the code and the last simulated run."""
+    """What :meth:`GenEM.generate` returns: the record of every round (``record``, saved as behaviour.json), the
+    current program (``code``) and its last simulated run (``result``: trajectory and trace).
+
+    ``ran``: the program ran to the end; ``missing``: what the critic looked for in the run and did not find;
+    ``ok``: both (it ran and nothing is missing). ``feedback``, ``tune``, ``edit`` and ``undo`` add or take back
+    rounds; ``save`` writes the folder (keeping files genem did not write) and ``Behaviour.load`` reads one."""
 
     def __init__(self, record: BehaviourRecord, result: RunResult | None, failed: Round | None = None):
         self.record = record

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import ast
 import time
+from typing import Callable
 from dataclasses import dataclass, field
 
 from genem.execution import Limits, ProgramRejected, run_program, validate
@@ -45,6 +46,8 @@ MAX_FEEDBACK_ROUNDS = 10
 MAX_INSTRUCTION_CHARS = 2000
 # How much the model's own h_exp and r_exp count in retrieval next to the instruction (1.0): a small model's
 # reasoning rambles, so it only breaks ties between examples the instruction ranks alike.
+StageStart = Callable[[str], None]  # a stage begins: "instruction", "procedure" or "code"
+StageEnd = Callable[[str, Round], None]  # a stage ended; its output is in the round
 H_WEIGHT = 0.25
 R_WEIGHT = 0.1
 SAMPLE_TEMPERATURE = 0.7  # for every sample but the first, which is greedy
@@ -177,10 +180,14 @@ class Session:
 
     # --- public --------------------------------------------------------------------------------------------
 
-    def generate(self, text: str, scenario: str | None = None, on_stage=None, seed: int = 0) -> Behaviour:
+    def generate(self, text: str, scenario: str | None = None, on_stage: StageEnd | None = None, seed: int = 0,
+                 on_start: StageStart | None = None) -> Behaviour:
         """Run the pipeline on an instruction; always returns a Behaviour (check ``.ok`` and ``.error``).
 
-        ``seed`` 0 decodes greedily (repeatable); another seed samples at SAMPLE_TEMPERATURE."""
+        ``on_start(stage)`` is called as each agent's stage begins ("instruction", "procedure", "code"),
+        ``on_stage(stage, round)`` as each ends with its output in the round ("grounding" too). ``seed`` 0
+        decodes greedily (repeatable); another seed samples at SAMPLE_TEMPERATURE."""
+        self._on_start = on_start or (lambda stage: None)
         self._seed = seed
         self._temperature = 0.0 if seed == 0 else SAMPLE_TEMPERATURE
         record = BehaviourRecord(instruction=text or "", robot=self.robot.name, scenario=scenario, mode=self.mode,
@@ -212,6 +219,7 @@ class Session:
         """One feedback round: the feedback agent decides whether to redo the procedure and the code or the code
         alone; those stages rerun, the code is checked and run, and the round is appended to the record."""
         self._seed, self._temperature = seed, (0.0 if seed == 0 else SAMPLE_TEMPERATURE)
+        self._on_start = getattr(self, "_on_start", None) or (lambda stage: None)
         record = behaviour.record
         prev = current_round(record)
         rnd = Round(index=len(record.rounds), kind="feedback", text=text or "")
@@ -350,6 +358,7 @@ class Session:
         on_stage("grounding", rnd)
         motifs: list[Skill] = []
         if self.mode == "modular":
+            self._on_start("instruction")
             ex = self.by_instruction.rank(text, self.k, exclude)
             rnd.retrieved["instruction"] = [e.name for e in ex]
             try:
@@ -370,6 +379,7 @@ class Session:
                 motifs = self.motif_index.rank(f"{text} {h.h_exp}", self.motif_budget, refused, self.motif_uses)
                 rnd.retrieved["motifs"] = [m.name for m in motifs]
                 names = [n for n in self.robot.skill_names if n not in refused]
+                self._on_start("procedure")
                 try:
                     r, rnd.stages["procedure"] = procedure.run(
                         self.llm, text, h, self.robot, ex, skill_names=names + [m.name for m in motifs]
@@ -386,6 +396,7 @@ class Session:
             query = [(text, 1.0)] + ([(h.h_exp, H_WEIGHT)] if h else []) + ([(r.r_exp, R_WEIGHT)] if r else [])
         else:
             query = [(text, 1.0)]
+        self._on_start("code")
         pool = max(self.samples, 2)
         code_examples = self.by_robot.rank(query, pool, exclude) if self.mode == "modular" else \
             self.by_instruction.rank(query, pool, exclude)
