@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import ast
 import json
+import math
 from dataclasses import dataclass
 from typing import Any, Callable
 
@@ -29,7 +30,7 @@ from genem.pipeline.assemble import assemble
 from genem.pipeline.edits import EditPlan, Outline, apply_edits, edit_grammar, learned_uses, parse_edits
 from genem.pipeline.feedback_bank import default_index
 from genem.pipeline.grammars import code_grammar
-from genem.pipeline.grounding import Grounding, bind
+from genem.pipeline.grounding import Grounding, bind, feeds
 from genem.pipeline.parsing import HumanExpression, RobotProcedure, extract_code, parse_params
 from genem.pipeline.prompts import fill, prompt
 from genem.robots import load_robot
@@ -187,14 +188,57 @@ def _values_messages(shown_instruction: str, shown_procedure: str, shown_code: s
             Message(role="assistant", content=json.dumps(defaults)), Message(role="user", content=question)]
 
 
+def inherited_ranges(code: str, params: dict, robot: RobotDescription | None,
+                     callable_skills: dict[str, Skill] | None = None) -> dict[str, tuple[float, float]]:
+    """The range each numeric parameter must keep: a parameter passed as is to a skill's (or a motif's, or a
+    learned skill's) argument inherits that argument's range (negated if passed negated); several uses
+    intersect. (The model chooses values; a value that only fails when the skill is called would otherwise
+    pass every check before the run.)"""
+    if robot is None:
+        return {}
+    signatures = {s.name: s for s in robot.skills} | dict(callable_skills or {})
+    out: dict[str, tuple[float, float]] = {}
+    for name, uses in feeds(ast.parse(code), params).items():
+        lo, hi = -math.inf, math.inf
+        for callee, arg in uses:
+            negated = arg.startswith("-")
+            spec = signatures.get(callee)
+            param = next((p for p in spec.params if p.name == arg.lstrip("-")), None) if spec else None
+            if param is None or (param.min is None and param.max is None):
+                continue
+            a = param.min if param.min is not None else -math.inf
+            b = param.max if param.max is not None else math.inf
+            a, b = (-b, -a) if negated else (a, b)
+            lo, hi = max(lo, a), min(hi, b)
+        if (lo, hi) != (-math.inf, math.inf):
+            out[name] = (lo, hi)
+    return out
+
+
 def _values_task(code: str, name: str, defaults: dict, choices: dict[str, list[str]], messages: list[Message], *,
                  constrained: bool, agent: str, fallbacks: Callable[[Any], list[Any]],
-                 pinned: dict | None = None) -> CodeTask:
+                 pinned: dict | None = None, robot: RobotDescription | None = None,
+                 callable_skills: dict[str, Skill] | None = None) -> CodeTask:
     """A task whose answer is the values of ``name``'s parameters in ``code`` (adapted or assembled programs);
-    ``pinned`` values (stated in the instruction) win over whatever is answered."""
+    ``pinned`` values (stated in the instruction) win over whatever is answered. A chosen number outside the
+    range its parameter inherits from the skill argument it feeds (``inherited_ranges``) is replaced by the
+    parameter's start value (or, if that is outside too, the nearest end of the range)."""
     pinned = pinned or {}
+    ranges = inherited_ranges(code, defaults, robot, callable_skills)
+
+    def in_range(key: str, value):
+        if key not in ranges or isinstance(value, bool) or not isinstance(value, (int, float)):
+            return value
+        lo, hi = ranges[key]
+        if lo <= value <= hi:
+            return value
+        start = defaults.get(key)
+        if isinstance(start, (int, float)) and not isinstance(start, bool) and lo <= start <= hi:
+            return start
+        return type(value)(min(max(value, lo), hi))
 
     def to_code(values: dict) -> str:
+        values = {k: in_range(k, v) for k, v in values.items()}
         values = {**values, **pinned}
         typed = {k: (float(v) if isinstance(defaults.get(k), float) and isinstance(v, int) else v)
                  for k, v in values.items()}
@@ -238,7 +282,8 @@ def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Exam
 
     return _values_task(code, example.name, defaults, choices,
                         adapt_messages(instruction, procedure, example, robot, defaults, revise),
-                        constrained=constrained, agent=agent, fallbacks=fallbacks, pinned=pinned)
+                        constrained=constrained, agent=agent, fallbacks=fallbacks, pinned=pinned, robot=robot,
+                        callable_skills=learned)
 
 
 # --- edit -------------------------------------------------------------------------------------------------------
@@ -305,7 +350,8 @@ def assemble_task(instruction: str, procedure: RobotProcedure, robot: RobotDescr
 
 def compose_task(instruction: str, procedure: RobotProcedure | None, name: str, code: str, defaults: dict,
                  choices: dict[str, list[str]], pinned: dict, plan: list[str], *, constrained: bool = True,
-                 agent: str = "codegen") -> CodeTask:
+                 agent: str = "codegen", robot: RobotDescription | None = None,
+                 callable_skills: dict[str, Skill] | None = None) -> CodeTask:
     """A program composed from the instruction's clauses (genem.pipeline.compose); the values it does not
     state are chosen by the model as in copy-and-adapt."""
     shown_plan = "\n".join(plan)

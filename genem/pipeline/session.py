@@ -419,7 +419,8 @@ class Session:
         for i, kind in enumerate(kinds):
             assembled = kind == "assembled"
             if kind == "composed":
-                task = codegen.compose_task(text, r, *composed, constrained=self.constrained,
+                task = codegen.compose_task(text, r, *composed, constrained=self.constrained, robot=self.robot,
+                                            callable_skills={m.name: m for m in self.composer.motifs},
                                             agent="end_to_end" if self.mode == "end-to-end" else "codegen")
             elif assembled:
                 task = codegen.assemble_task(text, r, self.robot, [s.as_skill() for s in self.learned] + self.motifs,
