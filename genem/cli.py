@@ -99,6 +99,13 @@ def _check_out(out: Path, force: bool) -> None:
              "kept), or choose another --out")
 
 
+JSON_OPTION = typer.Option(False, "--json", help="Print JSON.")
+
+
+def _json(data) -> None:
+    out_console.print_json(json.dumps(data, ensure_ascii=False))
+
+
 def _parse_value(text: str) -> Any:
     lowered = text.lower()
     if lowered in ("true", "false"):
@@ -122,10 +129,16 @@ def parse_sets(items: list[str]) -> dict[str, Any]:
 
 
 @app.command()
-def robots(name: Optional[str] = typer.Argument(None, metavar="NAME", help="Show this robot's API as the code agent sees it.")) -> None:
+def robots(name: Optional[str] = typer.Argument(None, metavar="NAME", help="Show this robot's API as the code "
+                                                                            "agent sees it."),
+           as_json: bool = JSON_OPTION) -> None:
     """List the robots, or print one robot's API."""
     from genem.robots import ROBOTS, load_robot
 
+    if name is None and as_json:
+        _json([{"robot": k, "description": c.description.summary, "skills": [s.name for s in c.description.skills]}
+               for k, c in ROBOTS.items()])
+        return
     if name is None:
         table = Table("robot", "description", "skills")
         for key, cls in ROBOTS.items():
@@ -136,14 +149,20 @@ def robots(name: Optional[str] = typer.Argument(None, metavar="NAME", help="Show
         description = load_robot(name)
     except KeyError as e:
         fail(str(e.args[0]))
+    if as_json:
+        out_console.print_json(description.model_dump_json())
+        return
     out_console.print(Syntax(description.api_listing(), "python", theme="ansi_dark", word_wrap=True))
 
 
 @app.command()
-def scenarios() -> None:
+def scenarios(as_json: bool = typer.Option(False, "--json", help="Print JSON.")) -> None:
     """List the scenarios (people and walls the robot meets)."""
     from genem.sim.scenarios import SCENARIOS
 
+    if as_json:
+        _json([{"scenario": s.name, "people": len(s.people), "summary": s.summary} for s in SCENARIOS.values()])
+        return
     table = Table("scenario", "people", "what happens")
     for s in SCENARIOS.values():
         table.add_row(s.name, str(len(s.people)), s.summary)
@@ -151,10 +170,14 @@ def scenarios() -> None:
 
 
 @app.command()
-def oracles() -> None:
+def oracles(as_json: bool = typer.Option(False, "--json", help="Print JSON.")) -> None:
     """List the hand-authored oracle behaviours and their scenarios."""
     from genem.oracle import BEHAVIOURS
 
+    if as_json:
+        _json([{"behaviour": n, "scenario": i["scenario"], "instruction": i["instruction"]}
+               for n, i in BEHAVIOURS.items()])
+        return
     table = Table("behaviour", "scenario", "instruction")
     for name, info in BEHAVIOURS.items():
         table.add_row(name, info["scenario"], info["instruction"])
@@ -179,8 +202,10 @@ def _read_program(path: Path) -> str:
 
 @app.command()
 def run(
-    program: Optional[Path] = typer.Argument(None, metavar="PROGRAM", help="Behaviour program (.py) to run."),
-    robot: str = typer.Option("mobile", "--robot", "-r", help="mobile or quadruped."),
+    program: Optional[Path] = typer.Argument(None, metavar="PROGRAM", help="Behaviour program (.py) to run, or a "
+                                             "behaviour folder (its program.py, robot and scenario)."),
+    robot: Optional[str] = typer.Option(None, "--robot", "-r", help="mobile or quadruped (default: the folder's, "
+                                        "or mobile)."),
     scenario: Optional[str] = typer.Option(None, "--scenario", "-s", help="Scenario (default: the oracle's, or empty)."),
     out: Path = typer.Option(Path("out/run"), "--out", "-o", help="Folder for the results."),
     render: str = typer.Option("", "--render", help="Comma-separated clips: mp4,gif,html,png."),
@@ -203,6 +228,20 @@ def run(
     from genem.robots import ROBOTS
     from genem.sim.scenarios import SCENARIOS
 
+    if program is not None and program.is_dir():  # a behaviour folder: its program, robot and scenario
+        from genem.pipeline.behaviour import Behaviour
+
+        if not (program / "behaviour.json").is_file() or not (program / "program.py").is_file():
+            fail(f"{program} is a folder without behaviour.json and program.py: give a program file or a folder "
+                 "written by genem")
+        try:
+            rec = Behaviour.load_record(program / "behaviour.json")
+        except (OSError, ValueError) as e:
+            fail(f"{program / 'behaviour.json'} is not a readable behaviour record: {str(e).splitlines()[0]}")
+        robot = robot or rec.robot
+        scenario = scenario or rec.scenario
+        program = program / "program.py"
+    robot = robot or "mobile"
     if robot not in ROBOTS:
         fail(f"unknown robot {robot!r}; choose one of: {', '.join(ROBOTS)}")
     try:
@@ -658,8 +697,14 @@ def skills_save(folder: Path = typer.Argument(..., metavar="FOLDER", help="A fol
 
 
 @skills_app.command("list")
-def skills_list(robot: Optional[str] = typer.Option(None, "--robot"), library: Optional[Path] = LIBRARY_OPTION) -> None:
+def skills_list(robot: Optional[str] = typer.Option(None, "--robot", help="Only this robot's skills."),
+                library: Optional[Path] = LIBRARY_OPTION, as_json: bool = typer.Option(False, "--json",
+                                                                                 help="Print JSON.")) -> None:
     """List the learned skills (newest versions)."""
+    if as_json:
+        _json([{"skill": s.name, "version": s.version, "robots": s.robots, "params": s.params, "calls": s.calls,
+                "doc": s.doc} for s in _library(library).list(robot)])
+        return
     table = Table("skill", "version", "robots", "parameters", "calls", "description")
     for s in _library(library).list(robot):
         table.add_row(s.name, str(s.version), ", ".join(s.robots), ", ".join(f"{k}={v!r}" for k, v in s.params.items()),
@@ -727,8 +772,12 @@ def _prefs(library: Optional[Path], user: Optional[str]):
 
 
 @prefs_app.command("list")
-def prefs_list(user: Optional[str] = USER_OPTION, library: Optional[Path] = LIBRARY_OPTION) -> None:
+def prefs_list(user: Optional[str] = USER_OPTION, library: Optional[Path] = LIBRARY_OPTION,
+               as_json: bool = typer.Option(False, "--json", help="Print JSON.")) -> None:
     """List the preference notes that later prompts are told."""
+    if as_json:
+        _json([{"id": p.id, "note": p.note, "count": p.count} for p in _prefs(library, user).list()])
+        return
     table = Table("id", "note", "times asked")
     for p in _prefs(library, user).list():
         table.add_row(str(p.id), p.note, str(p.count))

@@ -131,3 +131,25 @@ def test_a_run_that_only_waits_is_not_ok():
     assert idle.ok and c.shortfalls() == ["the procedure's set_body_pose did not run",
                                           "the procedure's set_leds did not run",
                                           "nothing expressive ran (only waiting and looking for people)"]
+
+
+def test_run_a_folder_reuses_its_robot_and_scenario(tmp_path):
+    folder = tmp_path / "shake"
+    assert genem("generate", "Shake your head twice.", "--robot", "quadruped", "--backend", "null",
+                 "--scenario", "stop_by", "--out", str(folder)).returncode == 0
+    r = genem("run", str(folder), "--out", str(tmp_path / "again"), "--json")
+    assert r.returncode == 0, r.stderr
+    summary = json.loads(r.stdout)
+    assert summary["robot"] == "quadruped" and summary["scenario"] == "stop_by"
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    r = genem("run", str(empty), "--out", str(tmp_path / "x"))
+    assert r.returncode == 2 and "behaviour.json" in r.stderr
+
+
+@pytest.mark.parametrize("args", [["robots"], ["scenarios"], ["oracles"], ["skills", "list"], ["prefs", "list"],
+                                  ["robots", "quadruped"], ["config", "show"]])
+def test_every_listing_speaks_json(args):
+    r = genem(*args, "--json")
+    assert r.returncode == 0, r.stderr
+    json.loads(r.stdout)
