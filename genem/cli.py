@@ -155,11 +155,29 @@ def robots(name: Optional[str] = typer.Argument(None, metavar="NAME", help="Show
     out_console.print(Syntax(description.api_listing(), "python", theme="ansi_dark", word_wrap=True))
 
 
-@app.command()
-def scenarios(as_json: bool = typer.Option(False, "--json", help="Print JSON.")) -> None:
+scenarios_app = typer.Typer(help="The scenarios (people and walls the robot meets): built-in, or your own "
+                                  "NAME.toml (see `genem scenarios show empty`).")
+app.add_typer(scenarios_app, name="scenarios")
+
+
+def _check_scenario(name: str):
+    from genem.sim.scenarios import ScenarioError, get_scenario
+
+    try:
+        return get_scenario(name)
+    except KeyError as e:
+        fail(str(e.args[0]))
+    except ScenarioError as e:
+        fail(str(e))
+
+
+@scenarios_app.callback(invoke_without_command=True)
+def scenarios(ctx: typer.Context, as_json: bool = typer.Option(False, "--json", help="Print JSON.")) -> None:
     """List the scenarios (people and walls the robot meets)."""
     from genem.sim.scenarios import SCENARIOS
 
+    if ctx.invoked_subcommand is not None:
+        return
     if as_json:
         _json([{"scenario": s.name, "people": len(s.people), "summary": s.summary} for s in SCENARIOS.values()])
         return
@@ -167,6 +185,27 @@ def scenarios(as_json: bool = typer.Option(False, "--json", help="Print JSON."))
     for s in SCENARIOS.values():
         table.add_row(s.name, str(len(s.people)), s.summary)
     out_console.print(table)
+
+
+@scenarios_app.command("show")
+def scenarios_show(name: str = typer.Argument(..., metavar="NAME", help="A built-in scenario or a NAME.toml file."),
+                   as_json: bool = typer.Option(False, "--json", help="Print JSON.")) -> None:
+    """Show a scenario as its TOML (copy a built-in one to start your own), after checking it."""
+    from importlib import resources
+
+    from genem.sim.scenarios import SCENARIOS
+
+    scenario = _check_scenario(name)
+    if as_json:
+        from dataclasses import asdict
+
+        _json(asdict(scenario))
+        return
+    if name in SCENARIOS:
+        text = resources.files("genem.sim").joinpath("scenario_files", f"{name}.toml").read_text(encoding="utf-8")
+    else:
+        text = Path(name).read_text(encoding="utf-8")
+    out_console.print(Syntax(text, "toml", theme="ansi_dark"))
 
 
 @app.command()
@@ -226,7 +265,6 @@ def run(
     from genem.execution import Limits, ParameterRejected, ProgramRejected, run_program
     from genem.execution.artifacts import parse_formats, write_rejection, write_run
     from genem.robots import ROBOTS
-    from genem.sim.scenarios import SCENARIOS
 
     if program is not None and program.is_dir():  # a behaviour folder: its program, robot and scenario
         from genem.pipeline.behaviour import Behaviour
@@ -261,8 +299,7 @@ def run(
     else:
         source = _read_program(program)
     scenario = scenario or "empty"
-    if scenario not in SCENARIOS:
-        fail(f"unknown scenario {scenario!r}; choose one of: {', '.join(SCENARIOS)}")
+    _check_scenario(scenario)
     if time_limit <= 0 or min_distance < 0:
         fail("--time-limit must be positive and --min-distance not negative")
     _check_out(out, force)

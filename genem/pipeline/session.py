@@ -39,7 +39,7 @@ from genem.robots.motifs import motif_code, motif_skills
 from genem.skills import LearnedSkill, SkillLibrary
 from genem.skills.preferences import Preferences
 from genem.robots import load_robot
-from genem.sim.scenarios import SCENARIOS
+from genem.sim.scenarios import ScenarioError, check_scenario
 
 MODES = ("modular", "end-to-end")
 MAX_FEEDBACK_ROUNDS = 10
@@ -199,8 +199,11 @@ class Session:
         result = None
         try:
             text = check_instruction(text)
-            if scenario is not None and scenario not in SCENARIOS:
-                raise BadInstruction(f"unknown scenario {scenario!r}; choose one of: {', '.join(SCENARIOS)}")
+            if scenario is not None:
+                try:
+                    check_scenario(scenario)  # a built-in name, or a user's scenario file
+                except (KeyError, ScenarioError) as e:
+                    raise BadInstruction(str(e.args[0]) if isinstance(e, KeyError) else str(e)) from None
             result = self._round(rnd, text, scenario, record, on_stage or (lambda *a: None))
         except BadInstruction as e:
             rnd.error, rnd.error_kind = str(e), "input"
