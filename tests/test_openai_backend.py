@@ -42,7 +42,7 @@ def ask(text: str, **kw) -> LLMRequest:
 
 @pytest.fixture(autouse=True)
 def _clean_env(monkeypatch):
-    for var in ("OPENAI_BASE_URL", "OPENAI_API_KEY", "GENEM_MODEL"):
+    for var in ("OPENAI_BASE_URL", "OPENAI_API_KEY", "GENEM_MODEL", "GENEM_REMOTE_MODEL"):
         monkeypatch.delenv(var, raising=False)
 
 
@@ -125,33 +125,13 @@ def test_model_from_env_and_from_server(server_url, monkeypatch):
     assert OpenAIBackend().model == "from-env"
 
 
-def test_json_schema_falls_back_and_is_remembered(server_url):
-    schema = {
-        "type": "object",
-        "properties": {"mood": {"type": "string", "enum": ["happy", "sad"]}},
-        "required": ["mood"],
-        "additionalProperties": False,
-    }
+def test_the_grammar_reaches_llama_cpps_server_found_once(server_url):
     b = OpenAIBackend(model=ALIAS, base_url=server_url, timeout=60, max_retries=0)
-    req = ask("Is a robot that waves happy or sad? Answer in JSON.", max_tokens=24, json_schema=schema)
-    r = b.complete(req)
-    data = json.loads(r.text)
-    assert data["mood"] in ("happy", "sad") and set(data) == {"mood"}
-    # llama-cpp-python's server answers type=json_schema with a 500 validation error and
-    # enforces {"type": "json_object", "schema": ...} through a grammar instead
-    assert b.structured_mode == b.last_structured_mode == "json_object_schema"
-    assert [mode for mode, _ in b.format_fallbacks] == ["json_schema"]
-    assert "500" in b.format_fallbacks[0][1]
-    json.loads(b.complete(req).text)
-    assert len(b.format_fallbacks) == 1  # the rejected rung is not probed again
-    b.complete(ask("Hi"))
-    assert b.last_structured_mode is None and b.structured_mode == "json_object_schema"
-
-
-def test_grammar_sent_only_when_enabled(server_url):
-    b = OpenAIBackend(model=ALIAS, base_url=server_url, timeout=60, max_retries=0, send_grammar=True)
+    assert b.grammar_field is None  # not known until a grammar request ran
     r = b.complete(ask("Is the sky green?", max_tokens=4, grammar='root ::= "yes" | "no"'))
-    assert r.text in ("yes", "no")
+    assert r.text in ("yes", "no") and b.grammar_field == "grammar"
+    off = OpenAIBackend(model=ALIAS, base_url=server_url, timeout=60, max_retries=0, send_grammar=False)
+    assert off.grammar_field == ""
 
 
 def test_unknown_model_is_passed_through_by_llama_cpp(server_url):
@@ -170,7 +150,7 @@ def test_unknown_model_rejected_with_verify_model(server_url):
 # ---------------------------------------------------------------------------- no server
 def test_unreachable_server_fails_fast_with_url():
     url = f"http://127.0.0.1:{free_port()}/v1"  # nothing listens there
-    b = OpenAIBackend(model="m", base_url=url, timeout=2, max_retries=1, backoff=0.01)
+    b = OpenAIBackend(model="m", base_url=url, timeout=2, max_retries=1)
     t = time.monotonic()
     with pytest.raises(LLMError) as err:
         b.complete(ask("hi"))
@@ -281,7 +261,7 @@ def test_parameters_are_passed_through(stub):
 
 def test_server_error_is_retried_then_reported(stub):
     s = stub({"/v1/chat/completions": [(500, err("kaboom"))]})
-    b = OpenAIBackend(model="stub-model", base_url=s.url, max_retries=2, backoff=0.01)
+    b = OpenAIBackend(model="stub-model", base_url=s.url, max_retries=2)
     with pytest.raises(LLMError, match=r"server returned 500 .*after 3 attempts: kaboom"):
         b.complete(ask("hi"))
     assert len(s.chat_bodies()) == 3
@@ -289,7 +269,7 @@ def test_server_error_is_retried_then_reported(stub):
 
 def test_rate_limit_then_success(stub):
     s = stub({"/v1/chat/completions": [(429, err("slow down")), (503, err("busy")), (200, completion("done"))]})
-    b = OpenAIBackend(model="stub-model", base_url=s.url, max_retries=3, backoff=0.01)
+    b = OpenAIBackend(model="stub-model", base_url=s.url, max_retries=3)
     assert b.complete(ask("hi")).text == "done"
     assert len(s.chat_bodies()) == 3
 
@@ -310,7 +290,7 @@ def test_wrong_base_url_is_explained(stub):
 
 def test_bad_key_is_reported(stub):
     s = stub({"/v1/chat/completions": [(401, err("Incorrect API key"))]})
-    b = OpenAIBackend(model="m", base_url=s.url, api_key="bad", max_retries=2, backoff=0.01)
+    b = OpenAIBackend(model="m", base_url=s.url, api_key="bad", max_retries=2)
     with pytest.raises(LLMError, match="rejected the API key"):
         b.complete(ask("hi"))
     assert len(s.chat_bodies()) == 1  # not retried
@@ -322,25 +302,26 @@ def test_no_model_anywhere(stub):
         OpenAIBackend(base_url=s.url, max_retries=0).model
 
 
-def test_structured_ladder_down_to_text(stub):
-    # like LM Studio without structured output: json_schema and json_object both refused
-    s = stub({"/v1/chat/completions": [
-        (400, err("'response_format.type' must be 'text'")),
-        (400, err("'response_format.type' must be 'text'")),
-        (400, err("'response_format.type' must be 'text'")),
-        (200, completion('{"a": 1}')),
-    ]})
-    b = OpenAIBackend(model="m", base_url=s.url, max_retries=2, backoff=0.01)
-    schema = {"title": "my schema!", "type": "object", "properties": {"a": {"type": "integer"}}}
-    assert json.loads(b.complete(ask("give", json_schema=schema)).text) == {"a": 1}
+def test_a_server_that_refuses_grammar_fields_gets_plain_requests_after_one_probe(stub):
+    refused = (400, err("Unrecognized request argument supplied: grammar"))
+    s = stub({"/v1/chat/completions": [refused, (400, err("Unrecognized request argument supplied: "
+                                                          "guided_grammar")), (200, completion("yes"))]})
+    b = OpenAIBackend(model="m", base_url=s.url, max_retries=0)
+    assert b.complete(ask("hi", grammar='root ::= "yes"')).text == "yes"
     bodies = s.chat_bodies()
-    assert [x.get("response_format", {}).get("type") for x in bodies] == ["json_schema", "json_object", "json_object", None]
-    assert bodies[0]["response_format"]["json_schema"] == {"name": "my_schema_", "schema": schema, "strict": True}
-    assert "schema" in bodies[1]["response_format"] and "schema" not in bodies[2]["response_format"]
-    assert "JSON schema" in bodies[3]["messages"][-1]["content"]
-    assert b.structured_mode == "text" and len(b.format_fallbacks) == 3
-    b.complete(ask("again", json_schema=schema))
-    assert "response_format" not in s.chat_bodies()[-1]
+    assert "grammar" in bodies[0] and "guided_grammar" in bodies[1] and not {"grammar", "guided_grammar"} & set(bodies[2])
+    assert b.grammar_field == ""
+    b.complete(ask("again", grammar='root ::= "yes"'))
+    assert len(s.chat_bodies()) == 4 and "grammar" not in s.chat_bodies()[-1]
+
+
+def test_vllm_style_guided_grammar_is_found_and_kept(stub):
+    s = stub({"/v1/chat/completions": [(400, err("extra fields not permitted: grammar")), (200, completion("no"))]})
+    b = OpenAIBackend(model="m", base_url=s.url, max_retries=0)
+    assert b.complete(ask("hi", grammar='root ::= "no"')).text == "no"
+    assert b.grammar_field == "guided_grammar"
+    b.complete(ask("again", grammar='root ::= "no"'))
+    assert s.chat_bodies()[-1]["guided_grammar"] == 'root ::= "no"'
 
 
 def test_max_completion_tokens_switch(stub):

@@ -16,8 +16,8 @@ class Message(BaseModel):
 
 
 class LLMRequest(BaseModel):
-    """What an agent asks a backend. ``grammar`` (GBNF) is used by backends that support it;
-    ``json_schema`` by OpenAI-compatible servers that support structured output."""
+    """What an agent asks a backend. ``grammar`` (GBNF) constrains decoding where the backend supports it (the
+    local model; OpenAI-compatible servers that take one)."""
 
     agent: str  # "instruction", "procedure", "codegen", "feedback", "end_to_end"
     messages: list[Message]
@@ -27,7 +27,6 @@ class LLMRequest(BaseModel):
     stop: list[str] = Field(default_factory=list)
     repeat_penalty: float = 1.15  # local backend: small models loop without it
     grammar: str | None = None
-    json_schema: dict | None = None
 
 
 class LLMResponse(BaseModel):

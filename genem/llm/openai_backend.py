@@ -4,28 +4,19 @@ Tested against llama-cpp-python's server (``python -m llama_cpp.server``); writt
 subset of ``POST {base}/chat/completions`` and ``GET {base}/models`` that OpenAI, vLLM, Ollama
 (``http://localhost:11434/v1``), llama.cpp's ``llama-server`` and LM Studio
 (``http://localhost:1234/v1``) share: ``model``, ``messages``, ``max_tokens``, ``temperature``,
-``seed``, ``stop``, ``response_format`` and the ``usage`` block of the answer.
+``seed``, ``stop`` and the ``usage`` block of the answer.
 
 Configuration: constructor arguments, else the environment: ``OPENAI_BASE_URL`` (default
 ``https://api.openai.com/v1``), ``OPENAI_API_KEY`` (required only for api.openai.com; local
-servers get the placeholder ``"not-needed"``), ``GENEM_MODEL``. Without a model, the first id
+servers get the placeholder ``"not-needed"``), ``GENEM_REMOTE_MODEL``. Without a model, the first id
 that ``GET /models`` lists is used (meant for local servers that serve one model); for
 api.openai.com that would be arbitrary, so the model must be named there.
 
-Structured output (``request.json_schema``) goes down a ladder, and each instance remembers the
-first rung that the server accepted (:attr:`OpenAIBackend.structured_mode`), so later requests
-skip the failed probes; every downgrade is logged and kept in
-:attr:`OpenAIBackend.format_fallbacks`:
-
-1. ``"json_schema"``: ``{"type": "json_schema", "json_schema": {"name", "schema", "strict"}}``
-   (OpenAI, vLLM, Ollama >= 0.5, LM Studio, llama.cpp's ``llama-server``).
-2. ``"json_object_schema"``: ``{"type": "json_object", "schema": ...}``: llama-cpp-python's
-   server, which turns the schema into a grammar (it answers rung 1 with a *500*
-   validation error, not a 400).
-3. ``"json_object"``: plain JSON mode (OpenAI requires the word "json" in the messages for it;
-   from this rung down the schema is appended to the last user message, which satisfies that).
-4. ``"text"``: no ``response_format``; the schema stays in the prompt only, and nothing
-   guarantees the answer parses.
+Grammars: a request's GBNF grammar (every agent sends one) is given to servers that constrain decoding with it,
+as the local model is: llama.cpp's servers take it as the ``grammar`` body field, vLLM (xgrammar) as
+``guided_grammar``. Which one a server takes is found once per backend (:attr:`OpenAIBackend.grammar_field`): the
+first request tries ``grammar``, then ``guided_grammar`` if the server refuses the field, then none; a server that
+takes neither (api.openai.com is not asked) gets plain requests, and validation and repair do the rest.
 
 Where servers differ (and what this backend does about it):
 
@@ -37,16 +28,12 @@ Where servers differ (and what this backend does about it):
   the backend switches parameter names once and remembers it. Such reasoning models may also
   reject ``temperature``/``stop``; that error is reported, not worked around.
 - OpenAI accepts at most 4 ``stop`` strings.
-- ``request.grammar`` (GBNF) is sent as the non-standard ``grammar`` body field only with
-  ``send_grammar=True`` (llama.cpp's servers understand it; others reject or ignore it), and
-  never together with a ``response_format``.
 - ``usage.prompt_tokens_details.cached_tokens`` (OpenAI, vLLM) fills ``cached_prompt_tokens``
   where present; servers that omit ``usage`` give 0 token counts.
 
-Retries: connection errors, timeouts, 408, 429 and 5xx are retried up to ``max_retries`` times
-with exponential backoff (``backoff`` * 2**attempt, capped at ``max_backoff``, honouring a
-numeric ``Retry-After``). The ``openai`` client's own retries are switched off so that the
-policy lives in one place.
+Retries are the ``openai`` client's own (connection errors, timeouts, 408, 409, 429 and 5xx, up to
+``max_retries`` times with exponential backoff, honouring ``Retry-After``); errors come back as one
+:class:`~genem.llm.base.LLMError` line naming the server.
 """
 
 from __future__ import annotations
@@ -54,9 +41,6 @@ from __future__ import annotations
 import json
 import logging
 import os
-import random
-import re
-import time
 from typing import Any, Callable, TypeVar
 from urllib.parse import urlparse
 
@@ -73,16 +57,11 @@ T = TypeVar("T")
 
 DEFAULT_BASE_URL = "https://api.openai.com/v1"
 PLACEHOLDER_KEY = "not-needed"
-STRUCTURED_MODES = ("json_schema", "json_object_schema", "json_object", "text")
-_FORMAT_WORDS = ("response_format", "json_schema", "json_object", "schema", "format")
+GRAMMAR_FIELDS = ("grammar", "guided_grammar")  # llama.cpp's servers; vLLM
 
 
-class _FormatRejected(Exception):
-    """The server refused the response_format of this rung (internal control flow)."""
-
-    def __init__(self, mode: str, status: int, message: str) -> None:
-        super().__init__(f"{mode} rejected ({status}): {message}")
-        self.mode, self.status, self.message = mode, status, message
+class _FieldRejected(Exception):
+    """The server refused a body field (internal control flow)."""
 
 
 class OpenAIBackend:
@@ -98,10 +77,7 @@ class OpenAIBackend:
         *,
         timeout: float = 120.0,
         max_retries: int = 3,
-        backoff: float = 0.5,
-        max_backoff: float = 8.0,
-        strict_schema: bool = True,
-        send_grammar: bool = False,
+        send_grammar: bool | None = None,
         verify_model: bool = False,
         client: Any | None = None,  # an ``openai.OpenAI`` to use instead (tests, proxies)
     ) -> None:
@@ -118,24 +94,19 @@ class OpenAIBackend:
             key = PLACEHOLDER_KEY
         self.timeout = float(timeout)
         self.max_retries = max(0, int(max_retries))
-        self.backoff = float(backoff)
-        self.max_backoff = float(max_backoff)
-        self.strict_schema = strict_schema
-        self.send_grammar = send_grammar
+        self.send_grammar = send_grammar  # None: find out (see the module docstring); False: never; True: "grammar"
+        #: the body field this server takes a GBNF grammar in; "" if none; None until a grammar request ran
+        self.grammar_field: str | None = None if send_grammar is None else ("grammar" if send_grammar else "")
+        if send_grammar is None and self._is_openai_cloud:
+            self.grammar_field = ""
         self.verify_model = verify_model
         legacy = os.environ.get("GENEM_MODEL", "")
         self._model: str | None = (model or os.environ.get("GENEM_REMOTE_MODEL")
                                    or (legacy if legacy and not legacy.lower().endswith(".gguf") else None))
         self._model_checked = False
         self._max_tokens_param = "max_tokens"
-        #: first structured-output rung this server accepted; None until a schema request ran
-        self.structured_mode: str | None = None
-        #: rung used by the most recent request (None for requests without a schema)
-        self.last_structured_mode: str | None = None
-        #: (rung, reason) for every rung the server rejected
-        self.format_fallbacks: list[tuple[str, str]] = []
         self._client = client or openai.OpenAI(
-            base_url=self.base_url, api_key=key, timeout=self.timeout, max_retries=0
+            base_url=self.base_url, api_key=key, timeout=self.timeout, max_retries=self.max_retries
         )
 
     # ------------------------------------------------------------------ configuration
@@ -183,30 +154,22 @@ class OpenAIBackend:
     def complete(self, request: LLMRequest) -> LLMResponse:
         self._check_model()
         model = self.model
-        if request.json_schema is None:
-            self.last_structured_mode = None
+        if not request.grammar or self.grammar_field == "":
             return self._complete_once(request, model, None)
-        start = STRUCTURED_MODES.index(self.structured_mode) if self.structured_mode else 0
-        last: _FormatRejected | None = None
-        for mode in STRUCTURED_MODES[start:]:
+        fields = [self.grammar_field] if self.grammar_field else list(GRAMMAR_FIELDS)
+        for field in fields:
             try:
-                response = self._complete_once(request, model, mode)
-            except _FormatRejected as rejected:
-                last = rejected
-                self.format_fallbacks.append((mode, f"{rejected.status}: {rejected.message}"))
-                log.warning(
-                    "server at %s rejected response_format %s (%s: %s); trying the next one",
-                    self.base_url, mode, rejected.status, rejected.message,
-                )
+                response = self._complete_once(request, model, field)
+            except _FieldRejected as rejected:
+                log.info("server at %s does not take a grammar as %r (%s)", self.base_url, field, rejected)
                 continue
-            self.structured_mode = mode
-            self.last_structured_mode = mode
+            self.grammar_field = field
             return response
-        # "text" sends no response_format, so it cannot be rejected as such; kept for safety
-        raise LLMError(f"server at {self.base_url} rejected every response format: {last}")
+        self.grammar_field = ""  # neither: plain requests from now on; validation does the rest
+        return self._complete_once(request, model, None)
 
-    def _complete_once(self, request: LLMRequest, model: str, mode: str | None) -> LLMResponse:
-        kwargs = self._kwargs(request, model, mode)
+    def _complete_once(self, request: LLMRequest, model: str, grammar_field: str | None) -> LLMResponse:
+        kwargs = self._kwargs(request, model, grammar_field)
 
         def call():
             with Timer() as timer:
@@ -215,7 +178,8 @@ class OpenAIBackend:
 
         while True:
             try:
-                completion, seconds = self._retrying(call, "chat completion", mode=mode, model=model)
+                completion, seconds = self._retrying(call, "chat completion", model=model,
+                                                     field=grammar_field)
                 return self._response(completion, seconds, model)
             except _MaxTokensRejected as rejected:
                 if "max_tokens" not in kwargs:  # already switched: do not loop
@@ -225,7 +189,7 @@ class OpenAIBackend:
                 self._max_tokens_param = "max_completion_tokens"
                 kwargs["max_completion_tokens"] = kwargs.pop("max_tokens")
 
-    def _kwargs(self, request: LLMRequest, model: str, mode: str | None) -> dict:
+    def _kwargs(self, request: LLMRequest, model: str, grammar_field: str | None) -> dict:
         messages = [{"role": m.role, "content": m.content} for m in request.messages]
         kwargs: dict[str, Any] = {
             "model": model,
@@ -236,25 +200,8 @@ class OpenAIBackend:
         }
         if request.stop:
             kwargs["stop"] = list(request.stop)
-        schema = request.json_schema
-        if mode is not None and schema is not None:
-            if mode == "json_schema":
-                kwargs["response_format"] = {
-                    "type": "json_schema",
-                    "json_schema": {
-                        "name": _schema_name(schema, request.agent),
-                        "schema": schema,
-                        "strict": self.strict_schema,
-                    },
-                }
-            else:
-                _append_schema_hint(messages, schema)
-                if mode == "json_object_schema":
-                    kwargs["response_format"] = {"type": "json_object", "schema": schema}
-                elif mode == "json_object":
-                    kwargs["response_format"] = {"type": "json_object"}
-        elif request.grammar and self.send_grammar:
-            kwargs["extra_body"] = {"grammar": request.grammar}
+        if grammar_field and request.grammar:
+            kwargs["extra_body"] = {grammar_field: request.grammar}
         return kwargs
 
     def _response(self, completion: Any, seconds: float, model: str) -> LLMResponse:
@@ -282,49 +229,22 @@ class OpenAIBackend:
         )
 
     # ------------------------------------------------------------------ retries and errors
-    def _retrying(
-        self, fn: Callable[[], T], what: str, *, mode: str | None = None, model: str | None = None
-    ) -> T:
-        attempt = 0
-        while True:
-            try:
-                return fn()
-            except openai.APIConnectionError as exc:  # includes APITimeoutError
-                error: Exception = exc
-                retryable = True
-            except openai.APIStatusError as exc:
-                error = exc
-                status = exc.status_code
-                message = _error_message(exc)
-                if status in (400, 422) and "max_completion_tokens" in message:
-                    raise _MaxTokensRejected(message) from exc
-                if mode not in (None, "text") and (
-                    status in (400, 422)
-                    or (status >= 500 and any(w in message.lower() for w in _FORMAT_WORDS))
-                ):
-                    raise _FormatRejected(mode, status, message) from exc
-                retryable = status in (408, 429) or status >= 500
-            if not retryable or attempt >= self.max_retries:
-                raise self._translate(error, what, attempt, model) from error
-            delay = self._delay(attempt, error)
-            log.info("%s at %s failed (%s); retry %d in %.2f s", what, self.base_url,
-                     type(error).__name__, attempt + 1, delay)
-            time.sleep(delay)
-            attempt += 1
-
-    def _delay(self, attempt: int, error: Exception) -> float:
-        delay = self.backoff * (2 ** attempt)
-        response = getattr(error, "response", None)
-        retry_after = None
-        if response is not None:
-            try:
-                retry_after = float(response.headers.get("retry-after", ""))
-            except (TypeError, ValueError):
-                retry_after = None
-        if retry_after is not None and retry_after >= 0:
-            delay = retry_after
-        delay = min(delay, self.max_backoff)
-        return delay * (1 + 0.1 * random.random())
+    def _retrying(self, fn: Callable[[], T], what: str, *, model: str | None = None,
+                  field: str | None = None) -> T:
+        """One call (the client retries); its errors as one LLMError line."""
+        try:
+            return fn()
+        except openai.APIConnectionError as exc:  # includes APITimeoutError
+            raise self._translate(exc, what, self.max_retries, model) from exc
+        except openai.APIStatusError as exc:
+            status, message = exc.status_code, _error_message(exc)
+            if status in (400, 422) and "max_completion_tokens" in message:
+                raise _MaxTokensRejected(message) from exc
+            if field and status in (400, 422) and (field in message or any(
+                    w in message.lower() for w in ("unrecognized", "unexpected", "extra", "not permitted"))):
+                raise _FieldRejected(f"{status}: {message}") from exc
+            retried = status in (408, 409, 429) or status >= 500
+            raise self._translate(exc, what, self.max_retries if retried else 0, model) from exc
 
     def _translate(self, error: Exception, what: str, attempt: int, model: str | None) -> LLMError:
         url = self.base_url
@@ -422,20 +342,3 @@ def _connection_reason(error: BaseException) -> str:
             return f"unknown host ({exc})"
     deepest = seen[-1]
     return str(deepest) or type(deepest).__name__
-
-
-def _schema_name(schema: dict, agent: str) -> str:
-    raw = str(schema.get("title") or f"{agent}_output")
-    name = re.sub(r"[^a-zA-Z0-9_-]", "_", raw)[:64]
-    return name or "output"
-
-
-def _append_schema_hint(messages: list[dict], schema: dict) -> None:
-    """Put the schema into the prompt for rungs that cannot enforce it (appended to the last user
-    message: some chat templates reject a system message that is not first)."""
-    hint = "\n\nRespond with a single JSON object matching this JSON schema:\n" + json.dumps(schema)
-    for message in reversed(messages):
-        if message["role"] == "user":
-            message["content"] = message["content"] + hint
-            return
-    messages.append({"role": "user", "content": hint.strip()})
