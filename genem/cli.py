@@ -538,6 +538,8 @@ def feedback(
     library: Optional[Path] = LIBRARY_OPTION,
     strict: bool = typer.Option(False, "--strict", help="Exit 1 when the program ran but the critic did not find "
                                 "in its trace everything that was asked (otherwise a warning)."),
+    seed: Optional[int] = typer.Option(None, "--seed", help="0 decodes greedily; another seed samples (default: "
+                                       "the behaviour's)."),
 ) -> None:
     """Improve a behaviour from feedback (up to 10 rounds), or --undo the last round. Only the files genem wrote
     in the folder are replaced; a program.py edited by hand first becomes a round of its own."""
@@ -545,7 +547,7 @@ def feedback(
 
     with folder_lock(folder):
         _feedback(folder, text, undo, backend, model, base_url, api_key, replay, record, render, as_json, library,
-                  strict)
+                  strict, seed)
 
 
 def _engine_for(rec, backend, model, base_url, api_key, replay, record, library):
@@ -570,7 +572,7 @@ def _engine_for(rec, backend, model, base_url, api_key, replay, record, library)
 
 
 def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, record, render, as_json, library,
-              strict=False):
+              strict=False, seed=None):
     from genem.pipeline.behaviour import BehaviourError
 
     formats = _formats(render)
@@ -591,7 +593,7 @@ def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, rec
     with _Progress(not as_json) as progress:
         engine = _engine_for(behaviour.record, backend, model, base_url, api_key, replay, record, library)
         progress.bar.update(progress.task, description="feedback round: reading the feedback, revising")
-        behaviour = engine.feedback(behaviour, text)
+        behaviour = engine.feedback(behaviour, text, seed=behaviour.record.seed if seed is None else seed)
     if behaviour.failed is not None:
         fail(behaviour.failed.error)
     behaviour.save(folder, formats if behaviour.result is not None else None, replace=True)
@@ -750,7 +752,8 @@ def skills_list(robot: Optional[str] = typer.Option(None, "--robot", help="Only 
 
 
 @skills_app.command("show")
-def skills_show(name: str, version: Optional[int] = typer.Option(None, "--version"),
+def skills_show(name: str = typer.Argument(..., metavar="NAME", help="The skill's name."),
+                version: Optional[int] = typer.Option(None, "--version", help="This version (default: the newest)."),
                 library: Optional[Path] = LIBRARY_OPTION) -> None:
     """Show one skill: its source, signature, origin and versions."""
     lib = _library(library)
@@ -765,14 +768,15 @@ def skills_show(name: str, version: Optional[int] = typer.Option(None, "--versio
 
 
 @skills_app.command("rm")
-def skills_rm(name: str, library: Optional[Path] = LIBRARY_OPTION) -> None:
+def skills_rm(name: str = typer.Argument(..., metavar="NAME", help="The skill to remove."), library: Optional[Path] = LIBRARY_OPTION) -> None:
     """Remove a skill (all its versions)."""
     n = _skill_call(_library(library).remove, name)
     out_console.print(f"removed {name} ({n} version(s))", highlight=False)
 
 
 @skills_app.command("rename")
-def skills_rename(old: str, new: str, library: Optional[Path] = LIBRARY_OPTION) -> None:
+def skills_rename(old: str = typer.Argument(..., metavar="OLD", help="The skill's name now."),
+                  new: str = typer.Argument(..., metavar="NEW", help="Its new name."), library: Optional[Path] = LIBRARY_OPTION) -> None:
     """Rename a skill (all its versions)."""
     _skill_call(_library(library).rename, old, new)
     out_console.print(f"renamed {old} to {new}", highlight=False)
@@ -822,7 +826,7 @@ def prefs_list(user: Optional[str] = USER_OPTION, library: Optional[Path] = LIBR
 
 
 @prefs_app.command("rm")
-def prefs_rm(pid: int, user: Optional[str] = USER_OPTION, library: Optional[Path] = LIBRARY_OPTION) -> None:
+def prefs_rm(pid: int = typer.Argument(..., metavar="ID", help="The preference's id (see prefs list)."), user: Optional[str] = USER_OPTION, library: Optional[Path] = LIBRARY_OPTION) -> None:
     """Forget one preference note."""
     _skill_call(_prefs(library, user).remove, pid)
     out_console.print(f"removed preference {pid}")
