@@ -870,6 +870,16 @@ class _Progress:
         _show_stage(stage, rnd)
 
 
+def _timing(rnd, agent: str) -> str:
+    """ "7.1 s, 179 tokens, 25 tok/s" for an agent's stage in the round ('' if it made no call)."""
+    record = rnd.stages.get(agent)
+    if record is None or not record.attempts:
+        return ""
+    secs, toks = record.seconds, record.completion_tokens
+    rate = f", {toks / secs:.0f} tok/s" if secs > 0 and toks else ""
+    return f" [dim]({secs:.1f} s, {toks} tokens{rate})[/]"
+
+
 def _show_stage(stage: str, rnd) -> None:
     if stage == "grounding" and rnd.grounding is not None:
         from genem.pipeline.grounding import Grounding
@@ -877,19 +887,21 @@ def _show_stage(stage: str, rnd) -> None:
         out_console.rule("[bold]0 · what the instruction states")
         out_console.print(Grounding(**rnd.grounding).summary(), highlight=False)
     elif stage == "instruction" and rnd.h:
-        out_console.rule("[bold]1 · how a person would express it")
+        out_console.rule("[bold]1 · how a person would express it" + _timing(rnd, "instruction"))
         out_console.print(f"[dim]{rnd.h['h_cot']}[/]", highlight=False)
         out_console.print(rnd.h["h_exp"], highlight=False)
     elif stage == "procedure" and rnd.r:
-        out_console.rule("[bold]2 · what the robot will do")
+        out_console.rule("[bold]2 · what the robot will do" + _timing(rnd, "procedure"))
         out_console.print(f"[dim]{rnd.r['r_cot']}[/]", highlight=False)
         out_console.print(rnd.r["r_exp"], highlight=False)
     elif stage == "code" and rnd.code:
         chosen = rnd.candidates[rnd.chosen] if rnd.chosen is not None else None
-        how = "assembled from the procedure" if chosen and chosen.assembled else f"adapted from example " \
-            f"'{chosen.example}'" if chosen and chosen.example else ""
+        how = ("assembled from the procedure" if chosen and chosen.assembled
+               else "composed from the instruction's clauses" if chosen and chosen.composed
+               else f"adapted from example '{chosen.example}'" if chosen and chosen.example else "")
         title = f"3 · code ({how})" if how else "3 · code"
-        out_console.rule(f"[bold]{title}")
+        agent = "end_to_end" if "end_to_end" in rnd.stages else "codegen"
+        out_console.rule(f"[bold]{title}" + _timing(rnd, agent))
         out_console.print(Syntax(rnd.code, "python", theme="ansi_dark", line_numbers=True))
 
 
