@@ -721,10 +721,15 @@ def _skill_call(fn, *args, **kwargs):
 def skills_save(folder: Path = typer.Argument(..., metavar="FOLDER", help="A folder written by `genem generate`."),
                 name: str = typer.Option(..., "--name", help="The skill's name (an identifier)."),
                 library: Optional[Path] = LIBRARY_OPTION) -> None:
-    """Save a generated behaviour as a learned skill (a new version if the name exists)."""
+    """Save a generated behaviour as a learned skill (a new version if the name exists). A program.py edited by
+    hand is what is saved (it becomes the folder's next round first)."""
+    from genem.execution.artifacts import folder_lock
     from genem.pipeline.behaviour import current_round
 
-    behaviour = _load_behaviour(folder, library)
+    with folder_lock(folder):
+        behaviour = _load_behaviour(folder, library, absorb_edits=True)
+        if behaviour.record.last.kind == "edit":
+            behaviour.save(folder, replace=True)
     rec = behaviour.record
     current = current_round(rec)
     if current is None:

@@ -162,3 +162,13 @@ def test_when_someone_is_talking_the_composed_program_lets_them_finish(robot):
     rude = run_program('def b():\n    """B."""\n    say(text="Goodbye, I have to go now.")\n', robot, "talking",
                        name="b")
     assert norm_breaches(rude) and "spoke over" in norm_breaches(rude)[0]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_manner_words_qualify_the_step_and_do_not_pick_the_motif(robot):
+    desc = load_robot(robot)
+    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
+    allowed = {m.name for m in composer.motifs}
+    assert [m.name for _, m, _ in composer.plan("Nod slowly, then beep.", allowed)] == ["nod", "beep"]
+    plan = composer.plan("Wave at the person, politely, without a sound.", allowed)
+    assert len(plan) == 1 and "sound" in plan[0][2].prohibited

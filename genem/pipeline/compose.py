@@ -47,6 +47,8 @@ _PHRASAL = [(r"\blet\s+(?:them|him|her|everyone|people|the\s+\w+)\s+know\b", "te
             (r"\bcalm\s+down\b", "calm")]
 # words example retrieval skips but a motif's name turns on ("look up", "sit down", "lights off")
 MOTION_WORDS = frozenset({"up", "down", "off", "out", "over", "under", "again"})
+CAPABILITY_WEIGHT = 0.5  # (0.25, 0.5 and 1.0 measured alike on the generalize dev half)
+NAME_BONUS = 3.0
 MIN_SCORE = 0.5  # BM25 score below which a clause names no motif
 KIND_BONUS = 2.0  # per kind of stated value (colour, count, distance...) the motif has (or lacks) a parameter for
 
@@ -84,7 +86,7 @@ def query(clause: str, g: Grounding | None = None) -> str:
     g = g or ground(clause)
     extra = []
     if g.speech and q == clause:  # words to say, reported rather than quoted ("wish them a happy birthday")
-        extra.append("say text words")
+        extra.append("say text")
     if g.colours:
         extra.append("color light")
     if g.counts:
@@ -112,13 +114,20 @@ class Composer:
         words = robot.group_words or {}
 
         def text(m: Skill) -> str:
-            called = (uses or {}).get(m.name, set()) if m.group == "motif" else {m.name}
-            groups = {group_of.get(c) for c in called}
             params = " ".join(p.name.replace("_", " ") for p in m.params)
             name = m.name.replace("_", " ")
-            return f"{name} {name} {m.doc} {params} " + " ".join(words.get(g, "") for g in groups if g)
+            return f"{name} {name} {m.doc} {params}"
 
+        def capability_words(m: Skill) -> str:
+            called = (uses or {}).get(m.name, set()) if m.group == "motif" else {m.name}
+            groups = {group_of.get(c) for c in called}
+            return " ".join(words.get(g, "") for g in groups if g) or "_"
+
+        # what a motif is (its name, docstring, parameters) weighs more than the everyday words of the capabilities
+        # it uses, which many motifs share ("nod" is a head word: it would otherwise rank every head motif)
         self.index = TextIndex((text(m) for m in self.motifs), plus=True, keep=MOTION_WORDS) if self.motifs else None
+        self.capability_index = TextIndex((capability_words(m) for m in self.motifs), plus=True,
+                                          keep=MOTION_WORDS) if self.motifs else None
         # "say goodbye and leave": an "and" followed by the first word of a motif's name starts a new clause
         verbs = sorted({m.name.split("_")[0] for m in self.motifs if len(m.name.split("_")[0]) > 2})
         self._and_verb = re.compile(rf"\s+and\s+(?=(?:{'|'.join(verbs)})\b)", re.IGNORECASE) if verbs else None
@@ -127,7 +136,13 @@ class Composer:
         if self.index is None:
             return None
         g = g or ground(clause, self.robot)
-        raw = self.index.scores(query(clause, g), ignore=("not",))
+        q = query(clause, g)
+        raw = [a + CAPABILITY_WEIGHT * b for a, b in zip(self.index.scores(q, ignore=("not",)),
+                                                         self.capability_index.scores(q, ignore=("not",)))]
+        # a clause that says a motif's name outright ("nod slowly", "look around") means that motif
+        said = " ".join(re.findall(r"[a-z]+", clause.lower()))
+        raw = [r + NAME_BONUS if re.search(rf"\b{m.name.replace('_', ' ')}\b", said) else r
+               for r, m in zip(raw, self.motifs)]
         kinds = _stated_kinds(g)
         # a stated value needs a home: a motif with a parameter for each kind of value the clause states ranks up
         scores = [r + KIND_BONUS * (len(kinds & _param_kinds(m)) - len(kinds - _param_kinds(m) - {"count"}))
@@ -163,6 +178,9 @@ class Composer:
                 continue
             # "turning left at each corner", "facing the same way": a participle tells how the step before is done
             manner = bool(steps) and bool(re.match(r"^[a-z]{3,}ing\b", low)) and not low.startswith("bring")
+            # "politely", "slowly and quietly": an adverb alone says how the step before is done
+            manner = manner or (bool(steps) and bool(re.fullmatch(r"(?:[a-z]{3,}ly\b\s*(?:and\s+)?)+", low))
+                                and low.split()[0] not in ("only", "early", "family", "reply", "apply", "fly"))
             if _MODIFIER.match(low) or during or manner:  # "one second apart": it qualifies the step before
                 if steps:
                     last_clause, last_motif, last_g = steps[-1]
