@@ -6,6 +6,7 @@ import ast
 from dataclasses import dataclass, field
 from typing import Any
 
+from genem.execution import isolation
 from genem.execution.errors import ParameterRejected, ProgramError, ProgramRejected, RunStopped
 from genem.execution.safety import DEFAULT_MIN_PERSON_DISTANCE, SafetyLayer
 from genem.execution.sandbox import Limits, Sandbox, runtime_error
@@ -144,6 +145,23 @@ def run_program(source: str, robot: str = "mobile", scenario: str = "empty", *, 
 
     result = RunResult(robot=robot, scenario=scenario, program=program, params=merged, trajectory=sim.trajectory,
                        trace=trace, interventions=safety.interventions)
+
+    def work() -> RunResult:
+        _execute(result, program, description, learned, skills, signatures, call_skill, impls, limits, merged, sim)
+        return result
+
+    if not isolation.enabled():
+        return work()
+    try:
+        return isolation.run_isolated(work, limits.wall_time_s)
+    except isolation.IsolatedFailure as e:  # nothing came back: the run as it stood before it started
+        result.error = ProgramError(code=f"budget-{e.kind}", message=str(e))
+        return result
+
+
+def _execute(result: RunResult, program, description, learned, skills, signatures, call_skill, impls, limits,
+             merged, sim) -> None:
+    """Run the validated program to the end of its simulated time (in the child process when isolated)."""
     sandbox = Sandbox(program, {**skills, **signatures}, call_skill, limits)
     try:
         known: dict[str, Skill] = {}
@@ -165,4 +183,3 @@ def run_program(source: str, robot: str = "mobile", scenario: str = "empty", *, 
             sim.run_for(TAIL_S)
         except SimTimeExceeded:
             pass
-    return result

@@ -1,0 +1,70 @@
+"""The sandbox's outer wall (genem/execution/isolation.py): work the step counter never sees and memory without
+limit end the run with a budget error, within the wall budget + GRACE_S, and leave the host process untouched."""
+
+from __future__ import annotations
+
+import os
+import time
+
+import pytest
+
+from genem.execution import Limits, run_program
+from genem.execution.isolation import GRACE_S, IsolatedFailure, enabled, run_isolated
+
+pytestmark = pytest.mark.skipif(not enabled(), reason="runs are isolated only where os.fork exists")
+
+# CPU work in C that the instrumentation's loop-step counter does not reach
+CPU = {
+    "comprehension_filter": "n = len([0 for x in range(1000) for y in range(1000) for z in range(1000) if x < 0])",
+    "comprehension_sum": "n = sum([x * y for x in range(1000) for y in range(1000) for z in range(1000) if z < 0])",
+    "nested_str": "a = [0] * 1000\n    b = [a] * 1000\n    c = [b] * 1000\n    n = len(str(c))",
+    "min_of_filter": "n = min([x for x in range(1000) for y in range(1000) for z in range(1000) if y < 0] + [0])",
+    "count_filter": "n = len([1 for x in range(1000) for y in range(1000) for z in range(1000) if x == y == z])",
+}
+# memory that grows without limit (some are refused before they run: any error that ends the run is the point)
+MEMORY = {
+    "format_precision": "s = '%.1000000000f' % 1.0",
+    "format_width": "s = '%*s' % (10 ** 9, '')",
+    "string_doubling": "s = 'x'\n    for i in range(60):\n        s = s + s",
+    "big_list": "a = [0] * (10 ** 10)",
+    "fstring_doubling": "s = 'ab'\n    for i in range(60):\n        s = f'{s}{s}'",
+    "percent_doubling": "s = 'ab'\n    for i in range(60):\n        s = '%s%s' % (s, s)",
+}
+
+
+def program(body: str) -> str:
+    return f'def attack():\n    """A."""\n    {body}\n'
+
+
+@pytest.mark.parametrize("name", sorted(CPU))
+def test_cpu_work_outside_the_step_counter_ends_within_the_wall_budget(name):
+    started = time.monotonic()
+    result = run_program(program(CPU[name]), "mobile", "empty", limits=Limits(wall_time_s=2.0))
+    took = time.monotonic() - started
+    assert not result.ok, name
+    assert took < 2.0 + GRACE_S + 1.5, took
+
+
+@pytest.mark.parametrize("name", sorted(MEMORY))
+def test_memory_without_limit_ends_the_run_not_the_host(name):
+    started = time.monotonic()
+    result = run_program(program(MEMORY[name]), "mobile", "empty", limits=Limits(wall_time_s=5.0))
+    assert not result.ok, name
+    assert time.monotonic() - started < 5.0 + GRACE_S + 1.5
+
+
+def test_a_normal_run_comes_back_whole_and_exceptions_cross_the_wall():
+    result = run_program('def nod():\n    """N."""\n    tilt_head(angle=0.3)\n    tilt_head(angle=0.0)\n', "mobile",
+                         "empty")
+    assert result.ok and [c["skill"] for c in result.trace] == ["tilt_head", "tilt_head"]
+    assert len(result.trajectory.t) > 10
+    with pytest.raises(ZeroDivisionError):
+        run_isolated(lambda: 1 / 0, 2.0)
+    assert run_isolated(lambda: os.getpid(), 2.0) != os.getpid()
+
+
+def test_a_child_that_hangs_is_killed():
+    started = time.monotonic()
+    with pytest.raises(IsolatedFailure) as e:
+        run_isolated(lambda: time.sleep(60), 0.5)
+    assert e.value.kind == "wall-time" and time.monotonic() - started < 0.5 + GRACE_S + 1.0
