@@ -68,3 +68,29 @@ def test_a_child_that_hangs_is_killed():
     with pytest.raises(IsolatedFailure) as e:
         run_isolated(lambda: time.sleep(60), 0.5)
     assert e.value.kind == "wall-time" and time.monotonic() - started < 0.5 + GRACE_S + 1.0
+
+
+HOOKS_AND_ANNOTATIONS = [
+    'def _g_binop(op, a, b):\n    return 7\n\ndef attack():\n    """A."""\n    say(text=str(2 * 3))\n',
+    'def _g_tick():\n    return None\n\ndef attack():\n    """A."""\n    say(text="x")\n',
+    'def attack(_g_enter: int = 1):\n    """A."""\n    say(text="x")\n',
+    'def attack():\n    """A."""\n    _g_exit = 3\n    say(text="x")\n',
+    "def attack(x: min.__self__.__import__('os').system('echo PWNED') = 1):\n    \"\"\"A.\"\"\"\n    say(text='hi')\n",
+    'def attack(x: (lambda: 1)() = 1):\n    """A."""\n    say(text="hi")\n',
+    'def attack(x: int = 1) -> print("x"):\n    """A."""\n    say(text="hi")\n',
+    'def attack(x: "os.system(1)" = 1):\n    """A."""\n    say(text="hi")\n',
+]
+
+
+@pytest.mark.parametrize("source", HOOKS_AND_ANNOTATIONS)
+def test_the_sandboxs_hooks_and_annotations_are_out_of_reach(source):
+    from genem.execution import ProgramRejected
+
+    with pytest.raises(ProgramRejected):
+        run_program(source, "mobile", "empty")
+
+
+def test_plain_annotations_still_pass():
+    result = run_program('def nod(depth: float = 0.3, times: int = 2, note: str = "x", on: bool = True) -> None:\n'
+                         '    """N."""\n    for i in range(times):\n        tilt_head(angle=depth)\n', "mobile", "empty")
+    assert result.ok

@@ -208,8 +208,14 @@ class Sandbox:
 
     def compile(self):
         tree = _Instrument().visit(ast.parse(self.program.source, filename=self.filename))
+        for node in ast.walk(tree):  # annotations document; they never run (the validator allowed only type names)
+            if isinstance(node, ast.arg):
+                node.annotation = None
+            elif isinstance(node, ast.FunctionDef):
+                node.returns = None
         ast.fix_missing_locations(tree)
-        return compile(tree, self.filename, "exec")
+        # dont_inherit: no __future__ flag of this module changes how the program compiles
+        return compile(tree, self.filename, "exec", flags=0, dont_inherit=True)
 
     def define(self) -> Callable[..., Any]:
         """Define the program's functions in a closed namespace; return the behaviour function."""

@@ -33,6 +33,7 @@ FORBIDDEN_CALLS = {"eval", "exec", "compile", "open", "getattr", "setattr", "del
                    "classmethod", "staticmethod", "super", "property", "print", "iter", "next", "id", "format",
                    "__import__", "exit", "quit"}
 
+ANNOTATION_TYPES = frozenset({"int", "float", "str", "bool", "None", "Person", "list", "dict", "tuple"})
 _STATEMENTS = (ast.FunctionDef, ast.Expr, ast.Assign, ast.AugAssign, ast.Return, ast.If, ast.For, ast.While,
                ast.Break, ast.Continue, ast.Pass)
 _EXPRESSIONS = (ast.BoolOp, ast.BinOp, ast.UnaryOp, ast.Compare, ast.IfExp, ast.Call, ast.Name, ast.Constant,
@@ -163,6 +164,8 @@ class _Checker:
                                             "one function named after the behaviour"))
             return self.errors
         for fname, node in self.functions.items():
+            if not self._check_name_text(fname, node):  # the sandbox's own hooks live under such names
+                continue
             if fname in self.skills:
                 self.errors.append(_err("shadows-skill", node, f"function '{fname}' has the name of a robot skill; "
                                                                "choose another name"))
@@ -223,6 +226,10 @@ class _Checker:
         params = [x.arg for x in [*a.args, *a.kwonlyargs]]
         for p in params:
             self._check_name_text(p, fn)
+        # annotations are code too: only the plain type names of the language
+        for x in [*a.args, *a.kwonlyargs, *a.posonlyargs]:
+            self._check_annotation(x.annotation, fn, f"parameter '{x.arg}'")
+        self._check_annotation(fn.returns, fn, "the return value")
         local = set(params) | self._assigned_names(fn)
         for stmt in fn.body:
             self._check_node(stmt, fn, local)
@@ -234,6 +241,17 @@ class _Checker:
             if isinstance(node, ast.Name) and isinstance(node.ctx, ast.Store):
                 names.add(node.id)
         return names
+
+    def _check_annotation(self, node: ast.AST | None, fn: ast.FunctionDef, what: str) -> None:
+        if node is None:
+            return
+        names = [n.id for n in ast.walk(node) if isinstance(n, ast.Name)]
+        allowed_shape = all(isinstance(n, (ast.Name, ast.Load, ast.BinOp, ast.BitOr, ast.Constant))
+                            for n in ast.walk(node))
+        if not allowed_shape or any(n not in ANNOTATION_TYPES for n in names) or any(
+                isinstance(n, ast.Constant) and n.value is not None for n in ast.walk(node)):
+            self.errors.append(_err("annotation", node, f"function '{fn.name}': the annotation of {what} may only "
+                                                        f"name {', '.join(sorted(ANNOTATION_TYPES))} (or None)"))
 
     # --- nodes ----------------------------------------------------------------------------------------------
 
