@@ -106,15 +106,24 @@ def _json(data) -> None:
     out_console.print_json(json.dumps(data, ensure_ascii=False))
 
 
+MAX_TIME_LIMIT_S = 600.0
+MIN_PERSON_DISTANCE_M = 0.3  # the safety layer's distance to a person cannot be switched off
+
+
 def _parse_value(text: str) -> Any:
+    import math
+
     lowered = text.lower()
     if lowered in ("true", "false"):
         return lowered == "true"
     for cast in (int, float):
         try:
-            return cast(text)
+            value = cast(text)
         except ValueError:
-            pass
+            continue
+        if isinstance(value, float) and not math.isfinite(value):
+            fail(f"--set value {text!r} is not a finite number")
+        return value
     return text
 
 
@@ -300,8 +309,12 @@ def run(
         source = _read_program(program)
     scenario = scenario or "empty"
     _check_scenario(scenario)
-    if time_limit <= 0 or min_distance < 0:
-        fail("--time-limit must be positive and --min-distance not negative")
+    import math
+
+    if not (math.isfinite(time_limit) and 0 < time_limit <= MAX_TIME_LIMIT_S):
+        fail(f"--time-limit must be a number of seconds in (0, {MAX_TIME_LIMIT_S:g}], not {time_limit}")
+    if not (math.isfinite(min_distance) and MIN_PERSON_DISTANCE_M <= min_distance <= 5.0):
+        fail(f"--min-distance must be a distance in metres from {MIN_PERSON_DISTANCE_M:g} to 5, not {min_distance}")
     _check_out(out, force)
     params = parse_sets(set_)
     from genem.skills.library import callable_code

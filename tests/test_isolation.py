@@ -94,3 +94,32 @@ def test_plain_annotations_still_pass():
     result = run_program('def nod(depth: float = 0.3, times: int = 2, note: str = "x", on: bool = True) -> None:\n'
                          '    """N."""\n    for i in range(times):\n        tilt_head(angle=depth)\n', "mobile", "empty")
     assert result.ok
+
+
+@pytest.mark.parametrize("kw", [{"min_person_distance": float("nan")}, {"min_person_distance": 0.0},
+                                {"limits": Limits(sim_time_s=float("nan"))}, {"limits": Limits(sim_time_s=0)},
+                                {"limits": Limits(wall_time_s=float("inf"))}, {"limits": Limits(steps=0)}])
+def test_nan_and_zero_cannot_switch_a_guard_off(kw):
+    with pytest.raises(ValueError):
+        run_program('def n():\n    """N."""\n    tilt_head(angle=0.3)\n', "mobile", "empty", **kw)
+
+
+@pytest.mark.parametrize("args, fragment", [(["--min-distance", "nan"], "--min-distance"),
+                                            (["--min-distance", "0"], "--min-distance"),
+                                            (["--time-limit", "nan"], "--time-limit"),
+                                            (["--time-limit", "inf"], "--time-limit"),
+                                            (["--set", "times=1e400"], "not a finite number")])
+def test_cli_guards_refuse_nan_zero_and_infinity(args, fragment, tmp_path):
+    import subprocess
+    import sys
+
+    out = tmp_path / "o"
+    r = subprocess.run([sys.executable, "-m", "genem.cli", "run", "--oracle", "nod", "--out", str(out), *args],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and fragment in r.stderr and not out.exists()
+
+
+def test_an_infinite_value_never_reaches_a_skill():
+    result = run_program('def n(a: float = 0.3):\n    """N."""\n    wait(seconds=a)\n', "mobile", "empty",
+                         params={"a": float("inf")})
+    assert not result.ok and "finite" in result.error.message and not result.trace  # refused before the call

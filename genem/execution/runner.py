@@ -103,6 +103,25 @@ def check_params(program: Program, params: dict[str, Any] | None) -> dict[str, A
     return merged
 
 
+MIN_PERSON_DISTANCE = 0.3  # the safety layer's distance to people cannot be set below this (or switched off)
+
+
+def _check_guards(limits: Limits, min_person_distance: float) -> None:
+    """NaN or zero would switch a guard off (NaN compares false with everything): refuse them."""
+    import math
+
+    for name, value in (("sim_time_s", limits.sim_time_s), ("wall_time_s", limits.wall_time_s)):
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+            raise ValueError(f"Limits.{name} must be a positive, finite number of seconds, not {value!r}")
+    for name in ("steps", "recursion", "skill_calls"):
+        value = getattr(limits, name)
+        if not (isinstance(value, int) and value > 0):
+            raise ValueError(f"Limits.{name} must be a positive whole number, not {value!r}")
+    if not (isinstance(min_person_distance, (int, float)) and math.isfinite(min_person_distance)
+            and min_person_distance >= MIN_PERSON_DISTANCE):
+        raise ValueError(f"min_person_distance must be at least {MIN_PERSON_DISTANCE} m, not {min_person_distance!r}")
+
+
 def run_program(source: str, robot: str = "mobile", scenario: str = "empty", *, name: str | None = None,
                 params: dict[str, Any] | None = None, limits: Limits | None = None,
                 min_person_distance: float = DEFAULT_MIN_PERSON_DISTANCE, learned: list[LearnedCode] | None = None,
@@ -112,6 +131,8 @@ def run_program(source: str, robot: str = "mobile", scenario: str = "empty", *, 
 
     ``learned`` skills (dependencies first) may be called by the program and by each other; each runs in its
     own closed namespace, under the same budgets, and its calls appear in the trace."""
+    limits = limits or Limits()
+    _check_guards(limits, min_person_distance)
     body_cls = robot_class(robot)
     world = get_scenario(scenario)
     description = body_cls.description
@@ -120,7 +141,6 @@ def run_program(source: str, robot: str = "mobile", scenario: str = "empty", *, 
     signatures = {lc.name: lc.signature for lc in learned}
     program = validate(source, description, name=name, learned=signatures)
     merged = check_params(program, params)
-    limits = limits or Limits()
     safety = SafetyLayer(description, min_person_distance)
     sim = Simulator(description, world, safety, rate_hz=rate_hz, time_limit=limits.sim_time_s)
     body = body_cls(sim)

@@ -39,6 +39,8 @@ def check_value(param: Param, value: Any) -> str | None:
             return "not a whole number"
         if value != value:  # NaN
             return "not a number (NaN)"
+        if value in (float("inf"), float("-inf")):
+            return "not finite"
         if param.min is not None and value < param.min - 1e-9:
             return "below the range"
         if param.max is not None and value > param.max + 1e-9:
