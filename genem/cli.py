@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 from typing import Any, Optional
 
@@ -66,7 +67,7 @@ def main() -> None:
     except Exception as e:  # noqa: BLE001 - the last line of defence: typer.Exit and bad input never get here
         if VERBOSE or "--verbose" in sys.argv or "-v" in sys.argv:
             raise
-        err_console.print(f"[bold red]error:[/] {type(e).__name__}: {e} (run with --verbose for the traceback)",
+        err_console.print(f"[bold red]error:[/] {type(e).__name__}: {_t(e)} (run with --verbose for the traceback)",
                           highlight=False, soft_wrap=True)
         sys.exit(EXIT_FAILED_RUN)
 
@@ -75,9 +76,20 @@ EXIT_BAD_INPUT = 2
 LIBRARY_OPTION = typer.Option(None, "--library", help="Library folder (default: GENEM_HOME or the user data folder).")
 
 
+_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f\x9b]")
+
+
+def _t(text: object) -> str:
+    """Text that did not come from genem's own strings (a model's answer, a user's input, a file name), made safe
+    to print: Rich markup escaped, terminal control characters removed."""
+    from rich.markup import escape
+
+    return escape(_CONTROL.sub("", str(text)))
+
+
 def fail(message: str) -> None:
     """One clear line on stderr and exit 2."""
-    err_console.print(f"[bold red]error:[/] {message}", highlight=False, soft_wrap=True)
+    err_console.print(f"[bold red]error:[/] {_t(message)}", highlight=False, soft_wrap=True)
     raise typer.Exit(EXIT_BAD_INPUT)
 
 
@@ -333,8 +345,8 @@ def run(
         else:
             err_console.print(f"[bold red]program rejected[/] ({len(e.errors)} error(s)):", highlight=False)
             for err in e.errors:
-                err_console.print(f"  {err}", highlight=False, soft_wrap=True)
-            err_console.print(f"errors written to {path}", highlight=False)
+                err_console.print(f"  {_t(err)}", highlight=False, soft_wrap=True)
+            err_console.print(f"errors written to {_t(path)}", highlight=False)
         raise typer.Exit(EXIT_BAD_INPUT)
     files = write_run(result, out, formats, replace=force)
     _report(result, files, as_json)
@@ -426,7 +438,7 @@ def generate(
         out_console.print(f"generated in {rnd.seconds:.1f} s with {engine.llm.name} ({engine.llm.model})",
                           highlight=False)
     if not behaviour.ran:
-        err_console.print(f"[bold red]error:[/] {behaviour.error}", highlight=False, soft_wrap=True)
+        err_console.print(f"[bold red]error:[/] {_t(behaviour.error)}", highlight=False, soft_wrap=True)
         raise typer.Exit(EXIT_BAD_INPUT if rnd.error_kind == "input" else EXIT_FAILED_RUN)
     _say_missing(behaviour, strict)
 
@@ -436,7 +448,7 @@ def _say_missing(behaviour, strict: bool) -> None:
     if not behaviour.missing:
         return
     level = "[bold red]not done:[/]" if strict else "[yellow]warning:[/] the program ran, but"
-    err_console.print(f"{level} the critic did not find in the run: " + "; ".join(behaviour.missing),
+    err_console.print(f"{level} the critic did not find in the run: " + _t("; ".join(behaviour.missing)),
                       highlight=False, soft_wrap=True)
     if strict:
         raise typer.Exit(EXIT_FAILED_RUN)
@@ -518,7 +530,7 @@ def _load_behaviour(folder: Path, library: Optional[Path] = None, absorb_edits: 
                  f"{'; '.join(str(x) for x in e.errors)}. Fix it (or restore it) and try again; nothing was changed")
         except BehaviourError as e:
             fail(f"{program} was edited by hand: {e}")
-        out_console.print(f"{program} was edited by hand: kept as round {rnd.index} (edit)", highlight=False)
+        out_console.print(f"{_t(program)} was edited by hand: kept as round {rnd.index} (edit)", highlight=False)
         if rnd.diff:
             out_console.print(Syntax(rnd.diff, "diff", theme="ansi_dark"))
     return behaviour
@@ -600,7 +612,7 @@ def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, rec
         except BehaviourError as e:
             fail(str(e))
         behaviour.save(folder, formats, replace=True)
-        out_console.print(f"undid round {taken.index} ({taken.kind}: {taken.text})", highlight=False)
+        out_console.print(f"undid round {taken.index} ({taken.kind}: {_t(taken.text)})", highlight=False)
         return
     before = behaviour.code
     with _Progress(not as_json) as progress:
@@ -620,9 +632,9 @@ def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, rec
     else:
         if rnd.plan:
             out_console.rule(f"[bold]feedback round {rnd.index}: redo {rnd.plan['redo']}")
-            out_console.print(f"[dim]{rnd.plan['f_cot']}[/]\n{rnd.plan['f_hat']}", highlight=False)
+            out_console.print(f"[dim]{_t(rnd.plan['f_cot'])}[/]\n{_t(rnd.plan['f_hat'])}", highlight=False)
         if rnd.edits:
-            out_console.print("edit: " + "; ".join(rnd.edits), highlight=False)
+            out_console.print("edit: " + _t("; ".join(rnd.edits)), highlight=False)
         if rnd.refused:
             out_console.print("no longer used: " + ", ".join(rnd.refused), highlight=False)
         if rnd.diff:
@@ -634,7 +646,7 @@ def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, rec
                               f"or set a value directly: genem tune {folder} --set NAME=VALUE"
                               + (f" (parameters: {params})" if params else ""), highlight=False, soft_wrap=True)
     if not behaviour.ran:
-        err_console.print(f"[bold red]error:[/] {behaviour.error}", highlight=False, soft_wrap=True)
+        err_console.print(f"[bold red]error:[/] {_t(behaviour.error)}", highlight=False, soft_wrap=True)
         raise typer.Exit(EXIT_FAILED_RUN)
     _say_missing(behaviour, strict)
 
@@ -678,7 +690,7 @@ def _tune(folder: Path, set_: list[str], render: str, library: Optional[Path] = 
     except ParameterRejected as e:
         fail("; ".join(err.message for err in e.errors))
     except BehaviourError as e:
-        err_console.print(f"[bold red]run stopped:[/] {e}", highlight=False, soft_wrap=True)
+        err_console.print(f"[bold red]run stopped:[/] {_t(e)}", highlight=False, soft_wrap=True)
         raise typer.Exit(EXIT_FAILED_RUN)
     behaviour.save(folder, formats, replace=True)
     out_console.print(Syntax(rnd.diff or "(no change)", "diff", theme="ansi_dark"))
@@ -779,9 +791,9 @@ def skills_show(name: str = typer.Argument(..., metavar="NAME", help="The skill'
     out_console.print(f"[bold]{s.name}[/] v{s.version} (versions {lib.versions(name)}) for {', '.join(s.robots)}; "
                       f"saved {s.created}", highlight=False)
     if s.instruction:
-        out_console.print(f"instruction: {s.instruction}", highlight=False)
+        out_console.print(f"instruction: {_t(s.instruction)}", highlight=False)
     for f in s.feedback:
-        out_console.print(f"feedback: {f}", highlight=False)
+        out_console.print(f"feedback: {_t(f)}", highlight=False)
     out_console.print(Syntax(s.source, "python", theme="ansi_dark", line_numbers=True))
 
 
@@ -903,15 +915,15 @@ def _show_stage(stage: str, rnd) -> None:
         from genem.pipeline.grounding import Grounding
 
         out_console.rule("[bold]0 · what the instruction states")
-        out_console.print(Grounding(**rnd.grounding).summary(), highlight=False)
+        out_console.print(_t(Grounding(**rnd.grounding).summary()), highlight=False)
     elif stage == "instruction" and rnd.h:
         out_console.rule("[bold]1 · how a person would express it" + _timing(rnd, "instruction"))
-        out_console.print(f"[dim]{rnd.h['h_cot']}[/]", highlight=False)
-        out_console.print(rnd.h["h_exp"], highlight=False)
+        out_console.print(f"[dim]{_t(rnd.h['h_cot'])}[/]", highlight=False)
+        out_console.print(_t(rnd.h["h_exp"]), highlight=False)
     elif stage == "procedure" and rnd.r:
         out_console.rule("[bold]2 · what the robot will do" + _timing(rnd, "procedure"))
-        out_console.print(f"[dim]{rnd.r['r_cot']}[/]", highlight=False)
-        out_console.print(rnd.r["r_exp"], highlight=False)
+        out_console.print(f"[dim]{_t(rnd.r['r_cot'])}[/]", highlight=False)
+        out_console.print(_t(rnd.r["r_exp"]), highlight=False)
     elif stage == "code" and rnd.code:
         chosen = rnd.candidates[rnd.chosen] if rnd.chosen is not None else None
         how = ("assembled from the procedure" if chosen and chosen.assembled
@@ -936,7 +948,7 @@ def _report(result, files: dict[str, Path], as_json: bool) -> None:
                                                                   f"in {result.scenario}")
     for call in result.trace[:60]:
         args = ", ".join(f"{k}={v}" for k, v in call["args"].items())
-        table.add_row(f"{call['t_start']:.2f}", call["skill"], args[:70], str(call["line"]))
+        table.add_row(f"{call['t_start']:.2f}", _t(call["skill"]), _t(args[:70]), str(call["line"]))
     if len(result.trace) > 60:
         table.add_row("…", f"{len(result.trace) - 60} more calls", "", "")
     out_console.print(table)
@@ -944,11 +956,11 @@ def _report(result, files: dict[str, Path], as_json: bool) -> None:
         out_console.print(f"[yellow]safety[/] t={x['t']:.2f}s {x['kind']}: "
                           + ", ".join(f"{k}={v}" for k, v in x.items() if k not in ("t", "kind")), highlight=False)
     if result.error:
-        err_console.print(f"[bold red]run stopped:[/] {result.error}", highlight=False)
+        err_console.print(f"[bold red]run stopped:[/] {_t(result.error)}", highlight=False)
     else:
         out_console.print(f"[green]ok[/]: {result.trajectory.duration:.1f} s simulated, {len(result.trace)} calls")
     for fname, path in files.items():
-        out_console.print(f"  {path}", highlight=False)
+        out_console.print(f"  {_t(path)}", highlight=False)
 
 
 if __name__ == "__main__":

@@ -127,3 +127,17 @@ def test_the_current_folder_is_never_a_target(program, tmp_path):
         r = genem("run", "my.py", "--out", target, "--force", cwd=work)
         assert r.returncode == 2 and "current folder" in r.stderr, (target, r.stderr)
     assert sorted(p.name for p in work.iterdir()) == ["my.py"]
+
+
+def test_text_from_programs_and_users_is_printed_as_text_not_markup(tmp_path):
+    prog = tmp_path / "mk.py"
+    prog.write_text('def attack():\n    """A [/INST] [bold red]x[/]."""\n'
+                    '    say(text="[/INST] \\x1b[31mred\\x1b[0m [/]")\n')
+    r = genem("run", str(prog), "--out", str(tmp_path / "o"))
+    assert r.returncode == 0, r.stderr
+    assert "\x1b" not in r.stdout and "MarkupError" not in r.stderr
+    r = genem("run", "--oracle", "nod", "--out", str(tmp_path / "o2"), "--set", "[/]=1")
+    assert r.returncode == 2 and "[/]=1" in r.stderr and "Traceback" not in r.stderr
+    from genem.cli import _t
+
+    assert _t("[/INST]\x1b[2J") == "\\[/INST][2J"
