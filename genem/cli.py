@@ -55,6 +55,8 @@ def _config():
         fail(str(e))
     if settings.threads and not os.environ.get("GENEM_THREADS"):  # the local backend reads it
         os.environ["GENEM_THREADS"] = str(settings.threads)
+    if settings.request_deadline and not os.environ.get("GENEM_REQUEST_DEADLINE"):  # and the openai backend this
+        os.environ["GENEM_REQUEST_DEADLINE"] = str(settings.request_deadline)
     return settings
 
 

@@ -9,7 +9,7 @@ The file is ``GENEM_CONFIG`` or ``config.toml`` in the user's config folder (pla
 
 Variables: ``GENEM_BACKEND``, ``GENEM_LOCAL_MODEL`` (a GGUF path for the local backend), ``GENEM_REMOTE_MODEL``
 (a model name on an OpenAI-compatible server), ``GENEM_BASE_URL`` (or ``OPENAI_BASE_URL``), ``GENEM_STRATEGY``,
-``GENEM_THREADS``. ``GENEM_MODEL``, which meant a path for one backend and a name for the other, is still read:
+``GENEM_THREADS``, ``GENEM_REQUEST_DEADLINE`` (seconds a server may take for one answer). ``GENEM_MODEL``, which meant a path for one backend and a name for the other, is still read:
 as the local model if it names a ``.gguf`` file, as the remote model otherwise. ``genem config show`` prints every
 value and where it came from. API keys are never read from the file (``OPENAI_API_KEY`` or ``--api-key``).
 """
@@ -25,7 +25,8 @@ from pydantic import BaseModel, ValidationError
 BACKEND_NAMES = ("local", "openai", "replay", "null")
 STRATEGY_NAMES = ("both", "adapt", "compose", "write")
 ENV = {"backend": "GENEM_BACKEND", "local_model": "GENEM_LOCAL_MODEL", "remote_model": "GENEM_REMOTE_MODEL",
-       "base_url": "GENEM_BASE_URL", "strategy": "GENEM_STRATEGY", "threads": "GENEM_THREADS"}
+       "base_url": "GENEM_BASE_URL", "strategy": "GENEM_STRATEGY", "threads": "GENEM_THREADS",
+       "request_deadline": "GENEM_REQUEST_DEADLINE"}
 
 
 class ConfigError(ValueError):
@@ -39,6 +40,7 @@ class Settings(BaseModel, extra="forbid"):
     base_url: str | None = None
     strategy: str | None = None
     threads: int | None = None
+    request_deadline: float | None = None  # seconds a server may take for one answer, however it sends it
 
     def model_for(self, backend: str) -> str | None:
         """The model the named backend uses unless a flag names one."""
@@ -98,6 +100,8 @@ def load_config() -> Config:
                           f"{', '.join(STRATEGY_NAMES)}")
     if settings.threads is not None and settings.threads < 1:
         raise ConfigError(f"{sources['threads']}: threads must be at least 1")
+    if settings.request_deadline is not None and not 0 < settings.request_deadline < 1e6:
+        raise ConfigError(f"{sources['request_deadline']}: request_deadline must be a positive number of seconds")
     return Config(settings=settings, sources=sources, path=path)
 
 

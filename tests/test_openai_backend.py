@@ -335,3 +335,46 @@ def test_max_completion_tokens_switch(stub):
     b.complete(ask("hi", max_tokens=20))
     first, second, third = s.chat_bodies()
     assert "max_tokens" in first and second["max_completion_tokens"] == 20 and "max_tokens" not in third
+
+
+def test_a_server_that_drips_is_cut_off_at_the_deadline():
+    """One byte every 0.3 s keeps every read inside its timeout; the overall deadline still ends the request."""
+    listener = socket.socket()
+    listener.bind(("127.0.0.1", 0))
+    listener.listen(4)
+    stop = threading.Event()
+
+    def drip():
+        while not stop.is_set():
+            try:
+                listener.settimeout(0.2)
+                conn, _ = listener.accept()
+            except OSError:
+                continue
+            conn.recv(65536)
+            conn.sendall(b"HTTP/1.1 200 OK\r\ncontent-type: application/json\r\ncontent-length: 100000\r\n\r\n")
+            while not stop.is_set():
+                try:
+                    conn.sendall(b" ")
+                except OSError:
+                    break
+                time.sleep(0.3)
+            conn.close()
+
+    threading.Thread(target=drip, daemon=True).start()
+    url = f"http://127.0.0.1:{listener.getsockname()[1]}/v1"
+    try:
+        b = OpenAIBackend(model="m", base_url=url, timeout=2.0, deadline=2.0, max_retries=0)
+        t = time.monotonic()
+        with pytest.raises(LLMError, match="took longer than 2 s"):
+            b.complete(ask("hi"))
+        assert time.monotonic() - t < 4
+    finally:
+        stop.set()
+        listener.close()
+
+
+def test_a_huge_answer_is_cut(stub):
+    s = stub({"/v1/chat/completions": [(200, completion("x" * 1_000_000))]})
+    r = OpenAIBackend(model="m", base_url=s.url, max_retries=0).complete(ask("hi"))
+    assert len(r.text) == 20_000 and r.finish_reason == "length"

@@ -58,6 +58,30 @@ T = TypeVar("T")
 DEFAULT_BASE_URL = "https://api.openai.com/v1"
 PLACEHOLDER_KEY = "not-needed"
 GRAMMAR_FIELDS = ("grammar", "guided_grammar")  # llama.cpp's servers; vLLM
+MAX_ANSWER_CHARS = 20_000  # an answer longer than this is cut (every agent asks for at most 512 tokens)
+
+
+def _within(seconds: float, fn: Callable[[], T], message: str) -> T:
+    """``fn()``, or LLMError(message) once ``seconds`` have passed (the call is left to finish on its own
+    daemon thread; its answer is dropped)."""
+    import threading
+
+    box: dict = {}
+
+    def run() -> None:
+        try:
+            box["value"] = fn()
+        except BaseException as e:  # noqa: BLE001 - re-raised in the caller's thread
+            box["error"] = e
+
+    worker = threading.Thread(target=run, daemon=True)
+    worker.start()
+    worker.join(seconds)
+    if worker.is_alive():
+        raise LLMError(message)
+    if "error" in box:
+        raise box["error"]
+    return box["value"]
 
 
 class _FieldRejected(Exception):
@@ -76,6 +100,7 @@ class OpenAIBackend:
         api_key: str | None = None,
         *,
         timeout: float = 120.0,
+        deadline: float | None = None,
         max_retries: int = 3,
         send_grammar: bool | None = None,
         verify_model: bool = False,
@@ -93,6 +118,11 @@ class OpenAIBackend:
                 raise LLMError(f"OPENAI_API_KEY is not set (needed for {self.base_url})")
             key = PLACEHOLDER_KEY
         self.timeout = float(timeout)
+        # the whole request, however the server sends it: the per-read timeout alone lets a server that sends one
+        # byte every few seconds hold a generation forever
+        self.deadline = float(deadline if deadline is not None else os.environ.get("GENEM_REQUEST_DEADLINE", 300.0))
+        if not (self.deadline > 0):
+            raise LLMError(f"the request deadline must be a positive number of seconds, not {self.deadline}")
         self.max_retries = max(0, int(max_retries))
         self.send_grammar = send_grammar  # None: find out (see the module docstring); False: never; True: "grammar"
         #: the body field this server takes a GBNF grammar in; "" if none; None until a grammar request ran
@@ -173,7 +203,9 @@ class OpenAIBackend:
 
         def call():
             with Timer() as timer:
-                result = self._client.chat.completions.create(**kwargs)
+                result = _within(self.deadline, lambda: self._client.chat.completions.create(**kwargs),
+                                 f"OpenAI-compatible server at {self.base_url} took longer than {self.deadline:g} s "
+                                 "for one answer (chat completion); nothing was kept")
             return result, timer.seconds
 
         while True:
@@ -211,6 +243,10 @@ class OpenAIBackend:
         choice = choices[0]
         message = choice.message
         text = message.content or ""
+        if not isinstance(text, str):
+            raise LLMError(f"server at {self.base_url} returned an answer that is not text")
+        if len(text) > MAX_ANSWER_CHARS:  # what an agent asked for is a few hundred tokens: the rest is not kept
+            text, choice.finish_reason = text[:MAX_ANSWER_CHARS], "length"
         finish = choice.finish_reason
         if not text and getattr(message, "refusal", None):
             text, finish = message.refusal, "refusal"
