@@ -71,6 +71,8 @@ def default_home() -> Path:
 
 
 def check_name(name: str) -> None:
+    if not isinstance(name, str) or len(name) > 64:
+        raise SkillError(f"skill name {str(name)[:40]!r}... is longer than 64 characters")
     if not name.isidentifier() or keyword.iskeyword(name) or name.startswith("_"):
         raise SkillError(f"skill name {name!r} is not a valid identifier (letters, digits and _, not a keyword)")
     for robot in ROBOTS:
@@ -281,16 +283,43 @@ class SkillLibrary:
         """Import exported skills (dependencies first). Every skill is validated before anything is saved."""
         source = Path(source)
         files: dict[str, str] = {}
+
+        def text(data: bytes, what: str) -> str:
+            try:
+                return data.decode("utf-8")
+            except UnicodeDecodeError as e:
+                raise SkillError(f"{source}: {what} is not UTF-8 text (byte {e.start})") from None
+
         try:
             if source.suffix == ".zip":
                 with zipfile.ZipFile(source) as z:
-                    meta = json.loads(z.read("skills.json"))
+                    sizes = {i.filename: i.file_size for i in z.infolist()}
+
+                    def read(name: str) -> bytes:
+                        if name not in sizes:
+                            raise KeyError(name)
+                        if sizes[name] > MAX_EXPORT_FILE:  # the declared size, checked before anything is inflated
+                            raise SkillError(f"{source}: {name} is {sizes[name]} bytes (at most {MAX_EXPORT_FILE})")
+                        data = z.open(name).read(MAX_EXPORT_FILE + 1)
+                        if len(data) > MAX_EXPORT_FILE:
+                            raise SkillError(f"{source}: {name} is larger than {MAX_EXPORT_FILE} bytes")
+                        return data
+
+                    meta = _check_meta(json.loads(text(read("skills.json"), "skills.json")), source)
                     for m in meta:
-                        files[m["name"]] = z.read(f"{m['name']}.py").decode("utf-8")
+                        files[m["name"]] = text(read(f"{m['name']}.py"), f"{m['name']}.py")
             else:
-                meta = json.loads((source / "skills.json").read_text(encoding="utf-8"))
+                def read_file(path: Path) -> bytes:
+                    if path.is_symlink() or not path.is_file():
+                        raise SkillError(f"{source}: {path.name} is not a plain file (links are not followed)")
+                    if path.stat().st_size > MAX_EXPORT_FILE:
+                        raise SkillError(f"{source}: {path.name} is larger than {MAX_EXPORT_FILE} bytes")
+                    with open(path, "rb") as f:
+                        return f.read(MAX_EXPORT_FILE + 1)
+
+                meta = _check_meta(json.loads(text(read_file(source / "skills.json"), "skills.json")), source)
                 for m in meta:
-                    files[m["name"]] = (source / f"{m['name']}.py").read_text(encoding="utf-8")
+                    files[m["name"]] = text(read_file(source / f"{m['name']}.py"), f"{m['name']}.py")
         except (OSError, KeyError, ValueError, zipfile.BadZipFile) as e:
             raise SkillError(f"{source} is not a GenEM skill export: {e}") from None
         by_name = {m["name"]: m for m in meta}
@@ -301,6 +330,8 @@ class SkillLibrary:
                 return
             if n in trail:
                 raise SkillError(f"the export has a cycle: {' -> '.join([*trail, n])}")
+            if len(trail) >= MAX_CALL_DEPTH:
+                raise SkillError(f"{source}: skills call each other more than {MAX_CALL_DEPTH} deep")
             for dep in by_name[n].get("calls", []):
                 visit(dep, (*trail, n))
             order.append(n)
@@ -323,6 +354,34 @@ class SkillLibrary:
 def _signature(meta: dict, source: str) -> Skill:
     return LearnedSkill(name=meta["name"], version=meta.get("version", 1), robots=meta["robots"], source=source,
                         doc=meta.get("doc", ""), params=meta.get("params", {}), calls=meta.get("calls", [])).as_skill()
+
+
+MAX_EXPORT_FILE = 1 << 20  # bytes, per file of an export
+MAX_EXPORT_SKILLS = 500
+MAX_CALL_DEPTH = 50
+
+
+def _check_meta(meta, source) -> list[dict]:
+    """skills.json of an export: a list of {name, robots, calls?, instruction?, feedback?}; a clear error else."""
+    if not isinstance(meta, list) or len(meta) > MAX_EXPORT_SKILLS:
+        raise SkillError(f"{source}: skills.json must be a list of at most {MAX_EXPORT_SKILLS} skills")
+    for i, m in enumerate(meta):
+        where = f"{source}: skills.json entry {i + 1}"
+        if not isinstance(m, dict) or not isinstance(m.get("name"), str):
+            raise SkillError(f"{where} must be an object with a name")
+        check_name(m["name"])
+        robots = m.get("robots")
+        if not isinstance(robots, list) or not robots or any(r not in ROBOTS for r in robots):
+            raise SkillError(f"{where} ({m['name']}): robots must list some of {', '.join(ROBOTS)}")
+        calls = m.get("calls", [])
+        if not isinstance(calls, list) or any(not isinstance(c, str) for c in calls):
+            raise SkillError(f"{where} ({m['name']}): calls must be a list of skill names")
+        for key in ("instruction",):
+            if not isinstance(m.get(key, ""), str):
+                raise SkillError(f"{where} ({m['name']}): {key} must be text")
+        if not isinstance(m.get("feedback", []), list):
+            raise SkillError(f"{where} ({m['name']}): feedback must be a list")
+    return meta
 
 
 def callable_code(robot: str, library: "SkillLibrary | None") -> list[LearnedCode]:
