@@ -7,7 +7,7 @@ from pathlib import Path
 from genem.llm import LLM, make_backend
 from genem.pipeline.behaviour import Behaviour
 from genem.pipeline.session import Session, StageEnd, StageStart
-from genem.skills import SkillLibrary
+from genem.skills import SkillError, SkillLibrary
 from genem.skills.preferences import Preferences
 
 
@@ -44,9 +44,15 @@ class GenEM:
                  library: SkillLibrary | str | Path | bool | None = True, user: str | None = None):
         self.llm = backend if not isinstance(backend, str) else make_backend(
             backend, model=model, base_url=base_url, api_key=api_key, replay=replay, record=record)
+        #: why the learned-skill library could not be used (the pipeline then runs without it), else None
+        self.library_problem: str | None = None
+        try:
+            lib = open_library(library)
+        except SkillError as e:
+            lib, self.library_problem = None, str(e)
         self.session = Session(robot, self.llm, mode=mode, strategy=strategy or default_strategy(self.llm.name),
                                samples=samples, max_repairs=max_repairs, constrained=constrained,
-                               library=(lib := open_library(library)),
+                               library=lib,
                                preferences=Preferences(lib, user) if lib is not None else None)
 
     def generate(self, instruction: str, scenario: str | None = None, on_stage: StageEnd | None = None,

@@ -421,6 +421,9 @@ def generate(
                            record=record, library=library or True)
         except (LLMError, ValueError) as e:
             fail(str(e))
+        if engine.library_problem:
+            err_console.print(f"[yellow]warning:[/] {_t(engine.library_problem)}; going on without learned skills",
+                              highlight=False, soft_wrap=True)
         behaviour = engine.generate(instruction, scenario, on_stage=None if as_json else progress.end, seed=seed,
                                     on_start=progress.start)
     if behaviour.record.last.error_kind == "input":  # the instruction itself was refused: nothing is written
@@ -510,8 +513,16 @@ def _load_behaviour(folder: Path, library: Optional[Path] = None, absorb_edits: 
     from genem.execution.errors import ProgramRejected
     from genem.pipeline.behaviour import Behaviour, BehaviourError, current_round
 
+    from genem.skills import SkillError, SkillLibrary
+
     try:
-        behaviour = Behaviour.load(folder, library=_library(library))
+        lib = SkillLibrary(library)
+    except (SkillError, OSError) as e:  # the behaviour may not need it: go on, and say so
+        lib = None
+        err_console.print(f"[yellow]warning:[/] {_t(e)}; going on without learned skills", highlight=False,
+                          soft_wrap=True)
+    try:
+        behaviour = Behaviour.load(folder, library=lib)
     except BehaviourError as e:
         fail(str(e))
     program = folder / "program.py"
@@ -727,12 +738,14 @@ app.add_typer(skills_app, name="skills")
 
 
 def _library(path: Optional[Path]):
-    from genem.skills import SkillLibrary
+    from genem.skills import SkillError, SkillLibrary
 
     try:
         return SkillLibrary(path)
     except OSError as e:
         fail(f"cannot open the skill library at {path}: {e}")
+    except SkillError as e:
+        fail(str(e))
 
 
 def _skill_call(fn, *args, **kwargs):

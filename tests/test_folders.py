@@ -153,3 +153,20 @@ def test_every_listing_speaks_json(args):
     r = genem(*args, "--json")
     assert r.returncode == 0, r.stderr
     json.loads(r.stdout)
+
+
+def test_a_corrupt_library_is_one_warning_and_generate_goes_on(tmp_path, monkeypatch):
+    home = tmp_path / "home"
+    home.mkdir()
+    (home / "library.db").write_text("garbage, not a database")
+    env = {**__import__("os").environ, "GENEM_HOME": str(home)}
+    r = subprocess.run([sys.executable, "-m", "genem.cli", "generate", "Nod twice.", "--backend", "null", "--out",
+                        str(tmp_path / "b")], capture_output=True, text=True, timeout=120, env=env)
+    assert r.returncode == 0 and "not a readable GenEM library" in r.stderr and "Traceback" not in r.stderr
+    r = subprocess.run([sys.executable, "-m", "genem.cli", "tune", str(tmp_path / "b"), "--set", "nod_times=3"],
+                       capture_output=True, text=True, timeout=120, env=env)
+    assert r.returncode == 0, r.stderr
+    r = subprocess.run([sys.executable, "-m", "genem.cli", "skills", "list"], capture_output=True, text=True,
+                       timeout=60, env=env)
+    assert r.returncode == 2 and "move it away" in r.stderr
+    assert (home / "library.db").read_text() == "garbage, not a database"

@@ -101,8 +101,12 @@ class SkillLibrary:
         self.home = Path(home) if home is not None else default_home()
         self.home.mkdir(parents=True, exist_ok=True)
         self.path = self.home / DB_NAME
-        with self._connect() as db:
-            db.execute(_SCHEMA)
+        try:
+            with self._connect() as db:
+                db.execute(_SCHEMA)
+        except sqlite3.DatabaseError as e:  # a corrupt or foreign file: say so, touch nothing
+            raise SkillError(f"the skill library {self.path} is not a readable GenEM library ({e}); move it away "
+                             "to start a new one") from None
 
     @contextmanager
     def _connect(self) -> Iterator[sqlite3.Connection]:
