@@ -101,13 +101,22 @@ FORCE_OPTION = typer.Option(False, "--force", help="Write into a folder that alr
 
 def _check_out(out: Path, force: bool) -> None:
     """Refuse an output folder before any work is done (the current folder, a file, a non-empty folder without
-    --force): bad input never touches a folder."""
+    --force, a parent that is a file or not writable): bad input never touches a folder."""
+    import os
+
     from genem.execution.artifacts import FolderRefused, occupied, refuse_target
 
     try:
         refuse_target(out)
     except FolderRefused as e:
         fail(str(e))
+    for parent in Path(out).absolute().parents:
+        if parent.exists():
+            if not parent.is_dir():
+                fail(f"cannot write {out}: {parent} is a file, not a folder")
+            if not os.access(parent, os.W_OK):
+                fail(f"cannot write {out}: {parent} is not writable")
+            break
     if occupied(out) and not force:
         fail(f"{out} already has files in it: pass --force to replace what genem wrote there (other files are "
              "kept), or choose another --out")
@@ -121,6 +130,7 @@ def _json(data) -> None:
 
 
 MAX_TIME_LIMIT_S = 600.0
+MAX_PROGRAM_BYTES = 200_000
 MIN_PERSON_DISTANCE_M = 0.3  # the safety layer's distance to a person cannot be switched off
 
 
@@ -252,9 +262,14 @@ def _read_program(path: Path) -> str:
     if not path.is_file():
         fail(f"program path is not a file: {path}")
     try:
+        size = path.stat().st_size
+        if size > MAX_PROGRAM_BYTES:  # checked before reading: a huge file is never read whole
+            fail(f"{path} is {size} bytes; a behaviour program is at most {MAX_PROGRAM_BYTES} bytes")
         data = path.read_bytes()
     except OSError as e:
         fail(f"cannot read {path}: {e.strerror or e}")
+    if data.startswith(b"\xef\xbb\xbf"):  # a UTF-8 byte-order mark, as some editors write
+        data = data[3:]
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as e:

@@ -141,3 +141,16 @@ def test_text_from_programs_and_users_is_printed_as_text_not_markup(tmp_path):
     from genem.cli import _t
 
     assert _t("[/INST]\x1b[2J") == "\\[/INST][2J"
+
+
+def test_a_bom_is_read_a_huge_file_is_not_and_a_file_cannot_be_a_parent(tmp_path):
+    bom = tmp_path / "bom.py"
+    bom.write_bytes(b"\xef\xbb\xbf" + b'def nod():\n    """N."""\n    tilt_head(angle=0.3)\n')
+    assert genem("run", str(bom), "--out", str(tmp_path / "o")).returncode == 0
+    r = genem("run", str(bom), "--out", str(bom / "x"))
+    assert r.returncode == 2 and "is a file, not a folder" in r.stderr
+    big = tmp_path / "big.py"
+    with open(big, "wb") as f:
+        f.truncate(1 << 30)  # a sparse 1 GB file: refused from its size, never read
+    r = genem("run", str(big), "--out", str(tmp_path / "o2"))
+    assert r.returncode == 2 and "at most" in r.stderr and not (tmp_path / "o2").exists()
