@@ -211,3 +211,21 @@ def test_feedback_after_tune_still_adapts_the_same_example():
     assert b2.ok, b2.error
     assert b2.record.last.candidates[0].example == "nod"
     assert "down_speed: float = 1.0" in b2.code and "times: int = 3" in b2.code
+
+
+def test_failed_feedback_rounds_do_not_use_up_the_limit():
+    from genem.llm.base import LLMError
+
+    class Down:
+        name, model = "scripted", "down"
+
+        def complete(self, request):
+            raise LLMError("server at http://127.0.0.1:9 rejected the API key (401)")
+
+    session, b, llm = adapted_nod()
+    broken = Session("mobile", Down(), strategy="adapt")
+    for _ in range(MAX_FEEDBACK_ROUNDS + 2):
+        b = broken.feedback(b, "Nod three times")
+        assert not b.ran
+    good = session.feedback(b, "Nod three times")
+    assert "at most" not in (good.error or "")

@@ -230,7 +230,7 @@ class Session:
         result = None
         try:
             text = check_instruction(text)
-            if sum(r.kind == "feedback" for r in record.rounds) >= MAX_FEEDBACK_ROUNDS:
+            if sum(r.kind == "feedback" and r.ok for r in record.rounds) >= MAX_FEEDBACK_ROUNDS:  # failed ones do not count
                 raise BadInstruction(f"at most {MAX_FEEDBACK_ROUNDS} feedback rounds; undo one or start anew")
             if prev is None or prev.code is None:
                 raise BadInstruction("the behaviour has no working program to give feedback on")
