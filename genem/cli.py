@@ -95,6 +95,8 @@ def fail(message: str) -> None:
     raise typer.Exit(EXIT_BAD_INPUT)
 
 
+STRICT_OPTION = typer.Option(False, "--strict", help="Exit 1 when the program ran but the critic did not find "
+                             "in its trace everything that was asked (otherwise a warning).")
 FORCE_OPTION = typer.Option(False, "--force", help="Write into a folder that already has files: genem replaces "
                             "only the files it wrote there and keeps the rest.")
 
@@ -398,8 +400,7 @@ def generate(
                                            "the user data folder)."),
     seed: int = typer.Option(0, "--seed", help="0 decodes greedily (repeatable); another seed samples."),
     force: bool = FORCE_OPTION,
-    strict: bool = typer.Option(False, "--strict", help="Exit 1 when the program ran but the critic did not find "
-                                "in its trace everything that was asked (otherwise a warning)."),
+    strict: bool = STRICT_OPTION,
 ) -> None:
     """Generate an expressive behaviour from language, run it in the simulator and save everything.
 
@@ -589,8 +590,7 @@ def feedback(
     render: str = typer.Option("", "--render", help="Comma-separated clips (default: the ones the folder has)."),
     as_json: bool = typer.Option(False, "--json", help="Print a JSON summary."),
     library: Optional[Path] = LIBRARY_OPTION,
-    strict: bool = typer.Option(False, "--strict", help="Exit 1 when the program ran but the critic did not find "
-                                "in its trace everything that was asked (otherwise a warning)."),
+    strict: bool = STRICT_OPTION,
     seed: Optional[int] = typer.Option(None, "--seed", help="0 decodes greedily; another seed samples (default: "
                                        "the behaviour's)."),
 ) -> None:

@@ -266,15 +266,7 @@ class Behaviour:
         if not result.ok:
             raise BehaviourError(f"with {', '.join(f'{k}={v!r}' for k, v in params.items())} the program stops: "
                                  f"{result.error}; nothing was changed")
-        rnd = Round(index=len(self.record.rounds), kind="tune", text=", ".join(f"{k}={v!r}" for k, v in params.items()),
-                    h=current.h, r=current.r, code=code, ok=True, run=run_summary(result),
-                    refused=list(current.refused), grounding=current.grounding)
-        self._keep_candidate(current, rnd, code)
-        self._judge(rnd, result)
-        rnd.diff = code_diff(current.code, code, current.index, rnd.index)
-        self.record.rounds.append(rnd)
-        self.result = result
-        return rnd
+        return self._append_round(current, "tune", ", ".join(f"{k}={v!r}" for k, v in params.items()), code, result)
 
     def edit(self, code: str, note: str = "program.py edited by hand") -> Round:
         """A program written or changed by a person becomes the behaviour's next round: validated (with the
@@ -286,7 +278,12 @@ class Behaviour:
         result = run_program(code, self.record.robot, self.record.scenario or "empty", learned=self.callable())
         if not result.ok:
             raise BehaviourError(f"the edited program stops: {result.error}; nothing was changed")
-        rnd = Round(index=len(self.record.rounds), kind="edit", text=note, h=current.h, r=current.r, code=code,
+        return self._append_round(current, "edit", note, code, result)
+
+    def _append_round(self, current: Round, kind: str, text: str, code: str, result: RunResult) -> Round:
+        """A round made without the model (tune, edit) from a program that ran: it keeps the current round's
+        reasoning, refusals and grounding, is judged by the critic and diffed, and becomes the current round."""
+        rnd = Round(index=len(self.record.rounds), kind=kind, text=text, h=current.h, r=current.r, code=code,
                     ok=True, run=run_summary(result), refused=list(current.refused), grounding=current.grounding)
         self._keep_candidate(current, rnd, code)
         self._judge(rnd, result)

@@ -219,11 +219,11 @@ class Composer:
         return bool(re.search(r"\b(?:them|him|her|person|someone|somebody|everyone|visitor|child|they|man|woman|"
                               r"guest|people)\b", _unquoted(text)))
 
-    def compose(self, instruction: str, allowed: set[str], name: str
+    def compose(self, instruction: str, allowed: set[str], name: str, steps=None
                 ) -> tuple[str, dict, dict[str, list[str]], dict, list[str]] | None:
         """(source, defaults, choices, pinned values, the plan as procedure lines), or None if no clause names
-        a motif."""
-        steps = self.plan(instruction, allowed)
+        a motif. ``steps``: the plan, if already made."""
+        steps = self.plan(instruction, allowed) if steps is None else steps
         if not steps:
             return None
         defaults: dict = {}

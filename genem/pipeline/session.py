@@ -413,8 +413,12 @@ class Session:
         learned_named = [s for s in [*self.learned, *motifs] if s.name in wanted] if values_based else []
         kinds = ["adapt"] * (self.samples if self.strategy != "compose" else 0)
         kinds += ["assembled"] if learned_named else []
-        composed = self._compose(text, refused) if self.strategy in ("compose", "both") else None
-        clause_skills = self._clause_motifs(text, refused)
+        steps = self.composer.plan(text, self._allowed_motifs(refused))  # the instruction's clauses, read once
+        composed = self._compose(text, refused, steps) if self.strategy in ("compose", "both") else None
+        # what the critic looks for in every candidate: the motif each imperative clause reads as. (Measured on the
+        # generalize dev half with the null backend: looking for them in social situations too, not only in
+        # commands, took the check from 16/20 to 19/20 on the mobile robot and 15/18 to 16/18 on the quadruped.)
+        clause_skills = [m.name for _, m, _ in steps]
         kinds += ["composed"] if composed is not None else []
         if not kinds:  # compose found no clause to act on: copy-and-adapt after all
             kinds = ["adapt"]
@@ -484,19 +488,12 @@ class Session:
         return {m.name for m in self.composer.motifs if m.name not in refused
                 and not (self.motif_uses.get(m.name, set()) & refused)}
 
-    def _clause_motifs(self, text: str, refused: set[str]) -> list[str]:
-        """The motif each imperative clause of ``text`` reads as: what the critic looks for in every candidate.
-        (Measured on the generalize suite's dev half with the null backend: looking for them in social situations
-        too, not only in commands, took the check from 16/20 to 19/20 on the mobile robot and 15/18 to 16/18 on
-        the quadruped.)"""
-        return [m.name for _, m, _ in self.composer.plan(text, self._allowed_motifs(refused))]
-
-    def _compose(self, text: str, refused: set[str]):
+    def _compose(self, text: str, refused: set[str], steps=None):
         """The compose strategy's program for ``text`` (genem.pipeline.compose), or None if no clause acts."""
         allowed = self._allowed_motifs(refused)
         name = behaviour_name(text, self.robot, {s.name for s in self.composer.motifs}
                               | {e.name for e in self.by_robot.examples})
-        made = self.composer.compose(text, allowed, name)
+        made = self.composer.compose(text, allowed, name, steps)
         return None if made is None else (name, *made)
 
     def _callable(self, code: str) -> list:
