@@ -1,0 +1,6 @@
+def c_happy_twice_confused_once():
+    """Happy then confused (wrong: the happy sound only once)."""
+    play_sound(sound="happy")
+    wait(seconds=1.0)
+    play_sound(sound="confused")
+    wait(seconds=1.0)

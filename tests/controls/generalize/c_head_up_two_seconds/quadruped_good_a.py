@@ -1,0 +1,5 @@
+def c_head_up_two_seconds(pitch: float = 0.3):
+    """Raise the nose (pitch back), hold two seconds, then stand level."""
+    set_body_pose(pitch=-pitch, speed_scale=0.8)
+    wait(seconds=2.0)
+    stand(speed_scale=0.8)
