@@ -172,3 +172,67 @@ def test_manner_words_qualify_the_step_and_do_not_pick_the_motif(robot):
     assert [m.name for _, m, _ in composer.plan("Nod slowly, then beep.", allowed)] == ["nod", "beep"]
     plan = composer.plan("Wave at the person, politely, without a sound.", allowed)
     assert len(plan) == 1 and "sound" in plan[0][2].prohibited
+
+
+@pytest.mark.parametrize("text, said", [
+    ("Tell the person the meeting moved to 3 pm.", "The meeting moved to 3 pm."),
+    ("Tell them their taxi has arrived, then wave.", "Your taxi has arrived."),
+    ("Ask them to follow you.", "Could you please follow me?"),
+    ("Let the visitor know that lunch is ready", "Lunch is ready."),
+    ("Remind him to take his umbrella", "Please remember to take your umbrella."),
+    ("Tell her that you can help", "I can help."),
+])
+def test_reported_speech_is_said_from_the_listeners_point_of_view(text, said):
+    assert ground(text, MOBILE).speech == [said]
+
+
+@pytest.mark.parametrize("text", ["Tell a joke.", "Ask for help.", "Ask them whether they are okay."])
+def test_no_words_are_made_up_where_none_are_reported(text):
+    assert ground(text, MOBILE).speech == []
+
+
+@pytest.mark.parametrize("text, mobile, quadruped", [
+    ("Show a sad face without moving your base.", ["base"], ["base"]),
+    ("Keep your head still and flash orange twice.", ["head"], ["body"]),
+    ("Turn left without moving your head.", ["head"], ["body"]),
+    ("Say hello, but do not move.", ["base"], ["base"]),
+    ("Stay where you are and blink red.", ["base"], ["base"]),
+    ("Stay where you are and turn to face them.", [], []),
+])
+def test_the_part_a_prohibition_names_is_the_one_ruled_out(text, mobile, quadruped):
+    assert ground(text, MOBILE).prohibited == mobile
+    assert ground(text, load_robot("quadruped")).prohibited == quadruped
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_headings_constraints_and_pauses_are_not_steps(robot):
+    desc = load_robot(robot)
+    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
+    allowed = {m.name for m in composer.motifs}
+
+    def names(text):
+        return [m.name for _, m, _ in composer.plan(text, allowed)]
+
+    assert names("Make some noise: two beeps, then a chime.") == ["beep", "chime"]
+    assert names("Stay where you are and glance to your left.") == ["glance"]
+    assert names("Keep your head still and flash orange twice.") == ["blink_light"]
+    assert names("Drive forward one metre, stop, and beep once.") == ["drive_forward", "hold_still", "beep"]
+
+
+def test_a_repeated_motif_repeats_for_a_stated_time():
+    composer = Composer(MOBILE, motif_skills("mobile"), learned_uses(motif_code("mobile"), MOBILE))
+    allowed = {m.name for m in composer.motifs}
+    _source, _defaults, _choices, pinned, _lines = composer.compose("Blink red for four seconds.", allowed, "b")
+    assert pinned["blink_light_times"] == 8  # 0.25 s on + 0.25 s off
+
+
+def test_a_motif_is_found_by_meaning_where_no_word_is_shared():
+    from genem.llm import embeddings
+
+    if not embeddings.available():
+        pytest.skip("the embedding model is not installed")
+    composer = Composer(MOBILE, motif_skills("mobile"), learned_uses(motif_code("mobile"), MOBILE), semantic=True)
+    allowed = {m.name for m in composer.motifs}
+    assert [m.name for _, m, _ in composer.plan("Act surprised.", allowed)] == ["startle"]
+    lexical = Composer(MOBILE, motif_skills("mobile"), learned_uses(motif_code("mobile"), MOBILE), semantic=False)
+    assert [m.name for _, m, _ in lexical.plan("Act surprised.", allowed)] != ["startle"]

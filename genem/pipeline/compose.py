@@ -25,7 +25,8 @@ _SPLIT = re.compile(r"(?:,\s*(?:and\s+)?(?:then\s+)?|\s+and\s+then\s+|\s+then\s+
                     r"\s+after\s+that\s+|\s+followed\s+by\s+)", re.IGNORECASE)
 _SENTENCE = re.compile(r"[.;!?:]+(?:\s+|$)")
 # a clause that starts like this modifies another one ("keeping your lights off", "one second apart")
-_MODIFIER = re.compile(r"^(?:no|not|nothing|none|without|with|keeping|keep\s+\w+\s+off|facing|each|every|all|"
+_MODIFIER = re.compile(r"^(?:no|not|nothing|none|without|with|keeping|keep\s+\w+\s+off|"
+                       r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still|facing|each|every|all|"
                        r"for|in|on|but|so|until|twice|once|instead|starting|ending|finish(?:ing)?\s+where|"
                        r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten|half|a)\s+(?:\w+\s+)?"
                        r"(?:apart|each|times|seconds?|metres?|meters?|degrees?)\b)\b")
@@ -35,6 +36,14 @@ _CONCURRENT = re.compile(r"^(?:while|keeping|keep|with|in|glowing|lit|shining)\b
 # the clause before it
 _ELLIPTIC = re.compile(r"^(?:up|down|left|right|forward|back|backwards|ahead|around|at|to|into|a|an|the|one|two|"
                        r"three|four|five|another)\b")
+# a clause that only states a constraint, which the grounding already applies to the whole behaviour
+_CONSTRAINT = re.compile(r"(?:and\s+)?(?:(?:stay|remain|keep|be)\s+(?:where\s+you\s+are|put|in\s+(?:your\s+)?place|"
+                         r"on\s+the\s+spot|(?:perfectly\s+|completely\s+)?(?:quiet|silent|still))|"
+                         r"(?:do\s+not|don't|never)\s+(?:move|budge|speak|talk|make\s+a\s+sound)|"
+                         r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still)(?:\s+the\s+whole\s+time)?")
+# a clause that only says to stop or pause for a moment
+_PAUSE = re.compile(r"(?:and\s+)?(?:stop|halt|pause|freeze|stop\s+there|come\s+to\s+a\s+stop)(?:\s+(?:for\s+)?"
+                    r"(?:a\s+(?:moment|second|beat)|briefly))?")
 # words that stand for a kind of value in an instruction: the query names the kind, so motifs with such a
 # parameter match ("purple" -> color, "'lunch is ready'" -> say text words)
 _UNIT_WORDS = {"m": "metres distance", "deg": "degrees turn", "s": "seconds"}
@@ -44,12 +53,14 @@ TALKING = re.compile(r"\b(?:talk(?:s|ing)?|chat(?:s|ting)?|tell(?:s|ing)\s+you|s
 # phrasal verbs whose particle would name the wrong motif
 _PHRASAL = [(r"\blet\s+(?:them|him|her|everyone|people|the\s+\w+)\s+know\b", "tell get attention"),
             (r"\b(light|lights|glow|shine)\s+up\b", r"\1 glow"), (r"\bsettle\s+down\b", "settle"),
-            (r"\bcalm\s+down\b", "calm")]
+            (r"\bcalm\s+down\b", "calm"), (r"\bsee\s+(?:them|him|her|\w+)\s+off\b", "say goodbye farewell")]
 # words example retrieval skips but a motif's name turns on ("look up", "sit down", "lights off")
 MOTION_WORDS = frozenset({"up", "down", "off", "out", "over", "under", "again"})
 CAPABILITY_WEIGHT = 0.5  # (0.25, 0.5 and 1.0 measured alike on the generalize dev half)
 NAME_BONUS = 3.0
 MIN_SCORE = 0.5  # BM25 score below which a clause names no motif
+SEM_WEIGHT = 10.0  # BM25 points per unit of cosine above SEM_FLOOR between the clause and a motif's summary
+SEM_FLOOR = 0.3  # cosines below this say nothing (unrelated short texts reach 0.2-0.3 with MiniLM)
 KIND_BONUS = 2.0  # per kind of stated value (colour, count, distance...) the motif has (or lacks) a parameter for
 
 
@@ -63,6 +74,8 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
         return f"QUOTED{len(protected) - 1}X"
 
     text = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', keep, instruction)
+    # "Count down with sounds: three beeps, then a chime": a heading that the steps after its colon spell out
+    text = re.sub(r"(^|[.;!?]\s+)[^.;!?:]+:\s+(?=[A-Za-z])(?!QUOTED)", r"\1", text)
     out = []
     for sentence in _SENTENCE.split(text):
         parts = [p.strip(" ,.") for p in _SPLIT.split(sentence) if p and p.strip(" ,.")]
@@ -103,8 +116,11 @@ def query(clause: str, g: Grounding | None = None) -> str:
 class Composer:
     """Matches clauses to a robot's motifs."""
 
-    def __init__(self, robot: RobotDescription, motifs: list[Skill], uses: dict[str, set[str]] | None = None):
-        """``uses``: the robot skills each motif calls (their groups' everyday words are indexed with it)."""
+    def __init__(self, robot: RobotDescription, motifs: list[Skill], uses: dict[str, set[str]] | None = None,
+                 semantic: bool | None = None):
+        """``uses``: the robot skills each motif calls (their groups' everyday words are indexed with it).
+        ``semantic``: also rank by the MiniLM cosine between a clause and each motif's name and summary line, which
+        knows that "act surprised" is a startle (None: as for example retrieval, see genem.pipeline.retrieval)."""
         self.robot = robot
         self.uses = uses or {}
         own = [s for s in robot.skills if s.group != "perception"
@@ -129,7 +145,22 @@ class Composer:
         self.capability_index = TextIndex((capability_words(m) for m in self.motifs), plus=True,
                                           keep=MOTION_WORDS) if self.motifs else None
         # "say goodbye and leave": an "and" followed by the first word of a motif's name starts a new clause
-        verbs = sorted({m.name.split("_")[0] for m in self.motifs if len(m.name.split("_")[0]) > 2})
+        self.encoder, self.vectors = None, None
+        if semantic is None:
+            import os
+
+            from genem.llm import embeddings
+
+            semantic = os.environ.get("GENEM_RETRIEVAL", "semantic") != "bm25" and embeddings.available()
+        if semantic and self.motifs:
+            from genem.llm import embeddings
+
+            self.encoder = embeddings.default_encoder()
+            self.vectors = self.encoder.encode([summary(m) for m in self.motifs])
+        from genem.pipeline.grounding import ACTIONS
+
+        verbs = sorted({m.name.split("_")[0] for m in self.motifs if len(m.name.split("_")[0]) > 2}
+                       | {w for w in ACTIONS if not w.endswith(("s", "ing"))})
         self._and_verb = re.compile(rf"\s+and\s+(?=(?:{'|'.join(verbs)})\b)", re.IGNORECASE) if verbs else None
 
     def pick(self, clause: str, allowed: set[str], g: Grounding | None = None) -> Skill | None:
@@ -143,6 +174,10 @@ class Composer:
         said = " ".join(re.findall(r"[a-z]+", clause.lower()))
         raw = [r + NAME_BONUS if re.search(rf"\b{m.name.replace('_', ' ')}\b", said) else r
                for r, m in zip(raw, self.motifs)]
+        if self.encoder is not None:
+            plain = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d', "something", clause)
+            cos = self.vectors @ self.encoder.encode([plain])[0]
+            raw = [r + SEM_WEIGHT * max(0.0, float(c) - SEM_FLOOR) for r, c in zip(raw, cos)]
         kinds = _stated_kinds(g)
         # a stated value needs a home: a motif with a parameter for each kind of value the clause states ranks up
         scores = [r + KIND_BONUS * (len(kinds & _param_kinds(m)) - len(kinds - _param_kinds(m) - {"count"}))
@@ -192,11 +227,18 @@ class Composer:
             if _ELLIPTIC.match(low) and verb:
                 clause = f"{verb} {clause}"
                 g = ground(clause, self.robot)
-            verb = clause.split()[0] if clause.split() else verb
+            elif clause.split() and not _ELLIPTIC.match(low):
+                verb = clause.split()[0]
             quoted = re.fullmatch(r"""\s*(?:and\s+)?['"\u201c\u2018](.+)['"\u201d\u2019]\s*""", clause)
             if quoted and steps and any(p.name == "text" for p in steps[-1][1].params):
                 g = g.model_copy(update={"speech": [quoted.group(1).strip()]})  # "say 'a', then 'b'"
                 steps.append((clause, steps[-1][1], g))
+                continue
+            if _CONSTRAINT.fullmatch(low):  # "stay where you are and glance left": a rule, not a step
+                continue
+            if _PAUSE.fullmatch(low) and "hold_still" in allowed:  # "drive forward, stop, and beep"
+                motif = next(m for m in self.motifs if m.name == "hold_still")
+                steps.append((clause, motif, g))
                 continue
             motif = self.pick(clause, allowed, g)
             if motif is not None:
@@ -252,6 +294,7 @@ class Composer:
             fixed, narrowed, _ = bind(g, ast.parse(call), step_defaults, {k: choices[k] for k in keys.values()
                                                                           if k in choices}, SOUNDS)
             params = {keys[p.name]: p for p in motif.params if p.name in keys}
+            fixed.update(_count_from_duration(motif, g, keys, fixed, step_defaults))
             fixed = {k: v for k, v in fixed.items() if _in_range(params.get(k), v)}  # no value the motif refuses
             pinned.update(fixed)
             choices.update(narrowed)
@@ -284,6 +327,25 @@ class Composer:
         doc = re.sub(r'["\\]', "'", instruction.strip().splitlines()[0])[:150]
         source = "\n".join([f"def {name}({signature}):", f'    """{doc}"""', *body, ""])
         return source, defaults, choices, pinned, lines
+
+
+def summary(m: Skill) -> str:
+    """What a motif is, in a line: its name and its docstring's first line."""
+    first = (m.doc or "").strip().splitlines()[0] if (m.doc or "").strip() else ""
+    return f"{m.name.replace('_', ' ')}: {first}"
+
+
+def _count_from_duration(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defaults: dict) -> dict:
+    """"Blink red for three seconds": a repeated motif with no duration of its own repeats for the stated time,
+    its cycle being the sum of its per-repeat times (``on_s`` + ``off_s``)."""
+    names = {p.name for p in motif.params}
+    if "times" not in keys or keys["times"] in fixed or g.counts or len(g.durations_s) != 1 \
+            or names & {"seconds", "duration"}:
+        return {}
+    cycle = sum(float(defaults[keys[n]]) for n in ("on_s", "off_s", "period_s", "gap_s") if n in keys)
+    if cycle <= 0:
+        return {}
+    return {keys["times"]: max(1, round(g.durations_s[0] / cycle))}
 
 
 def _unquoted(text: str) -> str:

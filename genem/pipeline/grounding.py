@@ -41,6 +41,8 @@ GROUP_OF = {"speak": ["speech"], "speaking": ["speech"], "talk": ["speech"], "ta
             "noise": ["sound"], "noises": ["sound"], "chime": ["sound"], "audio": ["sound"],
             "light": ["light"], "lights": ["light"], "led": ["light"], "leds": ["light"], "lamp": ["light"],
             "glow": ["light"], "head": ["head"], "body": ["body"], "wheels": ["base"], "drive": ["base"],
+            "base": ["base"], "legs": ["base"], "feet": ["base"], "move": ["base"], "moving": ["base"],
+            "moves": ["base"], "budge": ["base"], "drives": ["base"], "walks": ["base"], "leave": ["base"],
             "driving": ["base"], "walk": ["base"], "walking": ["base"], "ask": ["speech"], "asking": ["speech"],
             "call": ["speech"], "calling": ["speech"], "shout": ["speech"], "shouting": ["speech"],
             # what it takes to distract or disturb someone: anything they would hear or see
@@ -49,6 +51,11 @@ GROUP_OF = {"speak": ["speech"], "speaking": ["speech"], "talk": ["speech"], "ta
 NEGATIONS = {"not", "no", "never", "without", "cannot", "can't", "don't", "dont", "won't", "nor", "instead"}
 SPEECH_VERBS = r"(?:say|tell\s+(?:them|him|her|me|everyone|the\s+\w+)|announce|reply|answer|ask|shout|whisper|speak)"
 PARTICIPLE = re.compile(r"\b(?:saying|says|said|asks|asked|tells|told)\b")
+# body-part nouns: after a negation or in "keep your head still", they say which part is meant
+PARTS = {"head", "body", "base", "wheels", "legs", "feet", "light", "lights", "led", "leds", "lamp"}
+MOVE_VERBS = {"move", "moving", "moves", "budge"}
+STAY_PUT = re.compile(r"\b(?:stay|remain|staying|remaining)\s+(?:where\s+you\s+are|put|in\s+(?:your\s+)?place|"
+                      r"on\s+the\s+spot|right\s+there|right\s+here)\b")
 SILENT = re.compile(r"\b(?:silent(?:ly)?|quiet(?:ly)?|in silence|without a (?:sound|word))\b")
 STILL = re.compile(r"\b(?:stand|stay|keep|remain|hold|standing|staying|keeping|remaining)\s+(?:\w+\s+){0,2}?"
                    r"(perfectly|completely|totally)?\s*still\b")
@@ -122,14 +129,17 @@ def _speech(text: str) -> list[str]:
         clause = re.split(r"[.;!?]", before)[-1]
         if re.search(rf"\b{SPEECH_VERBS}\b", clause) and not PARTICIPLE.search(clause):
             out.append(inner.rstrip())
-    if not out:  # reported speech: "tell them (that) the taxi has arrived", "announce that ..."
-        m = re.search(rf"\b(?:tell\s+(?:them|him|her|everyone)|announce)\s+(?:that\s+)?"
-                      rf"([^.;!?\"]+)", text, re.IGNORECASE)
+    if not out:  # reported speech: "tell them (that) the taxi has arrived", "announce that ...", "ask them to ..."
+        m = REPORTED.search(text)
         if m and not PARTICIPLE.search(_same_sentence(low, m.start())):
-            words = m.group(1).strip()
-            words = re.split(r",?\s+(?:and\s+)?then\b", words)[0].strip()
-            if len(words.split()) >= 2:
-                out.append(words[0].upper() + words[1:] + ".")
+            words = re.split(r",?\s+(?:and\s+)?then\b|,\s+", m.group("words").strip())[0].strip()
+            asking = (m.group("verb") or "").lower() in ("ask", "invite", "request")
+            if asking and not words.lower().startswith("to "):
+                words = ""  # "ask them whether...": no words to say as written
+            about = (m.group("about") or "").strip().lower() == "about"
+            if len(words.split()) >= (1 if about else 2):
+                said = _as_said(words, asking=asking)
+                out.append(f"Let me tell you about {said[0].lower()}{said[1:]}" if about else said)
     if not out:  # speech acts named, not quoted: "wish them a happy birthday", "say goodbye", "apologise"
         for pattern, words in SPEECH_ACTS:
             m = re.search(pattern, low)
@@ -137,6 +147,35 @@ def _speech(text: str) -> list[str]:
                 out.append(words(m) if callable(words) else words)
                 break
     return out
+
+
+# who is told: a pronoun, "everyone", or "the <noun>" ("tell the visitor ...")
+_LISTENER = r"(?:them|him|her|everyone|everybody|people|the\s+\w+)(?:\s+\w+ly)?"
+REPORTED = re.compile(
+    rf"\b(?:(?P<verb>tell|inform|remind|ask|invite|request)\s+{_LISTENER}|(?P<verb2>let)\s+{_LISTENER}\s+know|"
+    rf"(?P<verb3>announce|explain))\s+(?P<about>(?:that|about)\s+)?(?P<words>[^.;!?\"]+)", re.IGNORECASE)
+# the listener's point of view, from the instruction's: "tell them their taxi is here" -> "your taxi is here"
+_VIEWPOINT = [(r"\byou\s+are\b", "I am"), (r"\byou're\b", "I'm"), (r"\byou'll\b", "I'll"),
+              (r"\byou\s+(?=(?:will|would|can|could|should|must|have|had|were|was|do|did|need|want|may|might)\b)",
+               "I "), (r"^you\b", "I"), (r"\byour\b", "my"), (r"\byours\b", "mine"),
+              (r"\byou\b", "me"), (r"\bthey\s+are\b", "you are"), (r"\bthey're\b", "you're"),
+              (r"\btheir\b", "your"), (r"\btheirs\b", "yours"), (r"\bthemselves\b", "yourself"),
+              (r"\bthey\b", "you"), (r"\bthem\b", "you")]
+
+
+def _as_said(words: str, asking: bool = False) -> str:
+    """Reported words as the robot would say them: from the listener's point of view, a request as a question."""
+    said = words.strip()
+    for i, (p, _) in enumerate(_VIEWPOINT):  # placeholders first, so a swapped word is not swapped back
+        said = re.sub(p, f"\x00{i}\x00", said, flags=re.IGNORECASE)
+    said = re.sub("\x00(\\d+)\x00", lambda m: _VIEWPOINT[int(m.group(1))][1], said)
+    if re.match(r"to\s", said):  # "remind them to take an umbrella"
+        said = "please remember " + said
+        said = re.sub(r"\b(?:his|her)\b", "your", said)
+    if asking:
+        said = re.sub(r"^(?:please\s+remember\s+)?to\s+", "", said)
+        return f"Could you please {said}?"
+    return said[0].upper() + said[1:] + "."
 
 
 def _same_sentence(low: str, start: int) -> str:
@@ -234,6 +273,8 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
     g.prohibited = sorted(_prohibited(t))
     if robot is not None:
         groups = {s.group for s in robot.skills}
+        if "head" in g.prohibited and "head" not in groups:  # a robot that looks with its body
+            g.prohibited = sorted(set(g.prohibited) - {"head"} | {"body"})
         g.prohibited = [p for p in g.prohibited if p in groups]
     return g
 
@@ -243,17 +284,29 @@ def _prohibited(t: str) -> set[str]:
     words = re.findall(r"[a-z]+(?:'t)?|[.,;!?]", t)
     for i, w in enumerate(words):
         if w in NEGATIONS or (w == "t" and i and words[i - 1] in ("don", "can", "won")):
+            scope = []
             for v in words[i + 1:i + 6]:
                 if v in ("then", "but", "so", "while", ".", ",", ";", "!", "?") or (v == "instead" and w != "instead"):
                     break
-                out.update(GROUP_OF.get(v, []))
+                scope.append(v)
+            named = {g for v in scope if v in PARTS for g in GROUP_OF[v]}
+            for v in scope:
+                groups = GROUP_OF.get(v, [])
+                if v in MOVE_VERBS and named:  # "don't move your head": the part named, not the base
+                    continue
+                out.update(groups)
     if SILENT.search(t):
         out.update(["speech", "sound"])
-    m = STILL.search(t)
-    if m:
+    for m in STILL.finditer(t):
+        part = {g for w in re.findall(r"[a-z]+", m.group(0)) if w in PARTS for g in GROUP_OF[w]}
+        if part:  # "keep your head still"
+            out.update(part)
+        else:
+            out.add("base")
+            if m.group(1):
+                out.update(["head", "body"])
+    if STAY_PUT.search(t) and not re.search(r"\b(?:turn|turns|turning|face|facing|rotate|spin|swivel)\b", t):
         out.add("base")
-        if m.group(1):
-            out.update(["head", "body"])
     if re.search(r"\blights?\s+off\b", t) and re.search(r"\bkeep(?:ing)?\b[^.]*\blights?\s+off\b", t):
         out.add("light")
     return out
