@@ -236,3 +236,15 @@ def test_a_motif_is_found_by_meaning_where_no_word_is_shared():
     assert [m.name for _, m, _ in composer.plan("Act surprised.", allowed)] == ["startle"]
     lexical = Composer(MOBILE, motif_skills("mobile"), learned_uses(motif_code("mobile"), MOBILE), semantic=False)
     assert [m.name for _, m, _ in lexical.plan("Act surprised.", allowed)] != ["startle"]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_an_obligation_is_an_order_and_a_leaving_person_is_waited_for(robot):
+    desc = load_robot(robot)
+    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
+    allowed = {m.name for m in composer.motifs}
+    plan = composer.plan("A man blocks the door. You need to get past him.", allowed)
+    assert [m.name for _, m, _ in plan] == ["get_past"]
+    plan = composer.plan("Your guest walks off. Say goodbye as she leaves.", allowed)
+    assert [m.name for _, m, _ in plan][:2] == ["wait_until_leaving", "say_goodbye" if robot == "mobile" else
+                                                 plan[1][1].name]

@@ -124,7 +124,7 @@ BEHAVIOUR = [
                              {"is": "ends_looking_ahead"}]),
     ("shake_head(times=1)", [{"is": "shakes", "min": 1}]),
     ("glance(side='right')", [{"is": "looks", "side": "right", "min_deg": 25}, {"is": "turns", "angle_deg": 0}]),
-    ("glance(side='left', degrees=70, seconds=2.0)",
+    ("look_to_side(side='left', degrees=70, seconds=2.0)",
      [{"is": "looks", "side": "left", "min_deg": 65}, {"is": "looks_for", "side": "left", "seconds": 2.0,
                                                        "min_deg": 60}, {"is": "turns", "angle_deg": 0}]),
     ("look_around()", [{"is": "looks", "side": "left", "min_deg": 40}, {"is": "looks", "side": "right", "min_deg": 40},

@@ -41,6 +41,10 @@ _CONSTRAINT = re.compile(r"(?:and\s+)?(?:(?:stay|remain|keep|be)\s+(?:where\s+yo
                          r"on\s+the\s+spot|(?:perfectly\s+|completely\s+)?(?:quiet|silent|still))|"
                          r"(?:do\s+not|don't|never)\s+(?:move|budge|speak|talk|make\s+a\s+sound)|"
                          r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still)(?:\s+the\s+whole\s+time)?")
+# a clause that waits for the person to leave ("as they leave", "once she walks off")
+_LEAVING = re.compile(r"\b(?:as|when|once|after|while)\s+(?:they|he|she|the\s+\w+)\s+(?:(?:is|are)\s+|(?:has|have)\s+)?"
+                      r"(?:leav(?:e|es|ing)|left|go(?:es)?|going|gone|walk(?:s|ing|ed)?\s+(?:away|off)|head(?:s|ing)?\s+off|"
+                      r"depart(?:s|ing)?|set(?:s|ting)?\s+off)\b")
 # a clause that only says to stop or pause for a moment
 _PAUSE = re.compile(r"(?:and\s+)?(?:stop|halt|pause|freeze|stop\s+there|come\s+to\s+a\s+stop)(?:\s+(?:for\s+)?"
                     r"(?:a\s+(?:moment|second|beat)|briefly))?")
@@ -75,7 +79,11 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
 
     text = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', keep, instruction)
     # "Count down with sounds: three beeps, then a chime": a heading that the steps after its colon spell out
-    text = re.sub(r"(^|[.;!?]\s+)[^.;!?:]+:\s+(?=[A-Za-z])(?!QUOTED)", r"\1", text)
+    text = re.sub(r"(^|[.;!?]\s+)[^.;!?:]+:\s+(?=(?:\d|a\b|an\b|one\b|two\b|three\b|four\b|five\b|six\b|"
+                  r"some\b|several\b|first\b))", r"\1", text, flags=re.IGNORECASE)
+    # "You need to get past": an obligation is an order
+    text = re.sub(r"(^|[.;!?:]\s+)you\s+(?:need|have|must|should|ought|are\s+(?:asked|supposed))\s+(?:to\s+)?",
+                  lambda m: m.group(1), text, flags=re.IGNORECASE)
     out = []
     for sentence in _SENTENCE.split(text):
         parts = [p.strip(" ,.") for p in _SPLIT.split(sentence) if p and p.strip(" ,.")]
@@ -237,13 +245,21 @@ class Composer:
             if _CONSTRAINT.fullmatch(low):  # "stay where you are and glance left": a rule, not a step
                 continue
             if _PAUSE.fullmatch(low) and "hold_still" in allowed:  # "drive forward, stop, and beep"
-                motif = next(m for m in self.motifs if m.name == "hold_still")
+                motif = self._motif("hold_still")
                 steps.append((clause, motif, g))
                 continue
+            leaving = _LEAVING.search(low)
+            if leaving and "wait_until_leaving" in allowed:  # "see them off as they leave": once they set off
+                steps.append((leaving.group(0), self._motif("wait_until_leaving"), Grounding()))
+                clause = (clause[:leaving.start()] + clause[leaving.end():]).strip(" ,")
+                g = ground(clause, self.robot)
             motif = self.pick(clause, allowed, g)
             if motif is not None:
                 steps.append((clause, motif, g))
         return steps
+
+    def _motif(self, name: str) -> Skill:
+        return next(m for m in self.motifs if m.name == name)
 
     def _light_skill(self, allowed: set[str]) -> Skill | None:
         """The robot's own skill that lights its light in a colour (it does not wait)."""
@@ -255,7 +271,7 @@ class Composer:
         """The behaviour is for a person (the instruction names one), and its first step does not find them."""
         first = steps[0][1].name
         if first in ("turn_to_person", "approach_person", "watch_person", "look_at_person", "listen_and_nod",
-                     "let_them_finish"):
+                     "let_them_finish", "await_person"):
             return False
         text = " ".join([instruction, *(clause for clause, _, _ in steps)]).lower()
         return bool(re.search(r"\b(?:them|him|her|person|someone|somebody|everyone|visitor|child|they|man|woman|"
@@ -317,8 +333,12 @@ class Composer:
             # the person is talking: whatever the robot does, it does not talk over them
             body[:0] = ["    # 0. let the person finish talking first", "    let_them_finish()"]
             lines.insert(0, "0. Let the person finish talking (`let_them_finish`).")
-        if self._addresses_someone(steps, instruction) and "turn_to_person" in allowed:
-            # acting towards a person: wait until they are near, and face them, first
+        if self._addresses_someone(steps, instruction) and "await_person" in allowed:
+            # acting towards a person: wait until they are near and as close as they will come, and face them
+            body[:0] = ["    # 0. wait until the person is near and as close as they will come, then face them",
+                        "    await_person()"]
+            lines.insert(0, "0. Wait for the person to come near and face them (`await_person`).")
+        elif self._addresses_someone(steps, instruction) and "turn_to_person" in allowed:
             body[:0] = ["    # 0. wait until the person is near, then face them",
                         "    wait_for_person(max_distance=3.0, timeout=10.0)", "    turn_to_person()"]
             lines.insert(0, "0. Wait for the person to come near and face them (`wait_for_person`, "
@@ -343,9 +363,13 @@ def _count_from_duration(motif: Skill, g: Grounding, keys: dict[str, str], fixed
             or names & {"seconds", "duration"}:
         return {}
     cycle = sum(float(defaults[keys[n]]) for n in ("on_s", "off_s", "period_s", "gap_s") if n in keys)
+    if "on_s" in keys and "off_s" not in keys and "gap_s" not in keys:
+        cycle *= 2  # on for on_s, off as long
     if cycle <= 0:
         return {}
-    return {keys["times"]: max(1, round(g.durations_s[0] / cycle))}
+    times = next(p for p in motif.params if p.name == "times")
+    n = max(1, round(g.durations_s[0] / cycle))
+    return {keys["times"]: min(n, int(times.max)) if times.max is not None else n}
 
 
 def _unquoted(text: str) -> str:
