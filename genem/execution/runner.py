@@ -9,7 +9,7 @@ from typing import Any
 from genem.execution import isolation
 from genem.execution.errors import ParameterRejected, ProgramError, ProgramRejected, RunStopped
 from genem.execution.safety import DEFAULT_MIN_PERSON_DISTANCE, SafetyLayer
-from genem.execution.sandbox import Limits, Sandbox, runtime_error
+from genem.execution.sandbox import Counters, Limits, Sandbox, runtime_error, wall_clock
 from genem.execution.signatures import describe
 from genem.execution.validator import Program, parse, validate
 from genem.robots import robot_class
@@ -166,23 +166,30 @@ def run_program(source: str, robot: str = "mobile", scenario: str = "empty", *, 
     result = RunResult(robot=robot, scenario=scenario, program=program, params=merged, trajectory=sim.trajectory,
                        trace=trace, interventions=safety.interventions)
 
-    def work() -> RunResult:
+    if not isolation.enabled():
         _execute(result, program, description, learned, skills, signatures, call_skill, impls, limits, merged, sim)
         return result
 
-    if not isolation.enabled():
-        return work()
+    def work() -> tuple:
+        with wall_clock(limits.wall_time_s, counters):
+            _execute(result, program, description, learned, skills, signatures, call_skill, impls, limits, merged,
+                     sim, counters)
+        # what the run made, not the program (its tree, however deep, stays on this side)
+        return result.trajectory, result.trace, result.interventions, result.error
+
+    counters = Counters()
     try:
-        return isolation.run_isolated(work, limits.wall_time_s)
+        result.trajectory, result.trace, result.interventions, result.error = isolation.run_isolated(
+            work, limits.wall_time_s)
     except isolation.IsolatedFailure as e:  # nothing came back: the run as it stood before it started
         result.error = ProgramError(code=f"budget-{e.kind}", message=str(e))
-        return result
+    return result
 
 
 def _execute(result: RunResult, program, description, learned, skills, signatures, call_skill, impls, limits,
-             merged, sim) -> None:
+             merged, sim, counters: Counters | None = None) -> None:
     """Run the validated program to the end of its simulated time (in the child process when isolated)."""
-    sandbox = Sandbox(program, {**skills, **signatures}, call_skill, limits)
+    sandbox = Sandbox(program, {**skills, **signatures}, call_skill, limits, counters)
     try:
         known: dict[str, Skill] = {}
         for lc in learned:  # dependencies first; each sees the robot's skills and the learned skills before it

@@ -12,6 +12,9 @@ from __future__ import annotations
 import ast
 import difflib
 import re
+import sys
+import threading
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -95,12 +98,52 @@ def _literal(node: ast.AST) -> tuple[bool, Any]:
         return False, None
 
 
+MAX_NESTING = 1_000  # levels of the syntax tree: a 500-term sum is 500 deep
+
+
+def nesting(tree: ast.AST) -> tuple[int, int | None]:
+    """The depth of ``tree`` and the line of its deepest node, found without recursion."""
+    deepest, line = 0, None
+    stack = [(tree, 1)]
+    while stack:
+        node, depth = stack.pop()
+        if depth > deepest:
+            deepest, line = depth, getattr(node, "lineno", line)
+        stack.extend((child, depth + 1) for child in ast.iter_child_nodes(node))
+    return deepest, line
+
+
+_deep_lock = threading.Lock()
+_deep_users = 0
+_deep_saved = 0
+
+
+@contextmanager
+def deep_enough():
+    """Room on the interpreter's stack for checking, instrumenting and compiling a tree up to MAX_NESTING deep
+    (a few Python frames per level; Python's default of 1000 frames is too few for a long sum). Process-wide, so
+    counted: the limit goes back when the last user is done."""
+    global _deep_users, _deep_saved
+    with _deep_lock:
+        if _deep_users == 0:
+            _deep_saved = sys.getrecursionlimit()
+            sys.setrecursionlimit(max(_deep_saved, 6 * MAX_NESTING + 2_000))
+        _deep_users += 1
+    try:
+        yield
+    finally:
+        with _deep_lock:
+            _deep_users -= 1
+            if _deep_users == 0:
+                sys.setrecursionlimit(_deep_saved)
+
+
 def parse(source: str, filename: str = "<behaviour>") -> ast.Module:
     if len(source.encode("utf-8", "replace")) > MAX_SOURCE_BYTES:
         raise ProgramRejected([ProgramError(code="source-too-large",
                                             message=f"program is larger than {MAX_SOURCE_BYTES} bytes")])
     try:
-        return ast.parse(source, filename=filename)
+        tree = ast.parse(source, filename=filename)
     except SyntaxError as e:
         raise ProgramRejected([ProgramError(code="syntax", line=e.lineno,
                                             message=f"syntax error: {e.msg}")]) from None
@@ -109,6 +152,11 @@ def parse(source: str, filename: str = "<behaviour>") -> ast.Module:
             from None
     except ValueError as e:
         raise ProgramRejected([ProgramError(code="syntax", message=f"cannot parse program: {e}")]) from None
+    depth, line = nesting(tree)
+    if depth > MAX_NESTING:
+        raise ProgramRejected([ProgramError(code="too-deep", line=line, message=f"program is nested {depth} levels "
+                                            f"deep (at most {MAX_NESTING}); split long expressions into steps")])
+    return tree
 
 
 def validate(source: str, robot: RobotDescription, *, name: str | None = None,
@@ -117,7 +165,8 @@ def validate(source: str, robot: RobotDescription, *, name: str | None = None,
     tree = parse(source)
     checker = _Checker(robot, learned or {})
     try:
-        errors = checker.check_module(tree, name)
+        with deep_enough():
+            errors = checker.check_module(tree, name)
     except RecursionError:
         errors = [ProgramError(code="too-deep", message="program is nested too deeply to check")]
     if errors:
@@ -125,10 +174,11 @@ def validate(source: str, robot: RobotDescription, *, name: str | None = None,
     entry = checker.entry
     assert entry is not None
     params = {}
-    for a, d in zip(entry.args.args[len(entry.args.args) - len(entry.args.defaults):], entry.args.defaults):
-        params[a.arg] = _literal(d)[1]
-    for a, d in zip(entry.args.kwonlyargs, entry.args.kw_defaults):
-        params[a.arg] = _literal(d)[1]
+    with deep_enough():
+        for a, d in zip(entry.args.args[len(entry.args.args) - len(entry.args.defaults):], entry.args.defaults):
+            params[a.arg] = _literal(d)[1]
+        for a, d in zip(entry.args.kwonlyargs, entry.args.kw_defaults):
+            params[a.arg] = _literal(d)[1]
     return Program(source=source, tree=tree, entry=entry.name, params=params,
                    docstring=ast.get_docstring(entry) or "", functions=list(checker.functions))
 
@@ -314,9 +364,11 @@ class _Checker:
                                                 for n in ast.walk(node.format_spec)):
             self.errors.append(_err("forbidden-syntax", node, "format specs computed at run time are not allowed"))
             return
-        spec = ast.unparse(node.format_spec) if node.format_spec is not None else ""
+        spec = "".join(str(n.value) for n in ast.walk(node.format_spec) if isinstance(n, ast.Constant)) \
+            if node.format_spec is not None else ""
         if any(int(n) > MAX_FORMAT_WIDTH for n in re.findall(r"\d+", spec)):
-            self.errors.append(_err("huge-string", node, f"format width in '{spec}' is too large"))
+            self.errors.append(_err("huge-string", node, f"format width or precision in '{spec[:40]}' is too large "
+                                                         f"(at most {MAX_FORMAT_WIDTH})"))
 
     def _visit_While(self, node: ast.While, fn, local) -> None:
         ok, value = _literal(node.test)
