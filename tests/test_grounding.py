@@ -248,3 +248,22 @@ def test_an_obligation_is_an_order_and_a_leaving_person_is_waited_for(robot):
     plan = composer.plan("Your guest walks off. Say goodbye as she leaves.", allowed)
     assert [m.name for _, m, _ in plan][:2] == ["wait_until_leaving", "say_goodbye" if robot == "mobile" else
                                                  plan[1][1].name]
+
+
+@pytest.mark.parametrize("text, said", [
+    ("Wait until they are done, then say excuse me.", ["Excuse me!"]),
+    ("Say that you are ready and nod.", ["I am ready."]),
+    ("Remind the last person to switch off the lights.", ["Please remember to switch off the lights."]),
+    ("Say something nice.", []),
+    ("A person says hi. Wave back.", []),
+])
+def test_unquoted_words_after_say_are_said(text, said):
+    assert ground(text, MOBILE).speech == said
+
+
+def test_and_before_an_everyday_verb_starts_a_step():
+    composer = Composer(MOBILE, motif_skills("mobile"), learned_uses(motif_code("mobile"), MOBILE))
+    allowed = {m.name for m in composer.motifs}
+    names = [m.name for _, m, _ in composer.plan("Welcome a guest at the door and lead them one metre forward.",
+                                                 allowed)]
+    assert names[-1] == "drive_forward" and len(names) == 2

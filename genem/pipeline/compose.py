@@ -19,6 +19,9 @@ from genem.robots.description import RobotDescription, Skill
 
 # a clause that starts like this describes the situation rather than asking for an action
 _DESCRIPTIVE = re.compile(r"^(?:a|an|the|someone|somebody|some|they|he|she|it|there|this|that|these|those|your|my|"
+                          r"(?:two|three|four|several|many|a\s+couple\s+of|both|one\s+of)\s+(?:the\s+)?(?:\w+\s+)?"
+                          r"(?:people|persons|men|women|children|kids|visitors|guests|friends|students|colleagues|"
+                          r"customers|them|us)|"
                           r"his|her|their|people|everyone|nobody|when|if|while|as|you\s+(?:are|were|have|cannot|"
                           r"can't|can|need|must|know|see|hear|made|make))\b")
 _SPLIT = re.compile(r"(?:,\s*(?:and\s+)?(?:then\s+)?|\s+and\s+then\s+|\s+then\s+|\s+before\s+|\s+(?=while\s)|"
@@ -41,6 +44,12 @@ _CONSTRAINT = re.compile(r"(?:and\s+)?(?:(?:stay|remain|keep|be)\s+(?:where\s+yo
                          r"on\s+the\s+spot|(?:perfectly\s+|completely\s+)?(?:quiet|silent|still))|"
                          r"(?:do\s+not|don't|never)\s+(?:move|budge|speak|talk|make\s+a\s+sound)|"
                          r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still)(?:\s+the\s+whole\s+time)?")
+# everyday verbs that start a new step after "and" ("welcome them and lead them in")
+IMPERATIVE_VERBS = frozenset("""lead guide escort follow come go show give offer bring take make do turn look say tell ask
+wave nod wait stop move drive walk spin blink flash play beep glow face approach greet welcome thank apologise apologize
+bow shake sit stand lie raise lower point hold stay leave signal warn alert celebrate dance sigh pose watch listen
+pretend act express smile back reverse roll head return rotate glance tilt peek check thank congratulate wish
+cheer comfort reassure invite let answer reply respond acknowledge""".split())
 # a clause that waits for the person to leave ("as they leave", "once she walks off")
 _LEAVING = re.compile(r"\b(?:as|when|once|after|while)\s+(?:they|he|she|the\s+\w+)\s+(?:(?:is|are)\s+|(?:has|have)\s+)?"
                       r"(?:leav(?:e|es|ing)|left|go(?:es)?|going|gone|walk(?:s|ing|ed)?\s+(?:away|off)|head(?:s|ing)?\s+off|"
@@ -64,7 +73,7 @@ CAPABILITY_WEIGHT = 0.5  # (0.25, 0.5 and 1.0 measured alike on the generalize d
 NAME_BONUS = 3.0
 MIN_SCORE = 0.5  # BM25 score below which a clause names no motif
 SEM_WEIGHT = 10.0  # BM25 points per unit of cosine above SEM_FLOOR between the clause and a motif's summary
-SEM_FLOOR = 0.3  # cosines below this say nothing (unrelated short texts reach 0.2-0.3 with MiniLM)
+SEM_FLOOR = 0.25  # cosines below this say nothing (unrelated short texts reach 0.2-0.3 with MiniLM)
 KIND_BONUS = 2.0  # per kind of stated value (colour, count, distance...) the motif has (or lacks) a parameter for
 
 
@@ -168,7 +177,7 @@ class Composer:
         from genem.pipeline.grounding import ACTIONS
 
         verbs = sorted({m.name.split("_")[0] for m in self.motifs if len(m.name.split("_")[0]) > 2}
-                       | {w for w in ACTIONS if not w.endswith(("s", "ing"))})
+                       | {w for w in ACTIONS if not w.endswith(("s", "ing"))} | IMPERATIVE_VERBS)
         self._and_verb = re.compile(rf"\s+and\s+(?=(?:{'|'.join(verbs)})\b)", re.IGNORECASE) if verbs else None
 
     def pick(self, clause: str, allowed: set[str], g: Grounding | None = None) -> Skill | None:

@@ -146,11 +146,21 @@ def _speech(text: str) -> list[str]:
             if m and not PARTICIPLE.search(_same_sentence(low, m.start())):
                 out.append(words(m) if callable(words) else words)
                 break
+    if not out:  # "then say excuse me", "say that you are ready": short unquoted words after "say"
+        m = UNQUOTED_SAY.search(low)
+        if m and not PARTICIPLE.search(_same_sentence(low, m.start())):
+            words = m.group("words").strip(" ,")
+            if m.group("that"):
+                out.append(_as_said(words))
+            elif 0 < len(words.split()) <= 6:
+                out.append(words[0].upper() + words[1:] + ("!" if len(words.split()) <= 3 else "."))
     return out
 
 
 # who is told: a pronoun, "everyone", or "the <noun>" ("tell the visitor ...")
-_LISTENER = r"(?:them|him|her|everyone|everybody|people|the\s+\w+)(?:\s+\w+ly)?"
+_PEOPLE = (r"(?:person|people|man|woman|men|women|child|children|kid|kids|visitor|guest|customer|user|boy|girl|group|"
+           r"team|staff|doctor|nurse|patient|friend|student|teacher|driver|worker|owner|lady|gentleman|passenger)s?")
+_LISTENER = rf"(?:them|him|her|everyone|everybody|people|the\s+(?:\w+\s+)?{_PEOPLE}|the\s+\w+)(?:\s+\w+ly)?"
 REPORTED = re.compile(
     rf"\b(?:(?P<verb>tell|inform|remind|ask|invite|request)\s+{_LISTENER}|(?P<verb2>let)\s+{_LISTENER}\s+know|"
     rf"(?P<verb3>announce|explain))\s+(?P<about>(?:that|about)\s+)?(?P<words>[^.;!?\"]+)", re.IGNORECASE)
@@ -176,6 +186,12 @@ def _as_said(words: str, asking: bool = False) -> str:
         said = re.sub(r"^(?:please\s+remember\s+)?to\s+", "", said)
         return f"Could you please {said}?"
     return said[0].upper() + said[1:] + "."
+
+
+UNQUOTED_SAY = re.compile(
+    r"\bsay\s+(?!(?:something|anything|nothing|it|so|this|a\s+word|a\s+few|some|what|how|why|who)\b)"
+    rf"(?P<that>that\s+)?(?P<words>[a-z0-9' ,]+?)(?:\s+to\s+{_LISTENER})?(?:\s+\w+ly)?"
+    r"(?=\s*[.;!?]|,?\s+(?:and|then|while|before|but|as|when|once|after)\b|\s*$)")
 
 
 def _same_sentence(low: str, start: int) -> str:

@@ -1,5 +1,5 @@
 def let_them_finish(quiet_s: float = 1.5, timeout_s: float = 20.0):
-    """Let them finish: listen without interrupting until the person has stopped talking, keeping eye contact.
+    """Let them finish: wait until the person is done talking, listening without interrupting (eye contact kept).
 
     quiet_s: 0.5..5.0 s
     timeout_s: 1.0..60.0 s
