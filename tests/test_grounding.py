@@ -267,3 +267,17 @@ def test_and_before_an_everyday_verb_starts_a_step():
     names = [m.name for _, m, _ in composer.plan("Welcome a guest at the door and lead them one metre forward.",
                                                  allowed)]
     assert names[-1] == "drive_forward" and len(names) == 2
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_situation_alone_gets_the_response_its_norm_calls_for(robot):
+    desc = load_robot(robot)
+    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
+    allowed = {m.name for m in composer.motifs}
+    assert [m.name for _, m, _ in composer.plan("A man walking past waves at you.", allowed)] == ["wave_hello"]
+    thanks = composer.plan("Someone thanks you for holding the door.", allowed)
+    assert thanks[0][1].name == "nod"
+    if robot == "mobile":
+        assert thanks[1][2].speech == ["You're welcome!"]
+    # an order comes first: the norm is only for an instruction that asks for nothing outright
+    assert [m.name for _, m, _ in composer.plan("A man walking past waves at you. Nod twice.", allowed)] == ["nod"]

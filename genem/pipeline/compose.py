@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import ast
 import re
+from functools import cache
 
 from genem.pipeline.grounding import Grounding, bind, ground
 from genem.pipeline.retrieval import TextIndex
@@ -265,6 +266,22 @@ class Composer:
             motif = self.pick(clause, allowed, g)
             if motif is not None:
                 steps.append((clause, motif, g))
+        return steps or self.react(instruction, allowed)
+
+    def react(self, instruction: str, allowed: set[str]) -> list[tuple[str, Skill, Grounding]]:
+        """For an instruction that only describes a situation: the response its social norm calls for, the steps
+        of the reaction (genem/pipeline/social/reactions.toml) each sentence's person's act names ("a; b": two)."""
+        steps: list[tuple[str, Skill, Grounding]] = []
+        for clause, acting in clauses(instruction):
+            if acting:
+                continue
+            low = _unquoted(clause).lower()
+            respond = next((r for pattern, r in _reactions() if re.search(pattern, low)), "")
+            for part in filter(None, (p.strip() for p in respond.split(";"))):
+                g = ground(part, self.robot)
+                motif = self.pick(part, allowed, g)
+                if motif is not None and all(m.name != motif.name for _, m, _ in steps):
+                    steps.append((part, motif, g))
         return steps
 
     def _motif(self, name: str) -> Skill:
@@ -379,6 +396,15 @@ def _count_from_duration(motif: Skill, g: Grounding, keys: dict[str, str], fixed
     times = next(p for p in motif.params if p.name == "times")
     n = max(1, round(g.durations_s[0] / cycle))
     return {keys["times"]: min(n, int(times.max)) if times.max is not None else n}
+
+
+@cache
+def _reactions() -> tuple[tuple[str, str], ...]:
+    import tomllib
+    from importlib import resources
+
+    text = resources.files("genem.pipeline").joinpath("social", "reactions.toml").read_text(encoding="utf-8")
+    return tuple((r["when"], r["respond"]) for r in tomllib.loads(text)["reaction"])
 
 
 def _unquoted(text: str) -> str:

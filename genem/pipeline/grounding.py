@@ -153,7 +153,10 @@ def _speech(text: str) -> list[str]:
             if m.group("that"):
                 out.append(_as_said(words))
             elif 0 < len(words.split()) <= 6:
-                out.append(words[0].upper() + words[1:] + ("!" if len(words.split()) <= 3 else "."))
+                words = re.sub(r"\bi\b", "I", words)
+                end = "?" if re.match(r"(?:can|could|may|shall|do|are|is|will|would|how|what|where)\b", words) else \
+                    "!" if len(words.split()) <= 3 else "."
+                out.append(words[0].upper() + words[1:] + end)
     return out
 
 
