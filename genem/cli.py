@@ -57,6 +57,8 @@ def _config():
         os.environ["GENEM_THREADS"] = str(settings.threads)
     if settings.request_deadline and not os.environ.get("GENEM_REQUEST_DEADLINE"):  # and the openai backend this
         os.environ["GENEM_REQUEST_DEADLINE"] = str(settings.request_deadline)
+    if settings.stage_deadline and not os.environ.get("GENEM_STAGE_DEADLINE"):  # every stage of the session this
+        os.environ["GENEM_STAGE_DEADLINE"] = str(settings.stage_deadline)
     return settings
 
 
@@ -608,6 +610,7 @@ def _engine_for(rec, backend, model, base_url, api_key, replay, record, library)
     from genem.api import GenEM, default_strategy
     from genem.llm import LLMError
 
+    _config()  # the deadlines and threads of the config file and variables (a bad one is one clear error)
     same = backend is None or backend == rec.backend
     backend = backend or rec.backend
     if backend == "replay" and replay is None:

@@ -9,7 +9,8 @@ The file is ``GENEM_CONFIG`` or ``config.toml`` in the user's config folder (pla
 
 Variables: ``GENEM_BACKEND``, ``GENEM_LOCAL_MODEL`` (a GGUF path for the local backend), ``GENEM_REMOTE_MODEL``
 (a model name on an OpenAI-compatible server), ``GENEM_BASE_URL`` (or ``OPENAI_BASE_URL``), ``GENEM_STRATEGY``,
-``GENEM_THREADS``, ``GENEM_REQUEST_DEADLINE`` (seconds a server may take for one answer). ``GENEM_MODEL``, which meant a path for one backend and a name for the other, is still read:
+``GENEM_THREADS``, ``GENEM_REQUEST_DEADLINE`` (seconds a server may take for one answer), ``GENEM_STAGE_DEADLINE``
+(seconds one stage may take, all its requests, retries and repairs together). ``GENEM_MODEL``, which meant a path for one backend and a name for the other, is still read:
 as the local model if it names a ``.gguf`` file, as the remote model otherwise. ``genem config show`` prints every
 value and where it came from. API keys are never read from the file (``OPENAI_API_KEY`` or ``--api-key``).
 """
@@ -26,7 +27,7 @@ BACKEND_NAMES = ("local", "openai", "replay", "null")
 STRATEGY_NAMES = ("both", "adapt", "compose", "write")
 ENV = {"backend": "GENEM_BACKEND", "local_model": "GENEM_LOCAL_MODEL", "remote_model": "GENEM_REMOTE_MODEL",
        "base_url": "GENEM_BASE_URL", "strategy": "GENEM_STRATEGY", "threads": "GENEM_THREADS",
-       "request_deadline": "GENEM_REQUEST_DEADLINE"}
+       "request_deadline": "GENEM_REQUEST_DEADLINE", "stage_deadline": "GENEM_STAGE_DEADLINE"}
 
 
 class ConfigError(ValueError):
@@ -41,6 +42,7 @@ class Settings(BaseModel, extra="forbid"):
     strategy: str | None = None
     threads: int | None = None
     request_deadline: float | None = None  # seconds a server may take for one answer, however it sends it
+    stage_deadline: float | None = None  # seconds one stage may take, all its requests and repairs (1800)
 
     def model_for(self, backend: str) -> str | None:
         """The model the named backend uses unless a flag names one."""
@@ -100,8 +102,10 @@ def load_config() -> Config:
                           f"{', '.join(STRATEGY_NAMES)}")
     if settings.threads is not None and settings.threads < 1:
         raise ConfigError(f"{sources['threads']}: threads must be at least 1")
-    if settings.request_deadline is not None and not 0 < settings.request_deadline < 1e6:
-        raise ConfigError(f"{sources['request_deadline']}: request_deadline must be a positive number of seconds")
+    for name in ("request_deadline", "stage_deadline"):
+        value = getattr(settings, name)
+        if value is not None and not 0 < value < 1e6:  # NaN fails this too
+            raise ConfigError(f"{sources[name]}: {name} must be a positive number of seconds")
     return Config(settings=settings, sources=sources, path=path)
 
 

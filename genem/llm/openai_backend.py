@@ -31,9 +31,12 @@ Where servers differ (and what this backend does about it):
 - ``usage.prompt_tokens_details.cached_tokens`` (OpenAI, vLLM) fills ``cached_prompt_tokens``
   where present; servers that omit ``usage`` give 0 token counts.
 
-Retries are the ``openai`` client's own (connection errors, timeouts, 408, 409, 429 and 5xx, up to
-``max_retries`` times with exponential backoff, honouring ``Retry-After``); errors come back as one
-:class:`~genem.llm.base.LLMError` line naming the server.
+Retries are this backend's own, as the ``openai`` client would make them (connection errors, timeouts, 408, 409,
+429 and 5xx, up to ``max_retries`` times with exponential backoff, honouring ``Retry-After``), but all within one
+deadline per request (``deadline`` / ``GENEM_REQUEST_DEADLINE``, 300 s, however slowly the server sends) and within
+what is left of the stage's deadline (``GENEM_STAGE_DEADLINE``, see genem.llm.base); an answer that is not JSON,
+not UTF-8 or not a chat completion, and every other failure, comes back as one :class:`~genem.llm.base.LLMError`
+line naming the server.
 """
 
 from __future__ import annotations
@@ -41,10 +44,11 @@ from __future__ import annotations
 import json
 import logging
 import os
+import time
 from typing import Any, Callable, TypeVar
 from urllib.parse import urlparse
 
-from genem.llm.base import LLMError, LLMRequest, LLMResponse, Timer
+from genem.llm.base import STAGE_DEADLINE_ENV, LLMError, LLMRequest, LLMResponse, Timer, stage_time_left
 
 try:  # the backend is optional: genem works offline without the openai client
     import openai
@@ -61,9 +65,13 @@ GRAMMAR_FIELDS = ("grammar", "guided_grammar")  # llama.cpp's servers; vLLM
 MAX_ANSWER_CHARS = 20_000  # an answer longer than this is cut (every agent asks for at most 512 tokens)
 
 
-def _within(seconds: float, fn: Callable[[], T], message: str) -> T:
-    """``fn()``, or LLMError(message) once ``seconds`` have passed (the call is left to finish on its own
-    daemon thread; its answer is dropped)."""
+class _Late(Exception):
+    """A call ran past the time it was given (internal)."""
+
+
+def _within(seconds: float, fn: Callable[[], T]) -> T:
+    """``fn()``, or _Late once ``seconds`` have passed (the call is left to finish on its own daemon thread; its
+    answer is dropped)."""
     import threading
 
     box: dict = {}
@@ -76,12 +84,15 @@ def _within(seconds: float, fn: Callable[[], T], message: str) -> T:
 
     worker = threading.Thread(target=run, daemon=True)
     worker.start()
-    worker.join(seconds)
+    worker.join(max(0.0, seconds))
     if worker.is_alive():
-        raise LLMError(message)
+        raise _Late()
     if "error" in box:
         raise box["error"]
     return box["value"]
+
+
+MAX_RETRY_WAIT_S = 60.0  # a Retry-After longer than this is not waited for
 
 
 class _FieldRejected(Exception):
@@ -135,9 +146,9 @@ class OpenAIBackend:
                                    or (legacy if legacy and not legacy.lower().endswith(".gguf") else None))
         self._model_checked = False
         self._max_tokens_param = "max_tokens"
-        self._client = client or openai.OpenAI(
-            base_url=self.base_url, api_key=key, timeout=self.timeout, max_retries=self.max_retries
-        )
+        # retries are this backend's own (_retrying), so that the deadline covers them and the error names why
+        self._client = client or openai.OpenAI(base_url=self.base_url, api_key=key, timeout=self.timeout,
+                                               max_retries=0)
 
     # ------------------------------------------------------------------ configuration
     @property
@@ -203,16 +214,19 @@ class OpenAIBackend:
 
         def call():
             with Timer() as timer:
-                result = _within(self.deadline, lambda: self._client.chat.completions.create(**kwargs),
-                                 f"OpenAI-compatible server at {self.base_url} took longer than {self.deadline:g} s "
-                                 "for one answer (chat completion); nothing was kept")
+                result = self._client.chat.completions.create(**kwargs)
             return result, timer.seconds
 
         while True:
             try:
                 completion, seconds = self._retrying(call, "chat completion", model=model,
                                                      field=grammar_field)
-                return self._response(completion, seconds, model)
+                try:
+                    return self._response(completion, seconds, model)
+                except LLMError:
+                    raise
+                except Exception as e:  # noqa: BLE001 - whatever shape a server's answer has, one line
+                    raise self._not_a_completion(e) from e
             except _MaxTokensRejected as rejected:
                 if "max_tokens" not in kwargs:  # already switched: do not loop
                     raise LLMError(
@@ -237,6 +251,8 @@ class OpenAIBackend:
         return kwargs
 
     def _response(self, completion: Any, seconds: float, model: str) -> LLMResponse:
+        if isinstance(completion, (str, bytes, dict, list)) or not hasattr(completion, "choices"):
+            raise self._not_a_completion(TypeError(f"{type(completion).__name__} {str(completion)[:80]!r}"))
         choices = getattr(completion, "choices", None) or []
         if not choices:
             raise LLMError(f"server at {self.base_url} returned a completion without choices")
@@ -267,20 +283,66 @@ class OpenAIBackend:
     # ------------------------------------------------------------------ retries and errors
     def _retrying(self, fn: Callable[[], T], what: str, *, model: str | None = None,
                   field: str | None = None) -> T:
-        """One call (the client retries); its errors as one LLMError line."""
-        try:
-            return fn()
-        except openai.APIConnectionError as exc:  # includes APITimeoutError
-            raise self._translate(exc, what, self.max_retries, model) from exc
-        except openai.APIStatusError as exc:
-            status, message = exc.status_code, _error_message(exc)
-            if status in (400, 422) and "max_completion_tokens" in message:
-                raise _MaxTokensRejected(message) from exc
-            if field and status in (400, 422) and (field in message or any(
-                    w in message.lower() for w in ("unrecognized", "unexpected", "extra", "not permitted"))):
-                raise _FieldRejected(f"{status}: {message}") from exc
-            retried = status in (408, 409, 429) or status >= 500
-            raise self._translate(exc, what, self.max_retries if retried else 0, model) from exc
+        """``fn()`` (one request), retried after connection errors, timeouts, 408, 409, 429 and 5xx up to
+        ``max_retries`` times with exponential backoff (honouring Retry-After), all of it within the request
+        deadline and what is left of the stage's (genem.llm.base.stage_time_left); every error as one LLMError
+        line."""
+        allowed, stage = self.deadline, stage_time_left()
+        if stage is not None and stage[2] < allowed:
+            allowed = stage[2]
+        ends = time.monotonic() + allowed
+        attempt, last = 0, None
+        while True:
+            try:
+                return _within(ends - time.monotonic(), fn)
+            except _Late:
+                raise self._late(what, allowed, stage, attempt, last) from None
+            except openai.APIConnectionError as exc:  # includes APITimeoutError
+                error: Exception = exc
+            except openai.APIStatusError as exc:
+                status, message = exc.status_code, _error_message(exc)
+                if status in (400, 422) and "max_completion_tokens" in message:
+                    raise _MaxTokensRejected(message) from exc
+                if field and status in (400, 422) and (field in message or any(
+                        w in message.lower() for w in ("unrecognized", "unexpected", "extra", "not permitted"))):
+                    raise _FieldRejected(f"{status}: {message}") from exc
+                if not (status in (408, 409, 429) or status >= 500):
+                    raise self._translate(exc, what, 0, model) from exc
+                error = exc
+            except openai.APIError as exc:  # an answer the client could not read as what was asked
+                raise self._not_a_completion(exc, what) from exc
+            except (ValueError, TypeError, AttributeError, KeyError) as exc:  # JSON or UTF-8 that does not decode
+                raise self._not_a_completion(exc, what) from exc
+            if attempt >= self.max_retries:
+                raise self._translate(error, what, attempt, model) from error
+            last = self._translate(error, what, 0, model)
+            pause = _retry_wait(error, attempt)
+            if time.monotonic() + pause >= ends:
+                raise self._late(what, allowed, stage, attempt, last, before_retry=True) from error
+            time.sleep(pause)
+            attempt += 1
+
+    def _late(self, what: str, allowed: float, stage, attempt: int, last: LLMError | None,
+              before_retry: bool = False) -> LLMError:
+        url = self.base_url
+        limit = (f"the {stage[0]} stage's {stage[1]:g} s ({STAGE_DEADLINE_ENV})"
+                 if stage is not None and allowed < self.deadline else f"the {allowed:g} s request deadline")
+        if before_retry:  # what the server said last is the reason
+            n = f"{attempt + 1} attempts" if attempt else "1 attempt"
+            return LLMError(f"OpenAI-compatible server at {url} gave no answer in {n} ({what}) and another would "
+                            f"pass {limit}; the last answer: {last}")
+        tries = f" in {attempt + 1} attempts" if attempt else ""
+        before = f" (the last answer: {last})" if last is not None else ""
+        if stage is not None and allowed < self.deadline:
+            return LLMError(f"the {stage[0]} stage ran out of its {stage[1]:g} s ({STAGE_DEADLINE_ENV}) waiting for "
+                            f"the OpenAI-compatible server at {url} ({what}){tries}{before}; nothing was kept")
+        return LLMError(f"OpenAI-compatible server at {url} took longer than {allowed:g} s for one answer "
+                        f"({what}){tries}{before}; nothing was kept")
+
+    def _not_a_completion(self, error: BaseException, what: str = "chat completion") -> LLMError:
+        detail = " ".join(str(error).split())[:160]
+        return LLMError(f"server at {self.base_url} sent an answer that is not an OpenAI-compatible response "
+                        f"({what}: {type(error).__name__}: {detail})")
 
     def _translate(self, error: Exception, what: str, attempt: int, model: str | None) -> LLMError:
         url = self.base_url
@@ -306,8 +368,8 @@ class OpenAIBackend:
         if model is None:
             return LLMError(f"no OpenAI-compatible API at {url} (404): {message}")
         try:
-            ids = [m.id for m in self._client.models.list().data]
-        except Exception:  # noqa: BLE001 - only used to word the error
+            ids = [m.id for m in _within(min(self.deadline, 10.0), lambda: self._client.models.list()).data]
+        except Exception:  # noqa: BLE001 - only used to word the error (a server that hangs here too: _Late)
             ids = None
         if ids is None:
             return LLMError(
@@ -334,6 +396,21 @@ class OpenAIBackend:
 
     def __repr__(self) -> str:
         return f"OpenAIBackend(base_url={self.base_url!r}, model={self._model!r})"
+
+
+def _retry_wait(error: Exception, attempt: int) -> float:
+    """Seconds to wait before the next attempt: the server's Retry-After if it gives one (up to a minute), else
+    0.5 s doubling up to 8 s."""
+    response = getattr(error, "response", None)
+    headers = getattr(response, "headers", None) or {}
+    try:
+        given = float(headers.get("retry-after-ms")) / 1000 if headers.get("retry-after-ms") else \
+            float(headers.get("retry-after")) if headers.get("retry-after") else None
+    except (TypeError, ValueError):
+        given = None
+    if given is not None and 0 <= given <= MAX_RETRY_WAIT_S:
+        return given
+    return min(8.0, 0.5 * 2 ** attempt)
 
 
 class _MaxTokensRejected(Exception):

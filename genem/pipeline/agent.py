@@ -6,7 +6,7 @@ from typing import Callable, TypeVar
 
 from pydantic import BaseModel, Field
 
-from genem.llm.base import LLM, LLMError, LLMRequest, Message
+from genem.llm.base import LLM, LLMError, LLMRequest, Message, check_stage
 from genem.pipeline.parsing import AnswerError
 
 T = TypeVar("T")
@@ -55,6 +55,7 @@ def ask(llm: LLM, agent: str, messages: list[Message], parse: Callable[[str], T]
         request = LLMRequest(agent=agent, messages=convo, grammar=grammar, max_tokens=max_tokens, seed=seed + attempt,
                              temperature=temperature if attempt == 0 else max(temperature, 0.3))
         try:
+            check_stage()  # the stage's deadline, whatever the backend (GENEM_STAGE_DEADLINE)
             response = llm.complete(request)
         except LLMError as e:
             record.error = str(e)

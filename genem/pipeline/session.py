@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from genem.execution import Limits, ProgramRejected, run_program, validate
 from genem.execution.errors import ProgramError
 from genem.execution.runner import RunResult
-from genem.llm.base import LLM, LLMError, Message
+from genem.llm.base import LLM, LLMError, Message, begin_stage, end_stage
 from genem.pipeline import codegen, end_to_end, instruction, procedure
 from genem.pipeline import feedback as feedback_agent
 from genem.pipeline.agent import StageFailed, StageRecord, ask
@@ -117,6 +117,20 @@ class LearnedIndex:
 
 
 
+def _timed(on_start: StageStart | None) -> StageStart:
+    """``on_start`` that also starts each stage's clock (genem.llm.base: GENEM_STAGE_DEADLINE)."""
+    if getattr(on_start, "timed", False):
+        return on_start
+
+    def start(stage: str) -> None:
+        begin_stage(stage)
+        if on_start is not None:
+            on_start(stage)
+
+    start.timed = True  # type: ignore[attr-defined]
+    return start
+
+
 def _backend_failed(e: StageFailed) -> bool:
     """Whether the backend failed (unreachable server, missing model) rather than answered unusably: that
     ends the round with the backend's message instead of being worked around."""
@@ -187,7 +201,7 @@ class Session:
         ``on_start(stage)`` is called as each agent's stage begins ("instruction", "procedure", "code"),
         ``on_stage(stage, round)`` as each ends with its output in the round ("grounding" too). ``seed`` 0
         decodes greedily (repeatable); another seed samples at SAMPLE_TEMPERATURE."""
-        self._on_start = on_start or (lambda stage: None)
+        self._on_start = _timed(on_start)
         self._seed = seed
         self._temperature = 0.0 if seed == 0 else SAMPLE_TEMPERATURE
         record = BehaviourRecord(instruction=text or "", robot=self.robot.name, scenario=scenario, mode=self.mode,
@@ -210,6 +224,8 @@ class Session:
         except StageFailed as e:
             rnd.stages[e.record.agent] = e.record
             rnd.error, rnd.error_kind = str(e), "llm"
+        finally:
+            end_stage()
         rnd.seconds = round(time.perf_counter() - started, 3)
         return self._own(Behaviour(record, result))
 
@@ -222,7 +238,7 @@ class Session:
         """One feedback round: the feedback agent decides whether to redo the procedure and the code or the code
         alone; those stages rerun, the code is checked and run, and the round is appended to the record."""
         self._seed, self._temperature = seed, (0.0 if seed == 0 else SAMPLE_TEMPERATURE)
-        self._on_start = getattr(self, "_on_start", None) or (lambda stage: None)
+        self._on_start = _timed(getattr(self, "_on_start", None))
         record = behaviour.record
         prev = current_round(record)
         rnd = Round(index=len(record.rounds), kind="feedback", text=text or "")
@@ -245,11 +261,14 @@ class Session:
         except StageFailed as e:
             rnd.stages[e.record.agent] = e.record
             rnd.error, rnd.error_kind = str(e), "llm"
+        finally:
+            end_stage()
         rnd.seconds = round(time.perf_counter() - started, 3)
         return self._own(Behaviour(record, result if result is not None else behaviour.result))
 
     def _feedback_round(self, rnd: Round, prev: Round, record: BehaviourRecord, text: str) -> RunResult | None:
         r_exp = (prev.r or {}).get("r_exp", "")
+        begin_stage("feedback")
         plan, rnd.stages["feedback"] = feedback_agent.run(self.llm, record.instruction, r_exp, text, robot=self.robot.name,
                                                           constrained=self.constrained, seed=self._seed,
                                                           exclude=tuple(self.exclude))
@@ -257,6 +276,7 @@ class Session:
         change = plan.f_hat
         r = RobotProcedure(**prev.r) if prev.r else None
         if plan.redo == "procedure" and self.mode == "modular" and prev.h:
+            begin_stage("procedure")
             h = HumanExpression(**prev.h)
             ex = self.by_robot.rank([(record.instruction, 1.0), (text, 1.0)], self.k, set(self.exclude))
             offered = self.learned_index.rank(f"{record.instruction} {text}", self.skill_budget)
@@ -267,6 +287,7 @@ class Session:
                                                        notes=self.notes, seed=self._seed,
                                                        temperature=self._temperature)
         rnd.h, rnd.r = prev.h, (r.model_dump() if r else None)
+        begin_stage("code")
         said = ground(text, self.robot)  # feedback states values and prohibitions too ("use blue", "no sounds")
         rnd.grounding = said.model_dump()
         refused = set(prev.refused)  # (a prohibition in feedback is carried out as a `remove` edit)
