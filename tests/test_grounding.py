@@ -281,3 +281,23 @@ def test_a_situation_alone_gets_the_response_its_norm_calls_for(robot):
         assert thanks[1][2].speech == ["You're welcome!"]
     # an order comes first: the norm is only for an instruction that asks for nothing outright
     assert [m.name for _, m, _ in composer.plan("A man walking past waves at you. Nod twice.", allowed)] == ["nod"]
+
+
+@pytest.mark.parametrize("text, field, value", [
+    ("Rotate 30 degrees clockwise.", "directions", ["right"]),
+    ("Turn anti-clockwise a quarter turn.", "directions", ["left"]),
+    ("Walk forward another metre.", "distances_m", [1.0]),
+    ("Give two short beeps.", "counts", [("beep", 2)]),
+])
+def test_reads_more_ways_of_stating_values(text, field, value):
+    assert getattr(ground(text, MOBILE), field) == value
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_an_and_before_a_counted_action_starts_a_step_and_head_phrases_name_gaze(robot):
+    desc = load_robot(robot)
+    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
+    allowed = {m.name for m in composer.motifs}
+    names = [m.name for _, m, _ in composer.plan("Give two short beeps and one long blink of green.", allowed)]
+    assert names == ["beep", "blink_light"]
+    assert "shake_head" not in [m.name for _, m, _ in composer.plan("Lower your head.", allowed)]

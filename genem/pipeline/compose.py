@@ -67,7 +67,9 @@ TALKING = re.compile(r"\b(?:talk(?:s|ing)?|chat(?:s|ting)?|tell(?:s|ing)\s+you|s
 # phrasal verbs whose particle would name the wrong motif
 _PHRASAL = [(r"\blet\s+(?:them|him|her|everyone|people|the\s+\w+)\s+know\b", "tell get attention"),
             (r"\b(light|lights|glow|shine)\s+up\b", r"\1 glow"), (r"\bsettle\s+down\b", "settle"),
-            (r"\bcalm\s+down\b", "calm"), (r"\bsee\s+(?:them|him|her|\w+)\s+off\b", "say goodbye farewell")]
+            (r"\bcalm\s+down\b", "calm"), (r"\bsee\s+(?:them|him|her|\w+)\s+off\b", "say goodbye farewell"),
+            (r"\blook\s+away\b", "glance aside"), (r"\b(?:lower|drop|hang)\s+(?:your\s+)?head\b", "look down droop"),
+            (r"\b(?:raise|lift)\s+(?:your\s+)?head\b", "look up")]
 # words example retrieval skips but a motif's name turns on ("look up", "sit down", "lights off")
 MOTION_WORDS = frozenset({"up", "down", "off", "out", "over", "under", "again"})
 CAPABILITY_WEIGHT = 0.5  # (0.25, 0.5 and 1.0 measured alike on the generalize dev half)
@@ -179,7 +181,10 @@ class Composer:
 
         verbs = sorted({m.name.split("_")[0] for m in self.motifs if len(m.name.split("_")[0]) > 2}
                        | {w for w in ACTIONS if not w.endswith(("s", "ing"))} | IMPERATIVE_VERBS)
-        self._and_verb = re.compile(rf"\s+and\s+(?=(?:{'|'.join(verbs)})\b)", re.IGNORECASE) if verbs else None
+        # "two beeps and one long blink": so does an "and" before a counted action
+        counted = "|".join(sorted({w for w in ACTIONS if len(w) > 2}))
+        self._and_verb = re.compile(rf"\s+and\s+(?=(?:{'|'.join(verbs)})\b|(?:one|two|three|four|five|a|an|\d+)\s+"
+                                    rf"(?:\w+\s+)?(?:{counted})\b)", re.IGNORECASE) if verbs else None
 
     def pick(self, clause: str, allowed: set[str], g: Grounding | None = None) -> Skill | None:
         if self.index is None:

@@ -33,7 +33,8 @@ UNITS = {"metre": ("m", 1.0), "metres": ("m", 1.0), "meter": ("m", 1.0), "meters
 DIRECTIONS = {"left": "left", "right": "right", "up": "up", "upwards": "up", "down": "down", "downwards": "down",
               "forward": "forward", "forwards": "forward", "ahead": "forward", "backward": "backward",
               "backwards": "backward", "back": "backward", "around": "around", "towards": "towards",
-              "toward": "towards", "away": "away"}
+              "toward": "towards", "away": "away", "clockwise": "right", "counterclockwise": "left",
+              "anticlockwise": "left"}
 # words that name a capability group after a negation ("without moving your head", "no lights")
 GROUP_OF = {"speak": ["speech"], "speaking": ["speech"], "talk": ["speech"], "talking": ["speech"],
             "say": ["speech"], "saying": ["speech"], "words": ["speech"], "word": ["speech"], "voice": ["speech"],
@@ -224,7 +225,8 @@ def _prepare_numbers(text: str) -> str:
     t = re.sub(r"\bhalf\s+(?:a\s+)?turn\b", "0.5 turn", t)
     t = re.sub(r"\b(?:a\s+)?full\s+(?:turn|circle)\b|\ball\s+the\s+way\s+(?:a)?round\b", "1 turn", t)
     t = re.sub(r"\bhalf\s+(?:a\s+)?(metre|meter|second|minute)\b", r"0.5 \1", t)
-    t = re.sub(r"\b(?:a|one)\s+(metre|meter|second|minute)\b", r"1 \1", t)
+    t = re.sub(r"\b(?:a|one|another|one\s+more)\s+(metre|meter|second|minute)\b", r"1 \1", t)
+    t = re.sub(r"\bcounter[\s-]clockwise\b|\banti[\s-]clockwise\b", "counterclockwise", t)
     t = re.sub(r"\bseconds\b", "SECSUNIT", t)  # text2num reads "second" as an ordinal
     t = re.sub(r"\bsecond\b", "SECUNIT", t)
     try:
@@ -267,6 +269,9 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                 {"m": g.distances_m, "deg": g.angles_deg, "s": g.durations_s}[kind].append(value)
             elif nxt.rstrip("s") in ACTIONS and n == int(n):  # "three nods", "two beeps"
                 g.counts.append((ACTIONS[nxt.rstrip("s")], int(n)))
+            elif i + 2 < len(words) and words[i + 2].rstrip("s") in ACTIONS and n == int(n) \
+                    and re.fullmatch(r"[a-z]+", nxt) and nxt not in UNITS:  # "two short beeps"
+                g.counts.append((ACTIONS[words[i + 2].rstrip("s")], int(n)))
         elif w in DIRECTIONS and DIRECTIONS[w] not in g.directions and not (
                 w == "up" and i and words[i - 1] in ("light", "lights", "glow", "shine", "lit", "settle")):
             if w == "back" and nxt not in ("up", "to", "away", ",", ".", "") and nxt not in UNITS:
