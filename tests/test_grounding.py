@@ -301,3 +301,13 @@ def test_an_and_before_a_counted_action_starts_a_step_and_head_phrases_name_gaze
     names = [m.name for _, m, _ in composer.plan("Give two short beeps and one long blink of green.", allowed)]
     assert names == ["beep", "blink_light"]
     assert "shake_head" not in [m.name for _, m, _ in composer.plan("Lower your head.", allowed)]
+
+
+def test_a_count_with_values_of_its_own_is_a_step_and_bare_quoted_words_are_said():
+    composer = Composer(MOBILE, motif_skills("mobile"), learned_uses(motif_code("mobile"), MOBILE))
+    allowed = {m.name for m in composer.motifs}
+    plan = composer.plan("Blink twice in red, then three times in green.", allowed)
+    assert [(m.name, g.colours, g.counts) for _, m, g in plan] == [
+        ("blink_light", ["red"], [("blink", 2)]), ("blink_light", ["green"], [("blink", 3)])]
+    plan = composer.plan('Repeat after me: "robots are friends".', allowed)
+    assert plan[-1][2].speech == ["robots are friends"]

@@ -217,6 +217,7 @@ class Composer:
         steps: list[tuple[str, Skill, Grounding]] = []
         verb = ""
         light = self._light_skill(allowed)
+        said = ground(instruction, self.robot).speech
         parts = [(part, acting) for clause, acting in clauses(instruction)
                  for part in (self._and_verb.split(clause) if self._and_verb else [clause])]
         for clause, acting in parts:
@@ -239,7 +240,14 @@ class Composer:
             # "politely", "slowly and quietly": an adverb alone says how the step before is done
             manner = manner or (bool(steps) and bool(re.fullmatch(r"(?:[a-z]{3,}ly\b\s*(?:and\s+)?)+", low))
                                 and low.split()[0] not in ("only", "early", "family", "reply", "apply", "fly"))
-            if _MODIFIER.match(low) or during or manner:  # "one second apart": it qualifies the step before
+            # "blink twice in red, then three times in green": a count with values of its own is a step, its verb
+            # elided
+            repeat = bool(re.match(r"(?:twice|once|thrice|\d+\s+times|(?:one|two|three|four|five|six)\s+times)\b",
+                                   low)) and bool(g.colours or g.sounds or g.speech or g.directions) and bool(verb)
+            if repeat:
+                clause, low = f"{verb} {clause}", f"{verb} {clause}".lower()
+                g = ground(clause, self.robot)
+            elif _MODIFIER.match(low) or during or manner:  # "one second apart": it qualifies the step before
                 if steps:
                     last_clause, last_motif, last_g = steps[-1]
                     merged = ground(f"{last_clause}, {clause}", self.robot)
@@ -253,6 +261,8 @@ class Composer:
             elif clause.split() and not _ELLIPTIC.match(low):
                 verb = clause.split()[0]
             quoted = re.fullmatch(r"""\s*(?:and\s+)?['"\u201c\u2018](.+)['"\u201d\u2019]\s*""", clause)
+            if quoted and quoted.group(1).strip() in said:  # 'Repeat after me: "..."': the words on their own
+                g = g.model_copy(update={"speech": [quoted.group(1).strip()]})
             if quoted and steps and any(p.name == "text" for p in steps[-1][1].params):
                 g = g.model_copy(update={"speech": [quoted.group(1).strip()]})  # "say 'a', then 'b'"
                 steps.append((clause, steps[-1][1], g))

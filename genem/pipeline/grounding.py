@@ -50,7 +50,7 @@ GROUP_OF = {"speak": ["speech"], "speaking": ["speech"], "talk": ["speech"], "ta
             "distract": ["speech", "sound", "light"], "distracting": ["speech", "sound", "light"],
             "disturb": ["speech", "sound", "light"], "disturbing": ["speech", "sound", "light"]}
 NEGATIONS = {"not", "no", "never", "without", "cannot", "can't", "don't", "dont", "won't", "nor", "instead"}
-SPEECH_VERBS = r"(?:say|tell\s+(?:them|him|her|me|everyone|the\s+\w+)|announce|reply|answer|ask|shout|whisper|speak)"
+SPEECH_VERBS = r"(?:say|repeat|tell\s+(?:them|him|her|me|everyone|the\s+\w+)|announce|reply|answer|ask|shout|whisper|speak)"
 PARTICIPLE = re.compile(r"\b(?:saying|says|said|asks|asked|tells|told)\b")
 # body-part nouns: after a negation or in "keep your head still", they say which part is meant
 PARTS = {"head", "body", "base", "wheels", "legs", "feet", "light", "lights", "led", "leds", "lamp"}
