@@ -140,6 +140,7 @@ MIN_PERSON_DISTANCE_M = 0.3  # the safety layer's distance to a person cannot be
 
 def _parse_value(text: str) -> Any:
     import math
+    import sys
 
     lowered = text.lower()
     if lowered in ("true", "false"):
@@ -150,7 +151,9 @@ def _parse_value(text: str) -> Any:
         except ValueError:
             continue
         if isinstance(value, float) and not math.isfinite(value):
-            fail(f"--set value {text!r} is not a finite number")
+            fail(f"--set value {text[:40]!r} is not a finite number")
+        if isinstance(value, int) and abs(value) > sys.float_info.max:  # no skill takes it; as a float it is inf
+            fail(f"--set value {text[:40]!r}... is too large ({len(text)} digits)")
         return value
     return text
 
@@ -316,8 +319,8 @@ def run(
                  "written by genem")
         try:
             rec = Behaviour.load_record(program / "behaviour.json")
-        except (OSError, ValueError) as e:
-            fail(f"{program / 'behaviour.json'} is not a readable behaviour record: {str(e).splitlines()[0]}")
+        except (OSError, ValueError) as e:  # BehaviourError: one line naming the file and what is wrong
+            fail(str(e).splitlines()[0])
         robot = robot or rec.robot
         scenario = scenario or rec.scenario
         program = program / "program.py"
@@ -611,8 +614,13 @@ def _engine_for(rec, backend, model, base_url, api_key, replay, record, library)
     from genem.llm import LLMError
 
     _config()  # the deadlines and threads of the config file and variables (a bad one is one clear error)
+    from genem.llm import BACKENDS
+
     same = backend is None or backend == rec.backend
     backend = backend or rec.backend
+    if backend not in BACKENDS:
+        fail(f"behaviour.json names the backend {rec.backend[:60]!r}, which the command line cannot use: give "
+             f"--backend {' or '.join(BACKENDS)}")
     if backend == "replay" and replay is None:
         fail("the behaviour was made with the replay backend: give --replay FILE, or --backend local|openai")
     if model is None and same and rec.model:
@@ -716,6 +724,10 @@ def _tune(folder: Path, set_: list[str], render: str, library: Optional[Path] = 
     formats = _formats(render)
     params = parse_sets(set_)
     behaviour = _load_behaviour(folder, library, absorb_edits=True)
+    from genem.pipeline.behaviour import current_round
+
+    if current_round(behaviour.record) is None:  # nothing ran: bad input, not a stopped run
+        fail(f"{folder} has no working program to tune (its last round: {behaviour.record.last.error or 'no code'})")
     try:
         rnd = behaviour.tune(params)
     except ParameterRejected as e:

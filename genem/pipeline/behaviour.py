@@ -8,7 +8,7 @@ import uuid
 from datetime import datetime, timezone
 from pathlib import Path
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, Field, ValidationError
 
 from genem.execution.errors import ProgramError
 from genem.execution.runner import RunResult
@@ -82,6 +82,44 @@ class BehaviourRecord(BaseModel):
     @property
     def last(self) -> Round:
         return self.rounds[-1]
+
+
+MAX_RECORD_BYTES = 64 << 20
+
+
+def record_problem(record: BehaviourRecord) -> str | None:
+    """What makes a well-typed record unusable, in words (None if nothing): the checks types cannot make."""
+    from genem.execution.artifacts import parse_formats
+    from genem.pipeline.codegen import STRATEGIES
+    from genem.pipeline.session import MODES
+    from genem.robots import ROBOTS
+    from genem.sim.scenarios import ScenarioError, check_scenario
+
+    if not 1 <= record.version <= RECORD_VERSION:
+        return f"version {record.version}; this genem reads records of version {RECORD_VERSION}"
+    if not record.rounds:
+        return "rounds: it has none"
+    # (the backend may be any object an API user gave GenEM: the command line checks it where it needs one)
+    for name, value, known in (("robot", record.robot, ROBOTS), ("mode", record.mode, MODES),
+                               ("strategy", record.strategy, STRATEGIES)):
+        if value not in known:
+            return f"{name}: {value[:60]!r} is not one of {', '.join(known)}"
+    if record.scenario is not None:
+        try:
+            check_scenario(record.scenario)
+        except KeyError as e:
+            return f"scenario: {e.args[0] if e.args else record.scenario}"
+        except (ScenarioError, OSError, ValueError) as e:
+            return f"scenario: {e}"
+    try:
+        parse_formats(",".join(record.render))
+    except ValueError as e:
+        return f"render: {e}"
+    for where, rounds in (("rounds", record.rounds), ("undone", record.undone)):
+        for i, rnd in enumerate(rounds):
+            if rnd.chosen is not None and not 0 <= rnd.chosen < len(rnd.candidates):
+                return f"{where}.{i}.chosen: {rnd.chosen} is not one of its {len(rnd.candidates)} candidates"
+    return None
 
 
 def current_round(record: BehaviourRecord) -> Round | None:
@@ -190,7 +228,31 @@ class Behaviour:
 
     @classmethod
     def load_record(cls, path: str | Path) -> BehaviourRecord:
-        return BehaviourRecord.model_validate_json(Path(path).read_text(encoding="utf-8"))
+        """The record in ``path``; BehaviourError, one line naming the file and what is wrong, if it is not one
+        genem can use (not JSON, wrong types, missing fields, an unknown robot or scenario, a newer version)."""
+        path = Path(path)
+        try:
+            size = path.stat().st_size
+            if size > MAX_RECORD_BYTES:  # checked before reading: a huge file is never read whole
+                raise BehaviourError(f"{path} is {size} bytes; a behaviour record is at most {MAX_RECORD_BYTES} bytes")
+            text = path.read_bytes().decode("utf-8")
+        except UnicodeDecodeError as e:
+            raise BehaviourError(f"{path} is not a readable behaviour record: not UTF-8 text (byte {e.start})") from None
+        except OSError as e:
+            raise BehaviourError(f"cannot read {path}: {e.strerror or e}") from None
+        try:
+            record = BehaviourRecord.model_validate_json(text)
+        except ValidationError as e:
+            problems = e.errors()
+            first = problems[0]
+            where = ".".join(str(x) for x in first["loc"])
+            more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
+            raise BehaviourError(f"{path} is not a readable behaviour record: {where + ': ' if where else ''}"
+                                 f"{' '.join(str(first['msg']).split())}{more}") from None
+        problem = record_problem(record)
+        if problem:
+            raise BehaviourError(f"{path} is not a readable behaviour record: {problem}")
+        return record
 
     # --- rounds without the model -------------------------------------------------------------------------
 
@@ -201,13 +263,13 @@ class Behaviour:
         path = Path(folder) / "behaviour.json"
         if not path.is_file():
             raise BehaviourError(f"no behaviour.json in {folder}")
-        try:
-            record = cls.load_record(path)
-        except (ValueError, OSError) as e:
-            raise BehaviourError(f"{path} is not a readable behaviour record: {str(e).splitlines()[0]}") from None
+        record = cls.load_record(path)
         behaviour = cls(record, None)
         behaviour.library = library
-        behaviour.result = behaviour._run_current()
+        try:
+            behaviour.result = behaviour._run_current()
+        except BehaviourError as e:
+            raise BehaviourError(f"{path}: {e}") from None
         return behaviour
 
     def callable(self, code: str | None = None) -> list:
@@ -236,8 +298,10 @@ class Behaviour:
             return run_program(self._current().code, self.record.robot, self.record.scenario or "empty",
                                learned=self.callable())
         except ProgramRejected as e:
-            raise BehaviourError(f"the behaviour's program no longer passes the checks (a learned skill it calls "
-                                 f"may be missing: --library?): {'; '.join(str(x) for x in e.errors)}") from None
+            hint = " (a learned skill it calls may be missing: --library?)" if any(
+                x.code == "undefined-name" for x in e.errors) else ""
+            raise BehaviourError(f"the program of round {self._current().index} does not pass the checks{hint}: "
+                                 f"{'; '.join(str(x) for x in e.errors)}") from None
 
     def undo(self) -> Round:
         """Take back the last feedback or tune round (kept in ``record.undone``)."""
