@@ -158,6 +158,16 @@ def _parse_value(text: str) -> Any:
     return text
 
 
+MAX_SAMPLES = 20
+MAX_REPAIRS = 10
+MAX_SEED = 2 ** 31 - 1
+
+
+def _check_seed(seed: int) -> None:
+    if not 0 <= seed <= MAX_SEED:  # backends take a 32-bit seed (and genem derives more from it)
+        fail(f"--seed must be a whole number from 0 to {MAX_SEED}, not {str(seed)[:40]}")
+
+
 def parse_sets(items: list[str]) -> dict[str, Any]:
     params: dict[str, Any] = {}
     for item in items:
@@ -429,8 +439,9 @@ def generate(
         fail(f"unknown backend {backend!r}; choose one of: {', '.join(BACKENDS)}")
     if mode not in MODES:
         fail(f"unknown mode {mode!r}; choose one of: {', '.join(MODES)}")
-    if samples < 1 or max_repairs < 0:
-        fail("--samples must be at least 1 and --max-repairs not negative")
+    if not (1 <= samples <= MAX_SAMPLES and 0 <= max_repairs <= MAX_REPAIRS):
+        fail(f"--samples must be from 1 to {MAX_SAMPLES} and --max-repairs from 0 to {MAX_REPAIRS}")
+    _check_seed(seed)
     try:
         formats = parse_formats(render)
     except ValueError as e:
@@ -640,6 +651,8 @@ def _feedback(folder, text, undo, backend, model, base_url, api_key, replay, rec
     from genem.pipeline.behaviour import BehaviourError
 
     formats = _formats(render)
+    if seed is not None:
+        _check_seed(seed)
     if undo and text:
         fail("give feedback text or --undo, not both")
     if not undo and (not text or not text.strip()):

@@ -166,3 +166,12 @@ def test_set_refuses_values_that_are_not_finite_or_overflow(made, tmp_path, valu
         assert r.exit_code == 2, (args, r.output, r.exception)
         assert "--set" in r.output and "Traceback" not in r.output, r.output
     assert _snapshot(folder) == before and not (tmp_path / "o").exists()
+
+
+@pytest.mark.parametrize("args, fragment", [(["--seed", "-1"], "--seed"), (["--seed", "9" * 30], "--seed"),
+                                            (["--samples", "1000000000"], "--samples"),
+                                            (["--max-repairs", "99999999999"], "--max-repairs")])
+def test_generate_refuses_numbers_out_of_their_range(tmp_path, args, fragment):
+    out = tmp_path / "o"
+    r = runner.invoke(app, ["generate", "Nod your head", "--backend", "null", "--out", str(out), *args])
+    assert r.exit_code == 2 and fragment in r.output and not out.exists(), r.output
