@@ -1011,8 +1011,8 @@ def _report(result, files: dict[str, Path], as_json: bool) -> None:
         table.add_row("…", f"{len(result.trace) - 60} more calls", "", "")
     out_console.print(table)
     for x in result.interventions:
-        out_console.print(f"[yellow]safety[/] t={x['t']:.2f}s {x['kind']}: "
-                          + ", ".join(f"{k}={v}" for k, v in x.items() if k not in ("t", "kind")), highlight=False)
+        out_console.print(f"[yellow]safety[/] t={x['t']:.2f}s {x['kind']}: "  # (person ids come from scenario files)
+                          + _t(", ".join(f"{k}={v}" for k, v in x.items() if k not in ("t", "kind"))), highlight=False)
     if result.error:
         err_console.print(f"[bold red]run stopped:[/] {_t(result.error)}", highlight=False)
     else:

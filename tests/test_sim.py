@@ -189,3 +189,62 @@ def test_start_poses_are_checked_against_the_joints():
         RobotDescription(**{**data, "poses": {"asleep": {"head_tilt": 2.0}}})
     with pytest.raises(ValueError, match="not a joint"):
         RobotDescription(**{**data, "poses": {"asleep": {"body_height": 0.2}}})
+
+
+def _walk_in(tmp_path, to: tuple[float, float], start=(3.0, 0.0), walls: str = "") -> str:
+    path = tmp_path / "walk_in.toml"
+    path.write_text(f'name = "walk_in"\nsummary = "A person walks up to the robot and into its space."\n{walls}\n'
+                    f'[[person]]\nid = "p1"\nat = [{start[0]}, {start[1]}]\nyaw = 3.14159\n'
+                    f'script = [{{walk = [{to[0]}, {to[1]}]}}, {{stand = 20.0}}]\n')
+    return str(path)
+
+
+def test_a_person_who_walks_into_a_standing_robot_is_noted_and_the_robot_backs_off(tmp_path):
+    r = run_program(behaviour("wait(seconds=6.0)"), "mobile", _walk_in(tmp_path, (0.2, 0.0)))
+    assert r.ok, r.error
+    closed = r.trajectory.events_of("person_closed_gap")
+    assert len(closed) == 1 and closed[0]["person"] == "p1" and closed[0]["reaction"] == "stop, back off"
+    assert closed[0]["distance"] < 0.5 and not closed[0]["robot_moving"]
+    kinds = [x["kind"] for x in r.interventions]
+    assert "person_approached" in kinds and "person_distance" not in kinds  # the person came, not the robot
+    assert r.called("wait")[0]["interventions"][0]["kind"] == "person_approached"  # on the call it happened in
+    backed = r.trajectory.events_of("backed_off")
+    assert backed and backed[0]["ended"] == "clear"
+    assert r.trajectory.channel("base_x")[-1] < -0.3  # it backed away (it faces the person: backwards)
+    assert r.trajectory.distance_to_person("p1")[-1] >= 0.5 + 0.1 - 1e-6
+
+
+def test_a_person_at_the_robots_side_makes_it_stop_without_backing_off(tmp_path):
+    r = run_program(behaviour("wait(seconds=6.0)"), "mobile", _walk_in(tmp_path, (0.0, 0.25), start=(0.0, 3.0)))
+    closed = r.trajectory.events_of("person_closed_gap")
+    assert len(closed) == 1 and closed[0]["reaction"] == "stop"
+    assert max(abs(x) for x in r.trajectory.channel("base_x")) < 1e-9
+
+
+def test_backing_off_stops_at_a_wall(tmp_path):
+    wall = '[[wall]]\nfrom = [-0.45, -2.0]\nto = [-0.45, 2.0]\n'
+    r = run_program(behaviour("wait(seconds=6.0)"), "mobile", _walk_in(tmp_path, (0.1, 0.0), walls=wall))
+    assert r.trajectory.events_of("person_closed_gap")[0]["reaction"] == "stop, back off"
+    assert r.trajectory.events_of("backed_off")[0]["ended"] == "blocked"
+    assert r.trajectory.channel("base_x").min() >= -0.45 + 0.3 - 1e-6  # never into the wall (radius 0.3)
+    assert any(x["kind"] == "wall" for x in r.interventions)
+
+
+def test_a_robot_driving_at_a_person_is_not_the_person_closing_the_gap():
+    r = run_program(behaviour("move_forward(distance=5.0, speed=0.8)"), "mobile", "corridor_block")
+    assert not r.trajectory.events_of("person_closed_gap")
+    assert [x["kind"] for x in r.interventions] == ["person_distance"]
+
+
+def test_a_moving_robot_stops_when_a_person_walks_into_it(tmp_path):
+    r = run_program(behaviour("navigate_to(x=0.0, y=4.0, speed=0.3)"), "mobile",
+                    _walk_in(tmp_path, (0.0, 0.0), start=(0.0, 2.5)))
+    closed = r.trajectory.events_of("person_closed_gap")
+    assert closed and closed[0]["robot_moving"]
+    assert r.trajectory.channel("base_y")[-1] < 4.0  # the motion was stopped, not finished
+
+
+def test_the_quadruped_backs_off_too(tmp_path):
+    r = run_program(behaviour("wait(seconds=6.0)"), "quadruped", _walk_in(tmp_path, (0.2, 0.0)))
+    assert r.trajectory.events_of("person_closed_gap")[0]["reaction"] == "stop, back off"
+    assert r.trajectory.distance_to_person("p1")[-1] >= 0.6 - 1e-6

@@ -171,6 +171,10 @@ class Simulator:
         self.joints = {j.name: JointState(start[j.name], start[j.name], j.max_velocity) for j in robot.joints}
         self.light = LightState()
         self.people = [PersonAgent(p) for p in scenario.people]
+        # people inside the safety distance by their own motion (not noted again until they are out of it), and the
+        # one the robot is backing off from (None: not backing off)
+        self._too_close: set[str] = {p.id for p in self.people if self._distance(p) < self._limit()}
+        self._backing_off: str | None = None
         self.speaking_until = -1.0
         self.sound_until = -1.0
         self.last_signal: float | None = None  # time the robot last spoke, sounded or lit up
@@ -195,9 +199,13 @@ class Simulator:
             for event in person.step(t, self.dt, robot_xy, self.last_signal):
                 self.trajectory.events.append(event)
                 self.heard.append((event["t"], event["person"], event["text"]))
+        self._watch_people()
         for joint in self.joints.values():
             joint.step(self.dt)
-        self._step_base()
+        if self._backing_off is not None:
+            self._step_back_off()
+        else:
+            self._step_base()
         self.tick += 1
         self._record()
 
@@ -244,7 +252,73 @@ class Simulator:
         self.base.goals = list(goals)
 
     def base_idle(self) -> bool:
-        return not self.base.goals
+        return not self.base.goals and self._backing_off is None
+
+    # --- a person who comes too close ---------------------------------------------------------------------------
+
+    def _limit(self) -> float:
+        limit = getattr(self.guard, "min_person_distance", None)
+        return limit if isinstance(limit, (int, float)) else 0.0
+
+    def _distance(self, person: PersonAgent) -> float:
+        return math.hypot(person.x - self.base.x, person.y - self.base.y)
+
+    def _back_off_axis(self, person: PersonAgent) -> float:
+        """How much backing off along the robot's own heading (forwards or backwards, as every base can drive)
+        moves it away from ``person``: the cosine of the angle between the heading and the way away from them."""
+        d = self._distance(person)
+        if d < 1e-9:
+            return -1.0  # on top of the robot: straight back
+        away_x, away_y = (self.base.x - person.x) / d, (self.base.y - person.y) / d
+        return away_x * math.cos(self.base.yaw) + away_y * math.sin(self.base.yaw)
+
+    def _watch_people(self) -> None:
+        """Called after the people moved and before the robot does: a person now inside the safety distance
+        closed the gap themselves (the guard never lets the robot's own step do it). The trajectory notes it
+        (``person_closed_gap``), and the guard reacts: the base stops and, where it can, backs off."""
+        react = getattr(self.guard, "person_closed_gap", None)
+        limit = self._limit()
+        if react is None or limit <= 0:
+            return
+        for person in self.people:
+            d = self._distance(person)
+            if d >= limit + 0.05:
+                self._too_close.discard(person.id)
+                continue
+            if d >= limit or person.id in self._too_close:
+                continue
+            self._too_close.add(person.id)
+            can = self.robot.max_linear_speed > 0 and abs(self._back_off_axis(person)) >= 0.3
+            reaction = react(person.id, d, self.t, can)
+            self.trajectory.events.append({"t": round(self.t, 4), "kind": "person_closed_gap", "person": person.id,
+                                           "distance": round(d, 3), "limit": limit, "reaction": reaction,
+                                           "robot_moving": bool(self.base.goals)})
+            self.base.goals = []  # stop
+            if "back off" in reaction:
+                self._backing_off = person.id
+
+    def _step_back_off(self) -> None:
+        margin = getattr(self.guard, "back_off_margin", 0.1)
+        person = self.person_agent(self._backing_off or "")
+        b = self.base
+        if person is None:
+            self._backing_off = None
+            return
+        d = self._distance(person)
+        axis = self._back_off_axis(person)
+        if d >= self._limit() + margin or abs(axis) < 0.3:
+            self._end_back_off(person, d, "clear" if d >= self._limit() + margin else "at its side")
+            return
+        speed = self.guard.clamp_speed("base_drive", self.robot.max_linear_speed * 0.5,
+                                       self.robot.max_linear_speed, self.t)
+        step = math.copysign(speed * self.dt, axis)
+        if not self._try_move(b.x + math.cos(b.yaw) * step, b.y + math.sin(b.yaw) * step):
+            self._end_back_off(person, d, "blocked")
+
+    def _end_back_off(self, person: PersonAgent, distance: float, why: str) -> None:
+        self.trajectory.events.append({"t": round(self.t, 4), "kind": "backed_off", "person": person.id,
+                                       "distance": round(distance, 3), "ended": why})
+        self._backing_off = None
 
     def _people_xy(self) -> list[tuple[str, float, float]]:
         return [(p.id, p.x, p.y) for p in self.people]
