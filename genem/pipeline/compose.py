@@ -13,63 +13,16 @@ import ast
 import re
 from functools import cache
 
+from genem.pipeline.clauses import (CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, PAUSE,
+                                    PHRASAL, TALKING, clauses, imperative, unquoted)
 from genem.pipeline.grounding import Grounding, bind, ground
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import SOUNDS
 from genem.robots.description import RobotDescription, Skill
 
-# a clause that starts like this describes the situation rather than asking for an action
-_DESCRIPTIVE = re.compile(r"^(?:a|an|the|someone|somebody|some|they|he|she|it|there|this|that|these|those|your|my|"
-                          r"(?:two|three|four|several|many|a\s+couple\s+of|both|one\s+of)\s+(?:the\s+)?(?:\w+\s+)?"
-                          r"(?:people|persons|men|women|children|kids|visitors|guests|friends|students|colleagues|"
-                          r"customers|them|us)|"
-                          r"his|her|their|people|everyone|nobody|when|if|while|as|you\s+(?:are|were|have|cannot|"
-                          r"can't|can|need|must|know|see|hear|made|make))\b")
-_SPLIT = re.compile(r"(?:,\s*(?:and\s+)?(?:then\s+)?|\s+and\s+then\s+|\s+then\s+|\s+before\s+|\s+(?=while\s)|"
-                    r"\s+after\s+that\s+|\s+followed\s+by\s+)", re.IGNORECASE)
-_SENTENCE = re.compile(r"[.;!?:]+(?:\s+|$)")
-# a clause that starts like this modifies another one ("keeping your lights off", "one second apart")
-_MODIFIER = re.compile(r"^(?:no|not|nothing|none|without|with|keeping|keep\s+\w+\s+off|"
-                       r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still|facing|each|every|all|"
-                       r"for|in|on|but|so|until|twice|once|instead|starting|ending|finish(?:ing)?\s+where|"
-                       r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten|half|a)\s+(?:\w+\s+)?"
-                       r"(?:apart|each|times|seconds?|metres?|meters?|degrees?)\b)\b")
-# a clause that happens during the step before it ("while glowing green", "keeping your light yellow")
-_CONCURRENT = re.compile(r"^(?:while|keeping|keep|with|in|glowing|lit|shining)\b")
-# a clause that starts like this has lost its verb ("look down, then up at the ceiling"): it takes the verb of
-# the clause before it
-_ELLIPTIC = re.compile(r"^(?:up|down|left|right|forward|back|backwards|ahead|around|at|to|into|a|an|the|one|two|"
-                       r"three|four|five|another)\b")
-# a clause that only states a constraint, which the grounding already applies to the whole behaviour
-_CONSTRAINT = re.compile(r"(?:and\s+)?(?:(?:stay|remain|keep|be)\s+(?:where\s+you\s+are|put|in\s+(?:your\s+)?place|"
-                         r"on\s+the\s+spot|(?:perfectly\s+|completely\s+)?(?:quiet|silent|still))|"
-                         r"(?:do\s+not|don't|never)\s+(?:move|budge|speak|talk|make\s+a\s+sound)|"
-                         r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still)(?:\s+the\s+whole\s+time)?")
-# everyday verbs that start a new step after "and" ("welcome them and lead them in")
-IMPERATIVE_VERBS = frozenset("""lead guide escort follow come go show give offer bring take make do turn look say tell ask
-wave nod wait stop move drive walk spin blink flash play beep glow face approach greet welcome thank apologise apologize
-bow shake sit stand lie raise lower point hold stay leave signal warn alert celebrate dance sigh pose watch listen
-pretend act express smile back reverse roll head return rotate glance tilt peek check thank congratulate wish
-cheer comfort reassure invite let answer reply respond acknowledge""".split())
-# a clause that waits for the person to leave ("as they leave", "once she walks off")
-_LEAVING = re.compile(r"\b(?:as|when|once|after|while)\s+(?:they|he|she|the\s+\w+)\s+(?:(?:is|are)\s+|(?:has|have)\s+)?"
-                      r"(?:leav(?:e|es|ing)|left|go(?:es)?|going|gone|walk(?:s|ing|ed)?\s+(?:away|off)|head(?:s|ing)?\s+off|"
-                      r"depart(?:s|ing)?|set(?:s|ting)?\s+off)\b")
-# a clause that only says to stop or pause for a moment
-_PAUSE = re.compile(r"(?:and\s+)?(?:stop|halt|pause|freeze|stop\s+there|come\s+to\s+a\s+stop)(?:\s+(?:for\s+)?"
-                    r"(?:a\s+(?:moment|second|beat)|briefly))?")
 # words that stand for a kind of value in an instruction: the query names the kind, so motifs with such a
 # parameter match ("purple" -> color, "'lunch is ready'" -> say text words)
 _UNIT_WORDS = {"m": "metres distance", "deg": "degrees turn", "s": "seconds"}
-# the instruction says someone is talking to the robot
-TALKING = re.compile(r"\b(?:talk(?:s|ing)?|chat(?:s|ting)?|tell(?:s|ing)\s+you|speak(?:s|ing)\s+to\s+you|"
-                     r"explain(?:s|ing)|teach(?:es|ing)\s+you|telling)\b", re.IGNORECASE)
-# phrasal verbs whose particle would name the wrong motif
-_PHRASAL = [(r"\blet\s+(?:them|him|her|everyone|people|the\s+\w+)\s+know\b", "tell get attention"),
-            (r"\b(light|lights|glow|shine)\s+up\b", r"\1 glow"), (r"\bsettle\s+down\b", "settle"),
-            (r"\bcalm\s+down\b", "calm"), (r"\bsee\s+(?:them|him|her|\w+)\s+off\b", "say goodbye farewell"),
-            (r"\blook\s+away\b", "glance aside"), (r"\b(?:lower|drop|hang)\s+(?:your\s+)?head\b", "look down droop"),
-            (r"\b(?:raise|lift)\s+(?:your\s+)?head\b", "look up")]
 # words example retrieval skips but a motif's name turns on ("look up", "sit down", "lights off")
 MOTION_WORDS = frozenset({"up", "down", "off", "out", "over", "under", "again"})
 CAPABILITY_WEIGHT = 0.5  # (0.25, 0.5 and 1.0 measured alike on the generalize dev half)
@@ -78,36 +31,6 @@ MIN_SCORE = 0.5  # BM25 score below which a clause names no motif
 SEM_WEIGHT = 10.0  # BM25 points per unit of cosine above SEM_FLOOR between the clause and a motif's summary
 SEM_FLOOR = 0.25  # cosines below this say nothing (unrelated short texts reach 0.2-0.3 with MiniLM)
 KIND_BONUS = 2.0  # per kind of stated value (colour, count, distance...) the motif has (or lacks) a parameter for
-
-
-def clauses(instruction: str) -> list[tuple[str, bool]]:
-    """The instruction's clauses, in order, quoted words kept whole, each with whether its sentence asks for
-    an action (a sentence that opens by describing the situation does not)."""
-    protected = []
-
-    def keep(m: re.Match) -> str:
-        protected.append(m.group(0))
-        return f"QUOTED{len(protected) - 1}X"
-
-    text = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', keep, instruction)
-    # "Count down with sounds: three beeps, then a chime": a heading that the steps after its colon spell out
-    text = re.sub(r"(^|[.;!?]\s+)[^.;!?:]+:\s+(?=(?:\d|a\b|an\b|one\b|two\b|three\b|four\b|five\b|six\b|"
-                  r"some\b|several\b|first\b))", r"\1", text, flags=re.IGNORECASE)
-    # "You need to get past": an obligation is an order
-    text = re.sub(r"(^|[.;!?:]\s+)you\s+(?:need|have|must|should|ought|are\s+(?:asked|supposed))\s+(?:to\s+)?",
-                  lambda m: m.group(1), text, flags=re.IGNORECASE)
-    out = []
-    for sentence in _SENTENCE.split(text):
-        parts = [p.strip(" ,.") for p in _SPLIT.split(sentence) if p and p.strip(" ,.")]
-        if not parts:
-            continue
-        acting = imperative(parts[0])
-        out += [(re.sub(r"QUOTED(\d+)X", lambda m: protected[int(m.group(1))], p), acting) for p in parts]
-    return out
-
-
-def imperative(clause: str) -> bool:
-    return not _DESCRIPTIVE.match(clause.strip().lower())
 
 
 def query(clause: str, g: Grounding | None = None) -> str:
@@ -128,7 +51,7 @@ def query(clause: str, g: Grounding | None = None) -> str:
         if values:
             extra.append(_UNIT_WORDS[kind])
     q = re.sub(rf"\b({'|'.join(COLORS)})\b", " ", q, flags=re.IGNORECASE)
-    for phrasal, meaning in _PHRASAL:  # "light up" is not "look up"
+    for phrasal, meaning in PHRASAL:  # "light up" is not "look up"
         q = re.sub(phrasal, meaning, q, flags=re.IGNORECASE)
     return f"{q} {' '.join(extra)}"
 
@@ -224,7 +147,7 @@ class Composer:
             if not acting:
                 continue
             low = clause.lower()
-            concurrent = bool(_CONCURRENT.match(low))
+            concurrent = bool(CONCURRENT.match(low))
             during = low.startswith("while ")
             if during:
                 clause, low = clause[6:].strip(), low[6:].strip()
@@ -247,7 +170,7 @@ class Composer:
             if repeat:
                 clause, low = f"{verb} {clause}", f"{verb} {clause}".lower()
                 g = ground(clause, self.robot)
-            elif _MODIFIER.match(low) or during or manner:  # "one second apart": it qualifies the step before
+            elif MODIFIER.match(low) or during or manner:  # "one second apart": it qualifies the step before
                 if steps:
                     last_clause, last_motif, last_g = steps[-1]
                     merged = ground(f"{last_clause}, {clause}", self.robot)
@@ -255,10 +178,10 @@ class Composer:
                         merged = merged.model_copy(update={"speech": last_g.speech})
                     steps[-1] = (f"{last_clause}, {clause}", last_motif, merged)
                 continue
-            if _ELLIPTIC.match(low) and verb:
+            if ELLIPTIC.match(low) and verb:
                 clause = f"{verb} {clause}"
                 g = ground(clause, self.robot)
-            elif clause.split() and not _ELLIPTIC.match(low):
+            elif clause.split() and not ELLIPTIC.match(low):
                 verb = clause.split()[0]
             quoted = re.fullmatch(r"""\s*(?:and\s+)?['"\u201c\u2018](.+)['"\u201d\u2019]\s*""", clause)
             if quoted and quoted.group(1).strip() in said:  # 'Repeat after me: "..."': the words on their own
@@ -267,13 +190,13 @@ class Composer:
                 g = g.model_copy(update={"speech": [quoted.group(1).strip()]})  # "say 'a', then 'b'"
                 steps.append((clause, steps[-1][1], g))
                 continue
-            if _CONSTRAINT.fullmatch(low):  # "stay where you are and glance left": a rule, not a step
+            if CONSTRAINT.fullmatch(low):  # "stay where you are and glance left": a rule, not a step
                 continue
-            if _PAUSE.fullmatch(low) and "hold_still" in allowed:  # "drive forward, stop, and beep"
+            if PAUSE.fullmatch(low) and "hold_still" in allowed:  # "drive forward, stop, and beep"
                 motif = self._motif("hold_still")
                 steps.append((clause, motif, g))
                 continue
-            leaving = _LEAVING.search(low)
+            leaving = LEAVING.search(low)
             if leaving and "wait_until_leaving" in allowed:  # "see them off as they leave": once they set off
                 steps.append((leaving.group(0), self._motif("wait_until_leaving"), Grounding()))
                 clause = (clause[:leaving.start()] + clause[leaving.end():]).strip(" ,")
@@ -290,7 +213,7 @@ class Composer:
         for clause, acting in clauses(instruction):
             if acting:
                 continue
-            low = _unquoted(clause).lower()
+            low = unquoted(clause).lower()
             respond = next((r for pattern, r in _reactions() if re.search(pattern, low)), "")
             for part in filter(None, (p.strip() for p in respond.split(";"))):
                 g = ground(part, self.robot)
@@ -316,7 +239,7 @@ class Composer:
             return False
         text = " ".join([instruction, *(clause for clause, _, _ in steps)]).lower()
         return bool(re.search(r"\b(?:them|him|her|person|someone|somebody|everyone|visitor|child|they|man|woman|"
-                              r"guest|people)\b", _unquoted(text)))
+                              r"guest|people)\b", unquoted(text)))
 
     def compose(self, instruction: str, allowed: set[str], name: str, steps=None
                 ) -> tuple[str, dict, dict[str, list[str]], dict, list[str]] | None:
@@ -369,7 +292,7 @@ class Composer:
                 body.append(f"    {call}")
             lines.append(f"{i}. {clause} (`{motif.name}`).")
         defaults.update(pinned)
-        if TALKING.search(_unquoted(instruction)) and "let_them_finish" in allowed and all(
+        if TALKING.search(unquoted(instruction)) and "let_them_finish" in allowed and all(
                 m.name != "let_them_finish" for _, m, _ in steps):
             # the person is talking: whatever the robot does, it does not talk over them
             body[:0] = ["    # 0. let the person finish talking first", "    let_them_finish()"]
@@ -420,10 +343,6 @@ def _reactions() -> tuple[tuple[str, str], ...]:
 
     text = resources.files("genem.pipeline").joinpath("social", "reactions.toml").read_text(encoding="utf-8")
     return tuple((r["when"], r["respond"]) for r in tomllib.loads(text)["reaction"])
-
-
-def _unquoted(text: str) -> str:
-    return re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', " ", text)
 
 
 def _stated_kinds(g: Grounding) -> set[str]:
@@ -478,4 +397,4 @@ def _start_value(p):
     return int(round(value)) if p.type == "int" else float(value)
 
 
-__all__ = ["Composer", "clauses", "imperative", "query"]
+__all__ = ["Composer", "clauses", "imperative", "query"]  # clauses and imperative: from genem.pipeline.clauses

@@ -1,0 +1,89 @@
+"""Reading an instruction into clauses: which sentences ask for an action, where one step ends and the next
+begins, and which clauses only qualify or constrain another (the patterns genem.pipeline.compose plans with)."""
+
+from __future__ import annotations
+
+import re
+
+# a clause that starts like this describes the situation rather than asking for an action
+DESCRIPTIVE = re.compile(r"^(?:a|an|the|someone|somebody|some|they|he|she|it|there|this|that|these|those|your|my|"
+                         r"(?:two|three|four|several|many|a\s+couple\s+of|both|one\s+of)\s+(?:the\s+)?(?:\w+\s+)?"
+                         r"(?:people|persons|men|women|children|kids|visitors|guests|friends|students|colleagues|"
+                         r"customers|them|us)|"
+                         r"his|her|their|people|everyone|nobody|when|if|while|as|you\s+(?:are|were|have|cannot|"
+                         r"can't|can|need|must|know|see|hear|made|make))\b")
+SPLIT = re.compile(r"(?:,\s*(?:and\s+)?(?:then\s+)?|\s+and\s+then\s+|\s+then\s+|\s+before\s+|\s+(?=while\s)|"
+                   r"\s+after\s+that\s+|\s+followed\s+by\s+)", re.IGNORECASE)
+SENTENCE = re.compile(r"[.;!?:]+(?:\s+|$)")
+# a clause that starts like this modifies another one ("keeping your lights off", "one second apart")
+MODIFIER = re.compile(r"^(?:no|not|nothing|none|without|with|keeping|keep\s+\w+\s+off|"
+                      r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still|facing|each|every|all|"
+                      r"for|in|on|but|so|until|twice|once|instead|starting|ending|finish(?:ing)?\s+where|"
+                      r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten|half|a)\s+(?:\w+\s+)?"
+                      r"(?:apart|each|times|seconds?|metres?|meters?|degrees?)\b)\b")
+# a clause that happens during the step before it ("while glowing green", "keeping your light yellow")
+CONCURRENT = re.compile(r"^(?:while|keeping|keep|with|in|glowing|lit|shining)\b")
+# a clause that starts like this has lost its verb ("look down, then up at the ceiling"): it takes the verb of
+# the clause before it
+ELLIPTIC = re.compile(r"^(?:up|down|left|right|forward|back|backwards|ahead|around|at|to|into|a|an|the|one|two|"
+                      r"three|four|five|another)\b")
+# a clause that only states a constraint, which the grounding already applies to the whole behaviour
+CONSTRAINT = re.compile(r"(?:and\s+)?(?:(?:stay|remain|keep|be)\s+(?:where\s+you\s+are|put|in\s+(?:your\s+)?place|"
+                        r"on\s+the\s+spot|(?:perfectly\s+|completely\s+)?(?:quiet|silent|still))|"
+                        r"(?:do\s+not|don't|never)\s+(?:move|budge|speak|talk|make\s+a\s+sound)|"
+                        r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still)(?:\s+the\s+whole\s+time)?")
+# everyday verbs that start a new step after "and" ("welcome them and lead them in")
+IMPERATIVE_VERBS = frozenset("""lead guide escort follow come go show give offer bring take make do turn look say tell ask
+wave nod wait stop move drive walk spin blink flash play beep glow face approach greet welcome thank apologise apologize
+bow shake sit stand lie raise lower point hold stay leave signal warn alert celebrate dance sigh pose watch listen
+pretend act express smile back reverse roll head return rotate glance tilt peek check thank congratulate wish
+cheer comfort reassure invite let answer reply respond acknowledge""".split())
+# a clause that waits for the person to leave ("as they leave", "once she walks off")
+LEAVING = re.compile(r"\b(?:as|when|once|after|while)\s+(?:they|he|she|the\s+\w+)\s+(?:(?:is|are)\s+|(?:has|have)\s+)?"
+                     r"(?:leav(?:e|es|ing)|left|go(?:es)?|going|gone|walk(?:s|ing|ed)?\s+(?:away|off)|head(?:s|ing)?\s+off|"
+                     r"depart(?:s|ing)?|set(?:s|ting)?\s+off)\b")
+# a clause that only says to stop or pause for a moment
+PAUSE = re.compile(r"(?:and\s+)?(?:stop|halt|pause|freeze|stop\s+there|come\s+to\s+a\s+stop)(?:\s+(?:for\s+)?"
+                   r"(?:a\s+(?:moment|second|beat)|briefly))?")
+# the instruction says someone is talking to the robot
+TALKING = re.compile(r"\b(?:talk(?:s|ing)?|chat(?:s|ting)?|tell(?:s|ing)\s+you|speak(?:s|ing)\s+to\s+you|"
+                     r"explain(?:s|ing)|teach(?:es|ing)\s+you|telling)\b", re.IGNORECASE)
+# phrasal verbs whose particle would name the wrong motif
+PHRASAL = [(r"\blet\s+(?:them|him|her|everyone|people|the\s+\w+)\s+know\b", "tell get attention"),
+           (r"\b(light|lights|glow|shine)\s+up\b", r"\1 glow"), (r"\bsettle\s+down\b", "settle"),
+           (r"\bcalm\s+down\b", "calm"), (r"\bsee\s+(?:them|him|her|\w+)\s+off\b", "say goodbye farewell"),
+           (r"\blook\s+away\b", "glance aside"), (r"\b(?:lower|drop|hang)\s+(?:your\s+)?head\b", "look down droop"),
+           (r"\b(?:raise|lift)\s+(?:your\s+)?head\b", "look up")]
+
+def clauses(instruction: str) -> list[tuple[str, bool]]:
+    """The instruction's clauses, in order, quoted words kept whole, each with whether its sentence asks for
+    an action (a sentence that opens by describing the situation does not)."""
+    protected = []
+
+    def keep(m: re.Match) -> str:
+        protected.append(m.group(0))
+        return f"QUOTED{len(protected) - 1}X"
+
+    text = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', keep, instruction)
+    # "Count down with sounds: three beeps, then a chime": a heading that the steps after its colon spell out
+    text = re.sub(r"(^|[.;!?]\s+)[^.;!?:]+:\s+(?=(?:\d|a\b|an\b|one\b|two\b|three\b|four\b|five\b|six\b|"
+                  r"some\b|several\b|first\b))", r"\1", text, flags=re.IGNORECASE)
+    # "You need to get past": an obligation is an order
+    text = re.sub(r"(^|[.;!?:]\s+)you\s+(?:need|have|must|should|ought|are\s+(?:asked|supposed))\s+(?:to\s+)?",
+                  lambda m: m.group(1), text, flags=re.IGNORECASE)
+    out = []
+    for sentence in SENTENCE.split(text):
+        parts = [p.strip(" ,.") for p in SPLIT.split(sentence) if p and p.strip(" ,.")]
+        if not parts:
+            continue
+        acting = imperative(parts[0])
+        out += [(re.sub(r"QUOTED(\d+)X", lambda m: protected[int(m.group(1))], p), acting) for p in parts]
+    return out
+
+
+def imperative(clause: str) -> bool:
+    return not DESCRIPTIVE.match(clause.strip().lower())
+
+
+def unquoted(text: str) -> str:
+    return re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', " ", text)
