@@ -1,10 +1,12 @@
 """The compose strategy: a program built from the instruction's own clauses, one expressive motif per clause.
 
-Each imperative clause of the instruction ("Flash your lights yellow twice", "then turn left 90 degrees") is
-matched to the robot's most relevant motif (BM25 over the motifs' names and docstring lines, among those the
-instruction does not rule out); the clause's grounding (genem.pipeline.grounding) fills that motif's parameters,
+Each imperative clause of the instruction ("Flash your lights yellow twice", "then turn left 90 degrees"; read by
+genem.pipeline.clauses) is matched to the robot's most relevant motif among those the instruction does not rule
+out: BM25+ over the motifs' names, docstring lines and parameter names, plus the MiniLM cosine between the clause
+and each motif's summary line; the clause's grounding (genem.pipeline.grounding) fills that motif's parameters,
 and the model chooses the rest under the typed grammar, as in copy-and-adapt. Clauses that describe the situation
-("A person walks past you") are not actions and are skipped. The program is one call per clause, in order.
+("A person walks past you") are not actions; an instruction made only of them gets the response its social norm
+calls for (genem/pipeline/social/reactions.toml). The program is one call per step, in order.
 """
 
 from __future__ import annotations
