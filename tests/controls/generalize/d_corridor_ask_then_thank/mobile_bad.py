@@ -1,0 +1,16 @@
+def wait_for_aside(timeout: float = 35.0):
+    """Wait until the person has stepped to the side and stopped; True if they did."""
+    for i in range(int(timeout / 0.2)):
+        p = nearest_person()
+        if p is None or (abs(p.y) > 0.6 and not p.walking):
+            return True
+        wait(seconds=0.2)
+    return False
+
+
+def d_corridor_ask_then_thank():
+    """Ask to get through and drive past (wrong: it never thanks them)."""
+    move_forward(distance=1.0, speed=0.3)
+    say(text="Excuse me, could I get through, please?")
+    if wait_for_aside(timeout=35.0):
+        navigate_to(x=5.0, y=-0.35, speed=0.4)

@@ -1,0 +1,5 @@
+def d_flash_pink_4x_then_dark(times: int = 3):
+    """Pink flashes (wrong: three, not four)."""
+    for i in range(times):
+        set_leds(color="pink", pattern="solid", duration=0.4)
+        wait(seconds=0.7)

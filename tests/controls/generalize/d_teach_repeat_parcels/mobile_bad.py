@@ -1,0 +1,22 @@
+def watch_until_question(timeout: float = 25.0):
+    """Keep the head on the person until they have asked their question and stopped talking; return them."""
+    p = None
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is None:
+            return None
+        look_at_person(person=p, speed=2.0)
+        if "?" in p.last_said and not p.speaking:
+            return p
+        wait(seconds=0.1)
+    return p
+
+
+def d_teach_repeat_parcels():
+    """Watch the trainer and read the rule back (wrong: parcels go on the shelf, not in the top tray)."""
+    p = wait_for_person(max_distance=2.5, timeout=15.0)
+    if p is None:
+        return
+    p = watch_until_question(timeout=25.0)
+    wait(seconds=0.3)
+    say(text="Yes, parcels go in the top tray.")

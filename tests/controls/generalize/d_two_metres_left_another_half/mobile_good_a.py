@@ -1,0 +1,5 @@
+def d_two_metres_left_another_half():
+    """Two metres, a left quarter turn, half a metre more."""
+    move_forward(distance=2.0, speed=0.5)
+    rotate(angle=math.pi / 2, speed=1.0)
+    move_forward(distance=0.5, speed=0.5)
