@@ -261,6 +261,9 @@ class Session:
         except StageFailed as e:
             rnd.stages[e.record.agent] = e.record
             rnd.error, rnd.error_kind = str(e), "llm"
+            partial = getattr(e, "candidate", None)
+            if partial is not None and not rnd.candidates:  # what the code stage tried before the answer failed
+                partial.ok, rnd.candidates, rnd.chosen = False, [partial], 0
         finally:
             end_stage()
         rnd.seconds = round(time.perf_counter() - started, 3)
@@ -461,8 +464,9 @@ class Session:
             except StageFailed as e:  # this candidate's answers were unusable; others may still work
                 if _backend_failed(e):
                     raise
-                cand, result = Candidate(index=i, example=task.example,
-                                         attempts=[CodeAttempt(code=None, stage=e.record)]), None
+                cand = getattr(e, "candidate", None) or Candidate(
+                    index=i, example=task.example, attempts=[CodeAttempt(code=None, stage=e.record)])
+                cand.ok, result = False, None
             cand.assembled, cand.composed = assembled, kind == "composed"
             cand.critique = critique(result, wanted, grounding, clause_skills)
             rnd.candidates.append(cand)
@@ -477,8 +481,8 @@ class Session:
         if asked:
             rnd.stages[asked[-1].agent] = asked[-1]
         on_stage("code", rnd)
-        if not chosen.ok:
-            last = chosen.attempts[-1] if chosen.attempts else None
+        if not chosen.ok:  # the reasons of the last attempt that had any (a later answer may have been unusable)
+            last = next((a for a in reversed(chosen.attempts) if a.errors), None)
             rnd.error_kind = "code"
             rnd.error = "no candidate program passed the checks" + (
                 f": {'; '.join(str(e) for e in last.errors)}" if last and last.errors else "")
@@ -555,6 +559,7 @@ class Session:
             except StageFailed as e:
                 cand.attempts.append(CodeAttempt(code=None, stage=e.record))
                 if task.fallbacks is None:
+                    e.candidate = cand  # the attempts so far (a rejected one and its reasons) stay in the record
                     raise
                 break
             result = self._try(cand, task, value, stage, scenario, refused)
