@@ -104,10 +104,13 @@ def test_a_500_term_sum_is_a_valid_program():
 
 def test_text_a_program_may_print_stays_small():
     ok = ('def show():\n    """S."""\n    a = [1, 2, 3]\n    say(text=f"{a} {1.5:>6.2f} %s %5.1f" % ("x", 2.0))\n'
-          '    say(text=str(round(2.345, 2)) + str(sum([1, 2], 3)))\n')
+          '    say(text=str(round(2.345, 2)) + str(sum([1, 2], 3)))\n'
+          '    b = [i * 0.5 for i in range(1000) for j in range(20)]\n'
+          '    d = {"a": 1, (1, 2): 2}\n'
+          '    say(text=str(min(b)) + str(max(b)) + str(b == b) + str(d[(1, 2)]) + str(len(b)))\n')
     result = run_program(ok, "mobile", "empty")
     assert result.ok, result.error
-    assert [c["args"]["text"] for c in result.trace] == ["[1, 2, 3]   1.50 x   2.0", "2.356"]
+    assert [c["args"]["text"] for c in result.trace] == ["[1, 2, 3]   1.50 x   2.0", "2.356", "0.0499.5True220000"]
 
 
 @pytest.mark.parametrize("name, exit_code", [("budget_while_never_breaks", 1), ("hook_replace_binop", 2),

@@ -28,6 +28,7 @@ from genem.sim.simulator import PersonView
 FILENAME = "<behaviour>"
 MAX_SEQUENCE = 10_000
 MAX_COMPARED = 100_000  # items looked at when comparing or hashing one nested value
+MAX_ERROR_TEXT = 300
 MAX_INT_BITS = 4_096
 
 
@@ -70,28 +71,29 @@ _PERCENT_SPEC = re.compile(r"%(?:\([^)]*\))?[-+ #0]*(\*|\d+)?(?:\.(\*|\d*))?[hlL
 MAX_ROUND_DIGITS = 100
 
 
-def _size_over(value: Any, limit: int) -> bool:
-    """Whether ``value``'s text (its str/repr) would be longer than ``limit``: the items of nested lists, tuples
-    and dicts are counted as many times as they are shared, without building the text (a list of a list of a
-    list repeated a thousand times each is a billion items to print, but only three lists in memory)."""
+def _size_over(value: Any, limit: int, text: bool = True) -> bool:
+    """Whether ``value`` is more than ``limit`` units of work for C: the characters of its str/repr (``text``), or
+    the items a comparison or hash looks at. The items of nested lists, tuples and dicts are counted as many times
+    as they are shared, without building anything (a list of a list of a list repeated a thousand times each is a
+    billion items to print or compare, but only three lists in memory); the walk stops as soon as it is over."""
     stack, total = [value], 0
     while stack:
         item = stack.pop()
         if isinstance(item, str):
-            total += len(item) + 2
+            total += len(item) + 2 if text else 1 + len(item) // 16
         elif isinstance(item, (list, tuple)):
-            total += 2 + len(item)
+            total += 2 + len(item) if text else 1
             if total <= limit:
                 stack.extend(item)
         elif isinstance(item, dict):
-            total += 2 + 2 * len(item)
+            total += 2 + 2 * len(item) if text else 1
             if total <= limit:
                 stack.extend(item.keys())
                 stack.extend(item.values())
         elif isinstance(item, int) and not isinstance(item, bool):
-            total += item.bit_length() // 3 + 1
+            total += item.bit_length() // 3 + 1 if text else 1
         else:
-            total += 8
+            total += 8 if text else 1
         if total > limit:
             return True
     return False
@@ -272,7 +274,7 @@ class Sandbox:
     @staticmethod
     def _sized(value: Any) -> Any:
         """``value``, if comparing or hashing it is not a huge amount of work (nested, shared lists and tuples)."""
-        if isinstance(value, (list, tuple, dict)) and _size_over(value, MAX_COMPARED):
+        if isinstance(value, (list, tuple, dict)) and _size_over(value, MAX_COMPARED, text=False):
             raise _stop("huge-loop", f"comparing or looking up this {type(value).__name__} means looking at more "
                                      f"than {MAX_COMPARED} items")
         return value
@@ -436,7 +438,10 @@ def runtime_error(exc: BaseException) -> ProgramError:
     if isinstance(exc, AttributeError) and isinstance(getattr(exc, "obj", None), type(None)):
         return ProgramError(code="none-value", line=line,
                             message="used a Person field on None: check that a person was found (`if person:`)")
-    return ProgramError(code="runtime-error", line=line, message=f"{type(exc).__name__}: {exc}")
+    text = " ".join(str(exc).split())  # one line, and short (a KeyError repeats its whole key)
+    if len(text) > MAX_ERROR_TEXT:
+        text = text[:MAX_ERROR_TEXT - 3] + "..."
+    return ProgramError(code="runtime-error", line=line, message=f"{type(exc).__name__}: {text}")
 
 
 __all__ = ["Limits", "Sandbox", "runtime_error", "wall_clock", "PersonView"]
