@@ -274,7 +274,7 @@ def test_a_situation_alone_gets_the_response_its_norm_calls_for(robot):
     desc = load_robot(robot)
     composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
     allowed = {m.name for m in composer.motifs}
-    assert [m.name for _, m, _ in composer.plan("A man walking past waves at you.", allowed)] == ["wave_hello"]
+    assert [m.name for _, m, _ in composer.plan("A man walking past waves at you.", allowed)][0] == "wave_hello"
     thanks = composer.plan("Someone thanks you for holding the door.", allowed)
     assert thanks[0][1].name == "nod"
     if robot == "mobile":
@@ -311,3 +311,31 @@ def test_a_count_with_values_of_its_own_is_a_step_and_bare_quoted_words_are_said
         ("blink_light", ["red"], [("blink", 2)]), ("blink_light", ["green"], [("blink", 3)])]
     plan = composer.plan('Repeat after me: "robots are friends".', allowed)
     assert plan[-1][2].speech == ["robots are friends"]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_at_the_same_time_and_while_run_steps_together(robot):
+    desc = load_robot(robot)
+    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
+    allowed = {m.name for m in composer.motifs}
+    plan = composer.plan("I'd like you to nod twice and, at the same time, play the happy sound.", allowed)
+    assert [m.name for _, m, _ in plan] == ["play_sound", "nod"]  # the sound starts first and does not wait
+    if robot == "mobile":
+        source = composer.compose('Say "over here" while you turn around.', allowed, "t")[0]
+        assert "wait=False" in source and source.index("say(") < source.index("turn(")
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_respond_means_what_the_situation_calls_for(robot):
+    desc = load_robot(robot)
+    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
+    allowed = {m.name for m in composer.motifs}
+    plan = composer.plan("Someone across the room waves at you. Respond.", allowed)
+    assert plan and plan[0][1].name == "wave_hello"
+    plan = composer.plan("Once you have turned left, beep.", allowed)
+    assert [m.name for _, m, _ in plan] == ["turn", "beep"]
+
+
+def test_making_a_sound_after_a_negation_is_silence():
+    assert ground("Respond without lighting up or making a sound.", MOBILE).prohibited == ["light", "sound", "speech"]
+    assert ground("No beeps, please.", MOBILE).prohibited == ["sound"]

@@ -7,6 +7,7 @@ import re
 
 # a clause that starts like this describes the situation rather than asking for an action
 DESCRIPTIVE = re.compile(r"^(?:a|an|the|someone|somebody|some|they|he|she|it|there|this|that|these|those|your|my|"
+                         r"we|we're|we've|i|i'm|here's|there's|it's|"
                          r"(?:two|three|four|several|many|a\s+couple\s+of|both|one\s+of)\s+(?:the\s+)?(?:\w+\s+)?"
                          r"(?:people|persons|men|women|children|kids|visitors|guests|friends|students|colleagues|"
                          r"customers|them|us)|"
@@ -42,6 +43,14 @@ cheer comfort reassure invite let answer reply respond acknowledge""".split())
 LEAVING = re.compile(r"\b(?:as|when|once|after|while)\s+(?:they|he|she|the\s+\w+)\s+(?:(?:is|are)\s+|(?:has|have)\s+)?"
                      r"(?:leav(?:e|es|ing)|left|go(?:es)?|going|gone|walk(?:s|ing|ed)?\s+(?:away|off)|head(?:s|ing)?\s+off|"
                      r"depart(?:s|ing)?|set(?:s|ting)?\s+off)\b")
+# a clause that says the robot passes someone ("as you go past"): it gets past them first
+PASSING = re.compile(r"\b(?:as|when|while|once)\s+you\s+(?:go|get|walk|drive|move|squeeze|head|pass)(?:\s+(?:past|by|"
+                     r"through))?(?:\s+(?:them|him|her))?\b")
+# a clause that only says that the next one happens at the same time as the one before
+SAME_TIME = re.compile(r"(?:and\s+)?(?:at\s+the\s+same\s+time|simultaneously|meanwhile|all\s+the\s+while)(?:\s+as\s+well)?")
+# a clause that asks for a response without saying which ("respond", "react to them", "answer them")
+RESPOND = re.compile(r"(?:\w+ly\s+)?(?:respond|react|reply|answer|acknowledge|reciprocate|return\s+the\s+gesture)\b"
+                     r"(?:\s+(?:to\s+)?(?:them|him|her|it|this|that|the\s+\w+))?(?!\s+(?:with|by|saying)\b)")
 # a clause that only says to stop or pause for a moment
 PAUSE = re.compile(r"(?:and\s+)?(?:stop|halt|pause|freeze|stop\s+there|come\s+to\s+a\s+stop)(?:\s+(?:for\s+)?"
                    r"(?:a\s+(?:moment|second|beat)|briefly))?")
@@ -53,7 +62,9 @@ PHRASAL = [(r"\blet\s+(?:them|him|her|everyone|people|the\s+\w+)\s+know\b", "tel
            (r"\b(light|lights|glow|shine)\s+up\b", r"\1 glow"), (r"\bsettle\s+down\b", "settle"),
            (r"\bcalm\s+down\b", "calm"), (r"\bsee\s+(?:them|him|her|\w+)\s+off\b", "say goodbye farewell"),
            (r"\blook\s+away\b", "glance aside"), (r"\b(?:lower|drop|hang)\s+(?:your\s+)?head\b", "look down droop"),
-           (r"\b(?:raise|lift)\s+(?:your\s+)?head\b", "look up")]
+           (r"\b(?:raise|lift)\s+(?:your\s+)?head\b", "look up"),
+           (r"\b(?:go|come|walk|drive|head|move|roll)\s+(?:over\s+|up\s+)?to\s+(?:them|him|her|the\s+(?:\w+\s+)?"
+            r"(?:person|man|woman|child|visitor|guest|people))\b", "approach the person")]
 
 def clauses(instruction: str) -> list[tuple[str, bool]]:
     """The instruction's clauses, in order, quoted words kept whole, each with whether its sentence asks for
@@ -71,13 +82,22 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
     # "You need to get past": an obligation is an order
     text = re.sub(r"(^|[.;!?:]\s+)you\s+(?:need|have|must|should|ought|are\s+(?:asked|supposed))\s+(?:to\s+)?",
                   lambda m: m.group(1), text, flags=re.IGNORECASE)
+    # "I'd like you to nod", "Could you please nod?", "Please nod": a polite request is an order too
+    text = re.sub(r"(^|[.;!?:]\s+)(?:(?:i'd|i\s+would)\s+like\s+you\s+to|i\s+want\s+you\s+to|(?:could|can|would|will)"
+                  r"\s+you(?:\s+please)?|please)\s+", lambda m: m.group(1), text, flags=re.IGNORECASE)
     out = []
     for sentence in SENTENCE.split(text):
         parts = [p.strip(" ,.") for p in SPLIT.split(sentence) if p and p.strip(" ,.")]
         if not parts:
             continue
-        acting = imperative(parts[0])
-        out += [(re.sub(r"QUOTED(\d+)X", lambda m: protected[int(m.group(1))], p), acting) for p in parts]
+        # "When they ask, repeat it back": a sentence that opens with a time clause asks for its main clause
+        opening = bool(re.match(r"(?:when|whenever|once|after|as\s+soon\s+as|before|until|if)\b", parts[0].lower()))
+        mine = re.match(r"(?:once|after|as\s+soon\s+as)\s+you(?:'ve|\s+have)?\s+", parts[0], re.IGNORECASE)
+        if opening and mine and len(parts) > 1:  # "Once you have turned left, beep": the robot's own first step
+            parts[0], opening = parts[0][mine.end():], False
+        acting = imperative(parts[1]) if opening and len(parts) > 1 else imperative(parts[0])
+        out += [(re.sub(r"QUOTED(\d+)X", lambda m: protected[int(m.group(1))], p), acting and not (opening and i == 0))
+                for i, p in enumerate(parts)]
     return out
 
 

@@ -15,8 +15,8 @@ import ast
 import re
 from functools import cache
 
-from genem.pipeline.clauses import (CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, PAUSE,
-                                    PHRASAL, TALKING, clauses, imperative, unquoted)
+from genem.pipeline.clauses import (CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, PASSING,
+                                    PAUSE, PHRASAL, RESPOND, SAME_TIME, TALKING, clauses, imperative, unquoted)
 from genem.pipeline.grounding import Grounding, bind, ground
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import SOUNDS
@@ -106,6 +106,7 @@ class Composer:
 
         verbs = sorted({m.name.split("_")[0] for m in self.motifs if len(m.name.split("_")[0]) > 2}
                        | {w for w in ACTIONS if not w.endswith(("s", "ing"))} | IMPERATIVE_VERBS)
+        self._verbs = frozenset(verbs)
         # "two beeps and one long blink": so does an "and" before a counted action
         counted = "|".join(sorted({w for w in ACTIONS if len(w) > 2}))
         self._and_verb = re.compile(rf"\s+and\s+(?=(?:{'|'.join(verbs)})\b|(?:one|two|three|four|five|a|an|\d+)\s+"
@@ -116,6 +117,9 @@ class Composer:
             return None
         g = g or ground(clause, self.robot)
         q = query(clause, g)
+        if g.speech and not any(s.group == "speech" for s in self.robot.skills) and re.match(
+                r"(?:\w+ly\s+)?(?:ask|request|tell|call)\b", clause.strip().lower()):
+            q += " get attention"  # a request without a voice: catch their eye
         raw = [a + CAPABILITY_WEIGHT * b for a, b in zip(self.index.scores(q, ignore=("not",)),
                                                          self.capability_index.scores(q, ignore=("not",)))]
         # a clause that says a motif's name outright ("nod slowly", "look around") means that motif
@@ -143,17 +147,26 @@ class Composer:
         verb = ""
         light = self._light_skill(allowed)
         said = ground(instruction, self.robot).speech
+        alongside = False
         parts = [(part, acting) for clause, acting in clauses(instruction)
                  for part in (self._and_verb.split(clause) if self._and_verb else [clause])]
         for clause, acting in parts:
             if not acting:
                 continue
             low = clause.lower()
+            if SAME_TIME.fullmatch(low):  # "nod twice and, at the same time, play the happy sound"
+                alongside = True
+                continue
             concurrent = bool(CONCURRENT.match(low))
             during = low.startswith("while ")
             if during:
                 clause, low = clause[6:].strip(), low[6:].strip()
             g = ground(clause, self.robot)
+            acting_too = (during or alongside) and bool(steps) and self._own_action(low)
+            alongside = False
+            if acting_too:  # "say 'hi' while you turn around": two steps at once, the one that can go on alone first
+                self._alongside(steps, clause, g, allowed)
+                continue
             if concurrent and g.colours and light is not None and "light" not in g.prohibited:
                 if steps and not any(p.name == "color" for p in steps[-1][1].params):
                     steps.insert(len(steps) - 1, (clause, light, g))
@@ -198,6 +211,17 @@ class Composer:
                 motif = self._motif("hold_still")
                 steps.append((clause, motif, g))
                 continue
+            if RESPOND.match(low):  # "Someone waves at you. Respond without a sound.": what the norm calls for
+                reaction = self.react(instruction, allowed)
+                if reaction:
+                    steps += [step for step in reaction if all(step[1].name != m.name for _, m, _ in steps)]
+                    continue
+            passing = PASSING.search(low)
+            if passing and "get_past" in allowed:  # "thank them as you go past": get past, then the step
+                steps.append((passing.group(0), self._motif("get_past"), Grounding()))
+                clause = (clause[:passing.start()] + clause[passing.end():]).strip(" ,")
+                low = clause.lower()
+                g = ground(clause, self.robot)
             leaving = LEAVING.search(low)
             if leaving and "wait_until_leaving" in allowed:  # "see them off as they leave": once they set off
                 steps.append((leaving.group(0), self._motif("wait_until_leaving"), Grounding()))
@@ -223,6 +247,31 @@ class Composer:
                 if motif is not None and all(m.name != motif.name for _, m, _ in steps):
                     steps.append((part, motif, g))
         return steps
+
+    def _own_action(self, low: str) -> bool:
+        """The clause names an action of its own ("you turn around", "play the happy sound")."""
+        words = re.sub(r"^(?:you\s+|to\s+)", "", low).split()
+        return bool(words) and words[0] in self._verbs
+
+    def _alongside(self, steps: list, clause: str, g: Grounding, allowed: set[str]) -> None:
+        """Add ``clause`` to run at the same time as the last step: words, a sound or a colour start first without
+        waiting (say(wait=False), play_sound, the light); a motion beside words already planned goes after them,
+        the words no longer waited for; otherwise one after the other."""
+        own = {s.name: s for s in self.robot.skills if s.name in allowed}
+        quick = ("say" if g.speech and "say" in own else "play_sound" if g.sounds and "play_sound" in own
+                 else None)
+        if quick is None and g.colours and self._light_skill(allowed) is not None:
+            quick = self._light_skill(allowed).name
+        if quick is not None:
+            steps.insert(len(steps) - 1, (clause, own[quick], g.model_copy(update={"alongside": True})))
+            return
+        last_clause, last_motif, last_g = steps[-1]
+        motif = self.pick(re.sub(r"^you\s+", "", clause), allowed, g)
+        if motif is None:
+            return
+        if last_g.speech and "say" in own:
+            steps[-1] = (last_clause, own["say"], last_g.model_copy(update={"alongside": True}))
+        steps.append((clause, motif, g))
 
     def _motif(self, name: str) -> Skill:
         return next(m for m in self.motifs if m.name == name)
@@ -271,7 +320,10 @@ class Composer:
                 types[key] = {"float": "float", "int": "int", "bool": "bool"}.get(p.type, "str")
                 if p.choices:
                     choices[key] = list(p.choices)
-            call = f"{motif.name}({', '.join(f'{p}={k}' for p, k in keys.items())})"
+            args = [f"{p}={k}" for p, k in keys.items()]
+            if g.alongside and any(p.name == "wait" for p in motif.params):
+                args.append("wait=False")  # it goes on while the next step runs
+            call = f"{motif.name}({', '.join(args)})"
             step_defaults = {k: defaults[k] for k in keys.values()}
             fixed, narrowed, _ = bind(g, ast.parse(call), step_defaults, {k: choices[k] for k in keys.values()
                                                                           if k in choices}, SOUNDS)

@@ -42,7 +42,8 @@ GROUP_OF = {"speak": ["speech"], "speaking": ["speech"], "talk": ["speech"], "ta
             "noise": ["sound"], "noises": ["sound"], "chime": ["sound"], "audio": ["sound"],
             "light": ["light"], "lights": ["light"], "led": ["light"], "leds": ["light"], "lamp": ["light"],
             "glow": ["light"], "head": ["head"], "body": ["body"], "wheels": ["base"], "drive": ["base"],
-            "base": ["base"], "legs": ["base"], "feet": ["base"], "move": ["base"], "moving": ["base"],
+            "lighting": ["light"], "lit": ["light"], "flashing": ["light"], "blinking": ["light"],
+            "glowing": ["light"], "base": ["base"], "legs": ["base"], "feet": ["base"], "move": ["base"], "moving": ["base"],
             "moves": ["base"], "budge": ["base"], "drives": ["base"], "walks": ["base"], "leave": ["base"],
             "driving": ["base"], "walk": ["base"], "walking": ["base"], "ask": ["speech"], "asking": ["speech"],
             "call": ["speech"], "calling": ["speech"], "shout": ["speech"], "shouting": ["speech"],
@@ -57,7 +58,8 @@ PARTS = {"head", "body", "base", "wheels", "legs", "feet", "light", "lights", "l
 MOVE_VERBS = {"move", "moving", "moves", "budge"}
 STAY_PUT = re.compile(r"\b(?:stay|remain|staying|remaining)\s+(?:where\s+you\s+are|put|in\s+(?:your\s+)?place|"
                       r"on\s+the\s+spot|right\s+there|right\s+here)\b")
-SILENT = re.compile(r"\b(?:silent(?:ly)?|quiet(?:ly)?|in silence|without a (?:sound|word))\b")
+SILENT = re.compile(r"\b(?:silent(?:ly)?|quiet(?:ly)?|in silence|without (?:making )?(?:a|any) (?:sound|word|noise)s?|"
+                    r"making no (?:sound|noise)s?)\b")
 STILL = re.compile(r"\b(?:stand|stay|keep|remain|hold|standing|staying|keeping|remaining)\s+(?:\w+\s+){0,2}?"
                    r"(perfectly|completely|totally)?\s*still\b")
 
@@ -75,6 +77,7 @@ class Grounding(BaseModel):
     sounds: list[str] = Field(default_factory=list)  # the robot's sound names mentioned
     brightness: list[float] = Field(default_factory=list)  # "half brightness", "at 30% brightness", "dimly"
     prohibited: list[str] = Field(default_factory=list)  # capability groups ruled out
+    alongside: bool = Field(default=False, exclude=True)  # (a composed step) it starts without waiting, the next step running at once
 
     def empty(self) -> bool:
         return not any(self.model_dump().values())
@@ -305,12 +308,12 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
 
 def _prohibited(t: str) -> set[str]:
     out: set[str] = set()
-    words = re.findall(r"[a-z]+(?:'t)?|[.,;!?]", t)
+    words = re.findall(r"[a-z]+(?:'t)?|[.,;:!?]", t)
     for i, w in enumerate(words):
         if w in NEGATIONS or (w == "t" and i and words[i - 1] in ("don", "can", "won")):
             scope = []
-            for v in words[i + 1:i + 6]:
-                if v in ("then", "but", "so", "while", ".", ",", ";", "!", "?") or (v == "instead" and w != "instead"):
+            for v in words[i + 1:i + 8]:
+                if v in ("then", "but", "so", "while", ".", ",", ";", ":", "!", "?") or (v == "instead" and w != "instead"):
                     break
                 scope.append(v)
             named = {g for v in scope if v in PARTS for g in GROUP_OF[v]}
@@ -319,8 +322,9 @@ def _prohibited(t: str) -> set[str]:
                 if v in MOVE_VERBS and named:  # "don't move your head": the part named, not the base
                     continue
                 out.update(groups)
-    if SILENT.search(t):
-        out.update(["speech", "sound"])
+    if SILENT.search(t) or re.search(r"\b(?:without|no|not|never|don't|can't|cannot)\b[^.;:!?]{0,40}\bmak(?:e|ing)\s+"
+                                     r"(?:a\s+|any\s+)?(?:sound|noise)s?\b", t):
+        out.update(["speech", "sound"])  # "without lighting up or making a sound": silent
     for m in STILL.finditer(t):
         part = {g for w in re.findall(r"[a-z]+", m.group(0)) if w in PARTS for g in GROUP_OF[w]}
         if part:  # "keep your head still"

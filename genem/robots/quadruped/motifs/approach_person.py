@@ -1,5 +1,5 @@
 def approach_person(distance: float = 1.0, speed: float = 0.5):
-    """Approach person: walk up to the nearest person and stop facing them at a given polite distance.
+    """Approach person: go (walk) up to the nearest person and stop facing them at a given polite distance.
 
     distance: 0.6..3.0 m
     speed: 0.1..1.0 m/s
