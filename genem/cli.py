@@ -1021,5 +1021,47 @@ def _report(result, files: dict[str, Path], as_json: bool) -> None:
         out_console.print(f"  {_t(path)}", highlight=False)
 
 
+@app.command()
+def studio(
+    host: str = typer.Option("127.0.0.1", "--host", help="Address to listen on; any but a loopback one needs a "
+                             "token (--token, GENEM_STUDIO_TOKEN, or one is generated and printed)."),
+    port: int = typer.Option(8765, "--port", help="Port to listen on."),
+    library: Optional[Path] = LIBRARY_OPTION,
+    workspace: Optional[Path] = typer.Option(None, "--workspace", help="Folder of the studio's behaviour folders "
+                                             "(default: GENEM_HOME or the user data folder, /studio)."),
+    token: Optional[str] = typer.Option(None, "--token", envvar="GENEM_STUDIO_TOKEN", help="Require this token "
+                                        "on every request (on a loopback address too)."),
+    replay_dir: Optional[Path] = typer.Option(None, "--replay-dir", help="Folder of recorded transcripts the "
+                                              "replay backend may play."),
+) -> None:
+    """GenEM Studio: instruct, watch in 3D, shape with sliders and feedback, keep skills, in the browser."""
+    from genem.skills import default_home
+    from genem.studio.server import create_app, is_loopback, make_server, new_token
+
+    _config()
+    if not 0 < port < 65536:
+        fail(f"--port must be from 1 to 65535, not {port}")
+    if replay_dir is not None and not replay_dir.is_dir():
+        fail(f"--replay-dir {replay_dir} is not a folder")
+    loopback = is_loopback(host)
+    if not loopback and not token:
+        token = new_token()
+    folder = workspace or (library if library is not None else default_home()) / "studio"
+    try:
+        app_ = create_app(folder, library, token=token, loopback_only=loopback, replay_dir=replay_dir)
+    except OSError as e:
+        fail(f"cannot use the workspace {folder}: {e}")
+    shown = f"[{host}]" if ":" in host else host
+    address = f"http://{shown}:{port}/" + (f"?token={token}" if token else "")
+    out_console.print(f"GenEM Studio on {address}", highlight=False, soft_wrap=True)
+    out_console.print(f"  behaviour folders: {_t(folder)}", highlight=False)
+    if not loopback:
+        out_console.print(f"  listening on {host}: every request needs the token", highlight=False)
+    try:
+        make_server(app_, host, port).run()
+    except OSError as e:
+        fail(f"cannot listen on {host}:{port}: {e}")
+
+
 if __name__ == "__main__":
     main()
