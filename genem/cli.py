@@ -1028,7 +1028,7 @@ def studio(
     port: int = typer.Option(8765, "--port", help="Port to listen on."),
     library: Optional[Path] = LIBRARY_OPTION,
     workspace: Optional[Path] = typer.Option(None, "--workspace", help="Folder of the studio's behaviour folders "
-                                             "(default: GENEM_HOME or the user data folder, /studio)."),
+                                             "(default: studio/ in the library's folder)."),
     token: Optional[str] = typer.Option(None, "--token", envvar="GENEM_STUDIO_TOKEN", help="Require this token "
                                         "on every request (on a loopback address too)."),
     replay_dir: Optional[Path] = typer.Option(None, "--replay-dir", help="Folder of recorded transcripts the "

@@ -458,6 +458,10 @@ def create_app(workspace: str | Path, library: str | Path | None = None, *, toke
             out["run"] = run_view(behaviour.result, behaviour.code)
         return out
 
+    def answer(data: dict) -> JSONResponse:
+        """Encoded as it is: FastAPI's encoder would walk every number of the poses (tens of ms)."""
+        return JSONResponse(data)
+
     # --- the page ---------------------------------------------------------------------------------------
 
     @app.get("/", include_in_schema=False)
@@ -532,7 +536,7 @@ def create_app(workspace: str | Path, library: str | Path | None = None, *, toke
 
     @app.get("/api/behaviours/{bid}")
     def behaviour(bid: str, run: bool = True):
-        return view(check_id(bid), with_run=run)
+        return answer(view(check_id(bid), with_run=run))
 
     @app.post("/api/behaviours/{bid}/tune")
     def tune(bid: str, body: TuneBody):
@@ -551,8 +555,8 @@ def create_app(workspace: str | Path, library: str | Path | None = None, *, toke
                 fail(409, str(e))
             simulated = time.perf_counter() - started
             run = run_view(result, code)
-            return {"preview": True, "run": run, "simulate_seconds": round(simulated, 4),
-                    "seconds": round(time.perf_counter() - started, 4)}
+            return JSONResponse({"preview": True, "run": run, "simulate_seconds": round(simulated, 4),
+                                 "seconds": round(time.perf_counter() - started, 4)})
         with ws.lock(bid):
             try:
                 behaviour, _ = ws.load(bid, studio.library(), absorb_edits=True)
@@ -564,7 +568,7 @@ def create_app(workspace: str | Path, library: str | Path | None = None, *, toke
             except BehaviourError as e:
                 fail(409, str(e))
             ws.save(bid, behaviour)
-            return view(bid, behaviour)
+            return answer(view(bid, behaviour))
 
     @app.post("/api/behaviours/{bid}/undo")
     def undo(bid: str):
@@ -579,7 +583,8 @@ def create_app(workspace: str | Path, library: str | Path | None = None, *, toke
             except BehaviourError as e:
                 fail(409, str(e))
             ws.save(bid, behaviour)
-            return dict(view(bid, behaviour), undid={"index": taken.index, "kind": taken.kind, "text": taken.text})
+            return answer(dict(view(bid, behaviour), undid={"index": taken.index, "kind": taken.kind,
+                                                            "text": taken.text}))
 
     @app.post("/api/behaviours/{bid}/edit")
     def edit(bid: str, body: EditBody):
@@ -595,7 +600,7 @@ def create_app(workspace: str | Path, library: str | Path | None = None, *, toke
             except BehaviourError as e:
                 fail(409, str(e))
             ws.save(bid, behaviour)
-            return view(bid, behaviour)
+            return answer(view(bid, behaviour))
 
     @app.post("/api/behaviours/{bid}/feedback")
     def feedback(bid: str, body: FeedbackBody):
@@ -710,8 +715,8 @@ def create_app(workspace: str | Path, library: str | Path | None = None, *, toke
         result = run_program(oracle_source(rec.robot, oracle), rec.robot, rec.scenario or "empty", name=oracle)
         channels = [c for c in result.trajectory.channel_names if not c.startswith("light_")]
         distance = dtw(behaviour.result.trajectory, result.trajectory, channels)
-        return {"oracle": oracle, "dtw": distance if distance != float("inf") else None, "channels": channels,
-                "run": run_view(result)}
+        return JSONResponse({"oracle": oracle, "dtw": distance if distance != float("inf") else None,
+                             "channels": channels, "run": run_view(result)})
 
     # --- the library -------------------------------------------------------------------------------------
 

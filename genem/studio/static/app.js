@@ -503,9 +503,12 @@ async function previewParam(name, value) {
     pv.inFlight = true;
     try {
       const r = await api("POST", `api/behaviours/${S.behaviour.id}/tune`, { params, commit: false });
+      const answered = performance.now();
       showRun(r.run, { keepTime: true });
+      const drawn = performance.now();
       await new Promise((resolve) => requestAnimationFrame(resolve));  // the new frame is on the screen
-      S.lastLatency = { ms: performance.now() - started, server_ms: r.seconds * 1000, params };
+      S.lastLatency = { ms: performance.now() - started, request_ms: answered - started, draw_ms: drawn - answered,
+                        server_ms: r.seconds * 1000, simulate_ms: r.simulate_seconds * 1000, params };
       $("latency").textContent = `re-simulated in ${Math.round(S.lastLatency.ms)} ms`;
     } catch (err) {
       status(err.message, true);

@@ -117,7 +117,7 @@ export class View3D {
     const rebuilt = this.setGeometry(geometry);
     this.frames = frames;
     if (rebuilt || !keepCamera) this.frameCamera();
-    this.setFrame(Math.min(this.frame, frames.t.length - 1));
+    this.setFrame(Math.min(this.frame, frames.t.length - 1), false);  // the caller's setTime draws it
   }
 
   frameCamera() {
@@ -162,7 +162,7 @@ export class View3D {
     this.setFrame(Math.round(t * this.frames.fps));
   }
 
-  setFrame(i) {
+  setFrame(i, draw = true) {
     const f = this.frames;
     if (!f) return;
     i = Math.max(0, Math.min(f.t.length - 1, i | 0));
@@ -179,7 +179,7 @@ export class View3D {
       m.color.setRGB(r, g, b, THREE.SRGBColorSpace);
       m.emissive.setRGB(r, g, b, THREE.SRGBColorSpace).multiplyScalar(0.8);
     }
-    this.render();
+    if (draw) this.render();
   }
 
   /** For tests and the benchmark: a body's world position now. */
