@@ -339,3 +339,13 @@ def test_respond_means_what_the_situation_calls_for(robot):
 def test_making_a_sound_after_a_negation_is_silence():
     assert ground("Respond without lighting up or making a sound.", MOBILE).prohibited == ["light", "sound", "speech"]
     assert ground("No beeps, please.", MOBILE).prohibited == ["sound"]
+
+
+def test_reported_words_are_not_what_the_robot_does():
+    assert ground("Tell them to leave the package by the door.", MOBILE).speech == [
+        "Please leave the package by the door."]
+    quad = load_robot("quadruped")
+    composer = Composer(quad, motif_skills("quadruped"), learned_uses(motif_code("quadruped"), quad))
+    allowed = {m.name for m in composer.motifs}
+    plan = composer.plan("A courier stops in front of you. Tell them to leave the package by the door.", allowed)
+    assert "leave" not in [m.name for _, m, _ in plan]

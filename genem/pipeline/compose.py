@@ -17,7 +17,7 @@ from functools import cache
 
 from genem.pipeline.clauses import (CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, PASSING,
                                     PAUSE, PHRASAL, RESPOND, SAME_TIME, TALKING, clauses, imperative, unquoted)
-from genem.pipeline.grounding import Grounding, bind, ground
+from genem.pipeline.grounding import REPORTED, Grounding, bind, ground
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import SOUNDS
 from genem.robots.description import RobotDescription, Skill
@@ -45,6 +45,9 @@ def query(clause: str, g: Grounding | None = None) -> str:
     extra = []
     if g.speech and q == clause:  # words to say, reported rather than quoted ("wish them a happy birthday")
         extra.append("say text")
+        reported = REPORTED.search(clause)
+        if reported:  # "tell them to leave the package": the words are not what the robot does
+            q = clause[:reported.start("words")]
     if g.colours:
         extra.append("color light")
     if g.counts:
@@ -128,6 +131,9 @@ class Composer:
                for r, m in zip(raw, self.motifs)]
         if self.encoder is not None:
             plain = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d', "something", clause)
+            reported = REPORTED.search(plain) if g.speech else None
+            if reported:  # "tell them to leave the package": meant is telling, not leaving
+                plain = plain[:reported.start("words")] + "something"
             cos = self.vectors @ self.encoder.encode([plain])[0]
             raw = [r + SEM_WEIGHT * max(0.0, float(c) - SEM_FLOOR) for r, c in zip(raw, cos)]
         kinds = _stated_kinds(g)

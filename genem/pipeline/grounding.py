@@ -142,7 +142,7 @@ def _speech(text: str) -> list[str]:
                 words = ""  # "ask them whether...": no words to say as written
             about = (m.group("about") or "").strip().lower() == "about"
             if len(words.split()) >= (1 if about else 2):
-                said = _as_said(words, asking=asking)
+                said = _as_said(words, asking=asking, reminding=(m.group("verb") or "").lower() == "remind")
                 out.append(f"Let me tell you about {said[0].lower()}{said[1:]}" if about else said)
     if not out:  # speech acts named, not quoted: "wish them a happy birthday", "say goodbye", "apologise"
         for pattern, words in SPEECH_ACTS:
@@ -180,14 +180,14 @@ _VIEWPOINT = [(r"\byou\s+are\b", "I am"), (r"\byou're\b", "I'm"), (r"\byou'll\b"
               (r"\bthey\b", "you"), (r"\bthem\b", "you")]
 
 
-def _as_said(words: str, asking: bool = False) -> str:
+def _as_said(words: str, asking: bool = False, reminding: bool = False) -> str:
     """Reported words as the robot would say them: from the listener's point of view, a request as a question."""
     said = words.strip()
     for i, (p, _) in enumerate(_VIEWPOINT):  # placeholders first, so a swapped word is not swapped back
         said = re.sub(p, f"\x00{i}\x00", said, flags=re.IGNORECASE)
     said = re.sub("\x00(\\d+)\x00", lambda m: _VIEWPOINT[int(m.group(1))][1], said)
-    if re.match(r"to\s", said):  # "remind them to take an umbrella"
-        said = "please remember " + said
+    if re.match(r"to\s", said):  # "remind them to take an umbrella", "tell them to wait here"
+        said = ("please remember " + said) if reminding else said[3:] if asking else ("please " + said[3:])
         said = re.sub(r"\b(?:his|her)\b", "your", said)
     if asking:
         said = re.sub(r"^(?:please\s+remember\s+)?to\s+", "", said)
