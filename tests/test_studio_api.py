@@ -313,6 +313,15 @@ def test_cross_origin_writes_are_refused(studio):
 def test_bodies_are_validated_and_size_limited(studio):
     huge = {"instruction": "x" * (2 << 20), "backend": "null"}
     assert studio.post("/api/generate", json=huge).status_code == 413
+
+    def chunks():  # no Content-Length: counted as it arrives
+        yield b'{"instruction": "'
+        for _ in range(40):
+            yield b"x" * 65536
+        yield b'"}'
+
+    r = studio.post("/api/generate", content=chunks(), headers={"Content-Type": "application/json"})
+    assert r.status_code == 413 and "larger than" in r.json()["detail"]
     assert studio.post("/api/generate", json={"instruction": "x" * 2001}).status_code == 422
     assert studio.post("/api/generate", json={"instruction": "Nod.", "robot": "r2d2"}).status_code == 422
     assert studio.post("/api/generate", json={"instruction": "Nod.", "scenario": "../../etc"}).status_code == 422
@@ -361,3 +370,46 @@ def test_the_studio_command_generates_a_token_for_other_hosts(tmp_path, monkeypa
     result = CliRunner().invoke(app, ["studio", "--workspace", str(tmp_path / "ws2")])
     assert result.exit_code == 0 and "http://127.0.0.1:8765/" in result.output and "token" not in result.output
     assert started[1][0].token is None and started[1][0].loopback_only
+
+
+def test_the_quadruped_scene_has_its_legs_and_the_people(studio):
+    bid, events = generate(studio, "When a person walks by, wave at them with a front leg", robot="quadruped",
+                           scenario="walk_by")
+    assert events[-1]["type"] == "done", events[-1]
+    run = studio.get(f"/api/behaviours/{bid}").json()["run"]
+    names = {b["name"] for b in run["geometry"]["bodies"]}
+    assert {"robot", "thigh_fl", "shin_hr", "person0"} <= names
+    assert run["geometry"]["people"] == ["person0"] and len(run["trajectory"]["people"]) == 1
+    moving = run["frames"]["bodies"]
+    assert len(run["frames"]["pos"][0]) == 3 * len(moving) and len(run["frames"]["quat"][0]) == 4 * len(moving)
+    person = moving.index(next(b["id"] for b in run["geometry"]["bodies"] if b["name"] == "person0"))
+    first, last = run["frames"]["pos"][0], run["frames"]["pos"][-1]
+    assert abs(last[3 * person + 1] - first[3 * person + 1]) > 1.0, "the person walks by, across the robot's view"
+
+
+def test_two_clients_tuning_one_behaviour_at_once_keep_both_rounds(studio):
+    bid, _ = generate(studio)
+    results = []
+
+    def tune(name, value):
+        results.append(studio.post(f"/api/behaviours/{bid}/tune", json={"params": {name: value}}).status_code)
+
+    threads = [threading.Thread(target=tune, args=a) for a in (("nod_times", 3), ("blink_light_times", 4))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert results == [200, 200]
+    rec = Behaviour.load_record(studio.root / "ws" / bid / "behaviour.json")
+    assert [r.kind for r in rec.rounds] == ["generate", "tune", "tune"]
+    code = (studio.root / "ws" / bid / "program.py").read_text()
+    assert "nod_times: int = 3" in code and "blink_light_times: int = 4" in code
+
+
+def test_an_opened_behaviour_shows_what_its_agents_said(studio):
+    r = studio.post("/api/generate", json={"instruction": "Nod your head.", "backend": "replay",
+                                           "replay": "mobile_nod_modular.json"})
+    events_of(studio, r.json()["job"])
+    stages = studio.get(f"/api/behaviours/{r.json()['behaviour']}?run=false").json()["behaviour"]["stages"]
+    assert [s["stage"] for s in stages] == ["grounding", "instruction", "procedure", "code"]
+    assert stages[1]["text"] and stages[3]["code"]

@@ -206,3 +206,16 @@ def test_a_hand_edit_that_does_not_pass_shows_its_errors(page):
     assert "line" in page.inner_text("#edit-errors")
     page.click("#edit-cancel")
     assert page.locator("#history > li").count() == 1, "nothing was changed"
+
+
+def test_a_behaviour_reopened_later_shows_its_run_and_what_its_agents_said(page):
+    generate(page, NOD_GREEN)
+    bid = page.evaluate("window.studio.behaviour.id")
+    page.reload()
+    page.wait_for_function("window.studio && window.studio.ready && window.studio.run && window.studio.run.frames",
+                           timeout=30_000)
+    assert page.evaluate("window.studio.behaviour.id") == bid
+    assert page.locator(f"#behaviours li.active[data-id='{bid}']").count() == 1
+    assert page.locator("#stages .stage[data-stage=code] pre").count() == 1
+    assert page.evaluate("window.studio.view.rendered") > 0
+    assert not page.problems, page.problems

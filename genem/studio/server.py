@@ -152,25 +152,35 @@ class Guard:
             except ValueError:
                 return await _refuse(send, 400, "bad Content-Length")
         seen = 0
+        too_large = False  # a body sent without its length grew past the limit: its answer is a 413, whatever
+        refused = False    # the app makes of the cut body
 
         async def limited_receive():
-            nonlocal seen
+            nonlocal seen, too_large
             message = await receive()
             if message["type"] == "http.request":
                 seen += len(message.get("body", b""))
                 if seen > limit:
+                    too_large = True
                     raise _TooLarge()
             return message
 
-        async def send_with_cookie(message):
+        async def guarded_send(message):
+            nonlocal refused
+            if too_large:
+                if not refused:
+                    refused = True
+                    await _refuse(send, 413, f"the request body is larger than {limit} bytes")
+                return
             if set_cookie and message["type"] == "http.response.start":
                 message = dict(message, headers=[*message.get("headers", []), (b"set-cookie", set_cookie)])
             await send(message)
 
         try:
-            await self.app(scope, limited_receive, send_with_cookie)
+            await self.app(scope, limited_receive, guarded_send)
         except _TooLarge:
-            await _refuse(send, 413, f"the request body is larger than {limit} bytes")
+            if not refused:
+                await _refuse(send, 413, f"the request body is larger than {limit} bytes")
 
 
 class _TooLarge(Exception):

@@ -93,7 +93,25 @@ def behaviour_view(bid: str, behaviour: Behaviour, folder, hand_edit: dict | Non
             "undone": [{"index": r.index, "kind": r.kind, "text": r.text} for r in rec.undone],
             "feedback_rounds": sum(r.kind == "feedback" and r.ok for r in rec.rounds),
             "can_undo": len(rec.rounds) >= 2, "hand_edit": hand_edit, "busy": busy,
-            "render": list(rec.render)}
+            "render": list(rec.render), "stages": recorded_stages(rec.last)}
+
+
+def recorded_stages(rnd: Round) -> list[dict]:
+    """The stage outputs a round recorded, as the stage stream showed them (for a behaviour opened later)."""
+    out = []
+    if rnd.grounding is not None:
+        out.append(stage_output("grounding", rnd))
+    if rnd.kind == "feedback" and rnd.plan:
+        out.append({"stage": "feedback", "agent": STAGE_AGENTS["feedback"], "label": "the change asked for",
+                    "reasoning": rnd.plan.get("f_cot", ""), "text": rnd.plan.get("f_hat", ""),
+                    **_stage_timing(rnd, "feedback")})
+    if rnd.h:
+        out.append(stage_output("instruction", rnd))
+    if rnd.r:
+        out.append(stage_output("procedure", rnd))
+    if rnd.code or rnd.candidates:
+        out.append(stage_output("code", rnd))
+    return out
 
 
 def run_view(result: RunResult | None, code: str | None = None) -> dict:
@@ -102,6 +120,8 @@ def run_view(result: RunResult | None, code: str | None = None) -> dict:
     if result is None:
         return {"trajectory": None}
     traj = result.trajectory
+    if not traj.t:  # stopped before the first tick: nothing to draw
+        return {"trajectory": None, "ok": result.ok, "error": str(result.error) if result.error else None}
     calls = result.trace[:MAX_TRACE_CALLS]
     return {"ok": result.ok, "error": str(result.error) if result.error else None,
             "error_line": result.error.line if result.error else None,

@@ -166,6 +166,7 @@ function follow(jobId, kind, bid) {
 }
 
 function jobEnded() {
+  if (S.job) S.streamShownFor = S.job.behaviour;
   if (S.source) S.source.close();
   S.source = null;
   if (S.job) S.job.finished = true;
@@ -283,9 +284,32 @@ async function openBehaviour(bid) {
     history.replaceState(null, "", `#b=${bid}`);
     showBehaviour(data.behaviour);
     showRun(data.run, { keepCamera: false });
+    if (!S.job || S.job.finished) showRecordedStages(data.behaviour);
     for (const li of $("behaviours").children) li.classList.toggle("active", li.dataset.id === bid);
     closeCompare();
   } catch (err) { status(`cannot open ${bid}: ${err.message}`, true); }
+}
+
+function showRecordedStages(b) {
+  // what the last round's agents said, as the stream showed it (for a behaviour opened from the list)
+  if (S.streamShownFor === b.id) return;  // the stream of its own job stays up
+  S.streamShownFor = null;
+  const box = $("stages");
+  box.replaceChildren(el("div", { class: "hint" }, `recorded in round ${b.rounds.length - 1} (${b.rounds[b.rounds.length - 1].kind})`));
+  for (const e of b.stages || []) {
+    const body = el("div", { class: "body" });
+    if (e.reasoning) body.append(el("div", { class: "reasoning" }, e.reasoning));
+    if (e.text) body.append(el("div", { class: "text" }, e.text));
+    if (e.skills && e.skills.length) body.append(el("div", { class: "dim" }, `skills: ${e.skills.join(", ")}`));
+    if (e.code) {
+      if (e.how) body.append(el("div", { class: "dim" }, e.how));
+      body.append(el("pre", { class: "code small" }, e.code));
+    }
+    box.append(el("div", { class: "stage done", dataset: { stage: e.stage } },
+                  el("div", { class: "head" }, el("span", { class: "agent" }, e.agent), el("span", { class: "label dim" }, e.label),
+                     el("span", { class: "secs" }, e.seconds ? `${e.seconds.toFixed(2)} s${e.tokens ? `, ${e.tokens} tok` : ""}` : "")),
+                  body));
+  }
 }
 
 function showBehaviour(b) {
