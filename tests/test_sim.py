@@ -248,3 +248,12 @@ def test_the_quadruped_backs_off_too(tmp_path):
     r = run_program(behaviour("wait(seconds=6.0)"), "quadruped", _walk_in(tmp_path, (0.2, 0.0)))
     assert r.trajectory.events_of("person_closed_gap")[0]["reaction"] == "stop, back off"
     assert r.trajectory.distance_to_person("p1")[-1] >= 0.6 - 1e-6
+
+
+def test_the_critic_does_not_blame_the_robot_for_a_person_walking_into_it(tmp_path):
+    from genem.pipeline.critic import critique
+
+    r = run_program(behaviour("wait(seconds=6.0)"), "mobile", _walk_in(tmp_path, (0.2, 0.0)))
+    assert not any("safety stop" in m for m in critique(r, []).unmet)
+    r = run_program(behaviour("move_forward(distance=3.0, speed=0.5)"), "mobile", _walk_in(tmp_path, (2.0, 0.0)))
+    assert any("safety stop" in m for m in critique(r, []).unmet)  # the robot drove at them

@@ -93,8 +93,9 @@ def norm_breaches(result: RunResult) -> list[str]:
             if any(s and t0 <= t <= t1 for t, s in zip(traj.t, speaking)):
                 out.append(f"spoke over {pid} at {e['t']:.1f} s")
                 break
-    if result.interventions:
-        out.append(f"{len(result.interventions)} safety stop(s)")
+    stops = [i for i in result.interventions if i.get("kind") != "person_approached"]  # the person's doing
+    if stops:
+        out.append(f"{len(stops)} safety stop(s)")
     return out
 
 
