@@ -34,7 +34,8 @@ CHROMIUM_ARGS = ["--no-sandbox", "--disable-dev-shm-usage", "--use-angle=swiftsh
 def stats(values: list[float]) -> str:
     values = sorted(values)
     p90 = values[min(len(values) - 1, round(0.9 * (len(values) - 1)))]
-    return f"median {statistics.median(values):6.0f} ms   p90 {p90:6.0f} ms   min {values[0]:5.0f}   max {values[-1]:5.0f}"
+    return (f"median {statistics.median(values):6.0f} ms   p90 {p90:6.0f} ms   min {values[0]:5.0f}   "
+            f"max {values[-1]:5.0f}")
 
 
 def events(client, job: str) -> list[dict]:
@@ -52,8 +53,8 @@ def ten_second_behaviour(client) -> tuple[str, float]:
     lo, hi = 0.1, 2.0
     for _ in range(20):
         x = round((lo + hi) / 2, 4)
-        run = client.post(f"/api/behaviours/{bid}/tune", json={"params": {"blink_light_on_s": x, "blink_light_off_s": x},
-                                                               "commit": False}).json()["run"]
+        params = {"blink_light_on_s": x, "blink_light_off_s": x}
+        run = client.post(f"/api/behaviours/{bid}/tune", json={"params": params, "commit": False}).json()["run"]
         if abs(run["duration"] - 10.0) <= 0.1:
             break
         lo, hi = (x, hi) if run["duration"] < 10.0 else (lo, x)
@@ -177,7 +178,8 @@ def main() -> None:
             if isinstance(e2e, str):
                 print(f"browser: not measured ({e2e})")
             else:
-                print(f"browser, slider input -> next frame after the new run is drawn (Chromium, software GL, n={len(e2e)}):")
+                print("browser, slider input -> next frame after the new run is drawn "
+                      f"(Chromium, software GL, n={len(e2e)}):")
                 print(f"  in the studio: simulate               {stats([x['simulate_ms'] for x in e2e])}")
                 print(f"  in the studio: simulate + poses        {stats([x['server_ms'] for x in e2e])}")
                 print(f"  request (HTTP, server, JSON parse)    {stats([x['request_ms'] for x in e2e])}")

@@ -290,6 +290,13 @@ def test_compare_with_an_oracle(studio):
     assert r.status_code == 200, r.text
     assert r.json()["dtw"] is not None and r.json()["run"]["frames"]["t"]
     assert studio.get(f"/api/behaviours/{bid}/compare?oracle=../x").status_code == 422
+    assert studio.get(f"/api/behaviours/{bid}/compare").status_code == 422
+    other, _ = generate(studio)
+    r = studio.get(f"/api/behaviours/{bid}/compare?other={other}")
+    assert r.status_code == 200 and r.json()["dtw"] is not None and other in r.json()["title"]
+    assert studio.get(f"/api/behaviours/{bid}/compare?other={bid}").json()["dtw"] == pytest.approx(0.0)
+    quad, _ = generate(studio, "Nod your head.", robot="quadruped")
+    assert studio.get(f"/api/behaviours/{bid}/compare?other={quad}").status_code == 422
 
 
 # --- safe by default ---------------------------------------------------------------------------------------

@@ -150,6 +150,9 @@ def test_generate_streams_the_stages_and_the_view_plays_and_scrubs(page):
     page.click("#play")
     page.wait_for_function("!window.studio.playing", timeout=20_000)  # played to the end
     assert page.evaluate("window.studio.t") == pytest.approx(duration, abs=0.05)
+    page.select_option("#compare", "oracle:nod")  # the oracle beside it, in the same scenario, with their DTW
+    page.wait_for_selector("#compare-box:not([hidden])", timeout=20_000)
+    assert "DTW" in page.inner_text("#compare-title") and page.evaluate("window.studio.compare.view.rendered") > 0
     assert not page.problems, page.problems
 
 

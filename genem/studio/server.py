@@ -705,27 +705,46 @@ def create_app(workspace: str | Path, library: str | Path | None = None, *, toke
 
         return EventSourceResponse(stream(), ping=10, headers={"Cache-Control": "no-cache"})
 
-    # --- comparing with an oracle ------------------------------------------------------------------------
+    # --- comparing: an oracle, another behaviour ------------------------------------------------------------
 
     @app.get("/api/behaviours/{bid}/compare")
-    def compare(bid: str, oracle: str = Query(..., pattern=r"^[a-z_]{1,40}$")):
-        """The hand-authored oracle behaviour run in this behaviour's scenario, beside it, with their DTW."""
+    def compare(bid: str, oracle: Optional[str] = Query(None, pattern=r"^[a-z_]{1,40}$"),
+                other: Optional[str] = Query(None, pattern=ID_PATTERN)):
+        """Beside this behaviour: the hand-authored ``oracle`` behaviour run in its scenario, or the ``other``
+        behaviour of the workspace (the same robot) as it runs; with their DTW over the motion channels."""
         from genem.execution import run_program
         from genem.oracle import BEHAVIOURS, oracle_source
         from genem.sim.trajectory import dtw
         from genem.studio.views import run_view
 
         check_id(bid)
+        if (oracle is None) == (other is None):
+            fail(422, "give oracle=NAME or other=BEHAVIOUR")
         behaviour, _ = studio.workspace.load(bid, studio.library())
-        if oracle not in BEHAVIOURS:
-            fail(404, f"unknown oracle behaviour {oracle!r}")
         if behaviour.result is None:
             fail(409, "the behaviour has no working program to compare")
         rec = behaviour.record
-        result = run_program(oracle_source(rec.robot, oracle), rec.robot, rec.scenario or "empty", name=oracle)
-        channels = [c for c in result.trajectory.channel_names if not c.startswith("light_")]
+        if oracle is not None:
+            if oracle not in BEHAVIOURS:
+                fail(404, f"unknown oracle behaviour {oracle!r}")
+            result = run_program(oracle_source(rec.robot, oracle), rec.robot, rec.scenario or "empty", name=oracle)
+            title = f"oracle {oracle} in {rec.scenario or 'empty'}"
+        else:
+            try:
+                second, _ = studio.workspace.load(other, studio.library())
+            except BehaviourError as e:
+                fail(422, str(e).splitlines()[0])
+            if second.record.robot != rec.robot:
+                fail(422, f"{other} is for the {second.record.robot} robot, this one for the {rec.robot}")
+            if second.result is None:
+                fail(409, f"{other} has no working program to compare")
+            result = second.result
+            title = f"{other}: {second.record.instruction[:80]}"
+        channels = [c for c in result.trajectory.channel_names
+                    if not c.startswith("light_") and c in behaviour.result.trajectory.channels]
         distance = dtw(behaviour.result.trajectory, result.trajectory, channels)
-        return JSONResponse({"oracle": oracle, "dtw": distance if distance != float("inf") else None,
+        return JSONResponse({"oracle": oracle, "other": other, "title": title,
+                             "dtw": distance if distance != float("inf") else None,
                              "channels": channels, "run": run_view(result)})
 
     # --- the library -------------------------------------------------------------------------------------

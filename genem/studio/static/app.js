@@ -87,7 +87,9 @@ async function init() {
   for (const s of info.scenarios) {
     $("scenario").append(el("option", { value: s.name, title: s.summary }, `${s.name} (${s.people} people)`));
   }
-  for (const o of info.oracles) $("compare").append(el("option", { value: o.name, title: o.instruction }, `vs oracle: ${o.name}`));
+  const oracles = el("optgroup", { label: "oracle behaviours (in this scenario)" });
+  for (const o of info.oracles) oracles.append(el("option", { value: `oracle:${o.name}`, title: o.instruction }, `vs oracle: ${o.name}`));
+  $("compare").append(oracles, el("optgroup", { label: "behaviours of the workspace", id: "compare-behaviours" }));
   $("workspace-path").textContent = info.workspace;
   backendChanged();
   scenarioChanged();
@@ -268,6 +270,10 @@ async function refreshBehaviours() {
   const data = await api("GET", "api/behaviours");
   const ul = $("behaviours");
   ul.replaceChildren();
+  const others = $("compare-behaviours");
+  if (others) others.replaceChildren(...data.behaviours.filter((b) => !b.error && b.ran)
+    .map((b) => el("option", { value: `other:${b.id}`, title: b.instruction, dataset: { robot: b.robot } },
+                   `vs ${b.robot}: ${b.instruction.slice(0, 50)}`)));
   for (const b of data.behaviours) {
     const badge = b.error ? el("span", { class: "badge bad" }, "unreadable")
       : el("span", { class: `badge ${b.ok ? "ok" : b.ran ? "warn" : "bad"}` }, b.ok ? "ok" : b.ran ? "ran" : "failed");
@@ -457,15 +463,16 @@ document.addEventListener("keydown", (e) => {
 // --- compare with an oracle --------------------------------------------------------------------------------
 
 $("compare").addEventListener("change", async () => {
-  const oracle = $("compare").value;
-  if (!oracle || !S.behaviour) { closeCompare(); return; }
+  const choice = $("compare").value;
+  if (!choice || !S.behaviour) { closeCompare(); return; }
+  const [kind, name] = choice.split(":");
   try {
-    const r = await api("GET", `api/behaviours/${S.behaviour.id}/compare?oracle=${encodeURIComponent(oracle)}`);
+    const r = await api("GET", `api/behaviours/${S.behaviour.id}/compare?${kind}=${encodeURIComponent(name)}`);
     $("compare-box").hidden = false;
     if (!S.compare) S.compare = { view: new View3D($("compare-view")) };
     S.compare.view.resize();
     S.compare.view.load(r.run.geometry, r.run.frames);
-    $("compare-title").textContent = `oracle ${oracle} in the same scenario · DTW ${r.dtw === null ? "∞" : r.dtw.toFixed(2)} over ${r.channels.join(", ")}`;
+    $("compare-title").textContent = `${r.title} · DTW ${r.dtw === null ? "∞" : r.dtw.toFixed(2)} over ${r.channels.join(", ")}`;
     S.compare.dtw = r.dtw;
     setTime(S.t);
   } catch (err) { status(err.message, true); }
