@@ -349,3 +349,17 @@ def test_reported_words_are_not_what_the_robot_does():
     allowed = {m.name for m in composer.motifs}
     plan = composer.plan("A courier stops in front of you. Tell them to leave the package by the door.", allowed)
     assert "leave" not in [m.name for _, m, _ in plan]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_waits_likenesses_and_gaze_phrases(robot):
+    desc = load_robot(robot)
+    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
+    allowed = {m.name for m in composer.motifs}
+
+    def names(text):
+        return [m.name for _, m, _ in composer.plan(text, allowed)]
+
+    assert names("Beep, wait two seconds, and beep again.") == ["beep", "hold_still", "beep"]
+    assert len(names("Glow red, then green, like a traffic light.")) == 2
+    assert names("Glow yellow for 2 seconds while beeping.")[0] == "play_sound"  # the sound starts with the glow

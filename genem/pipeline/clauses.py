@@ -19,7 +19,8 @@ SENTENCE = re.compile(r"[.;!?:]+(?:\s+|$)")
 # a clause that starts like this modifies another one ("keeping your lights off", "one second apart")
 MODIFIER = re.compile(r"^(?:no|not|nothing|none|without|with|keeping|keep\s+\w+\s+off|"
                       r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still|facing|each|every|all|"
-                      r"for|in|on|but|so|until|twice|once|instead|starting|ending|finish(?:ing)?\s+where|"
+                      r"for|in|on|but|so|until|twice|once|instead|starting|ending|finish(?:ing)?\s+where|like|"
+                      r"as\s+if|as\s+though|just\s+like|"
                       r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten|half|a)\s+(?:\w+\s+)?"
                       r"(?:apart|each|times|seconds?|metres?|meters?|degrees?)\b)\b")
 # a clause that happens during the step before it ("while glowing green", "keeping your light yellow")
@@ -29,7 +30,8 @@ CONCURRENT = re.compile(r"^(?:while|keeping|keep|with|in|glowing|lit|shining)\b"
 ELLIPTIC = re.compile(r"^(?:up|down|left|right|forward|back|backwards|ahead|around|at|to|into|a|an|the|one|two|"
                       r"three|four|five|another)\b")
 # a clause that only states a constraint, which the grounding already applies to the whole behaviour
-CONSTRAINT = re.compile(r"(?:and\s+)?(?:(?:stay|remain|keep|be)\s+(?:where\s+you\s+are|put|in\s+(?:your\s+)?place|"
+CONSTRAINT = re.compile(r"(?:and\s+)?(?:(?:stay|remain|keep|be|stand|sit|staying|remaining|keeping|being|standing|"
+                        r"sitting)\s+(?:where\s+you\s+are|put|in\s+(?:your\s+)?place|"
                         r"on\s+the\s+spot|(?:perfectly\s+|completely\s+)?(?:quiet|silent|still))|"
                         r"(?:do\s+not|don't|never)\s+(?:move|budge|speak|talk|make\s+a\s+sound)|"
                         r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still)(?:\s+the\s+whole\s+time)?")
@@ -52,8 +54,10 @@ SAME_TIME = re.compile(r"(?:and\s+)?(?:at\s+the\s+same\s+time|simultaneously|mea
 RESPOND = re.compile(r"(?:\w+ly\s+)?(?:respond|react|reply|answer|acknowledge|reciprocate|return\s+the\s+gesture)\b"
                      r"(?:\s+(?:to\s+)?(?:them|him|her|it|this|that|the\s+\w+))?(?!\s+(?:with|by|saying)\b)")
 # a clause that only says to stop or pause for a moment
-PAUSE = re.compile(r"(?:and\s+)?(?:stop|halt|pause|freeze|stop\s+there|come\s+to\s+a\s+stop)(?:\s+(?:for\s+)?"
-                   r"(?:a\s+(?:moment|second|beat)|briefly))?")
+PAUSE = re.compile(r"(?:and\s+)?(?:stop|halt|pause|freeze|wait|hold\s+on|stop\s+there|come\s+to\s+a\s+stop|"
+                   r"stop\s+(?:whatever|what)\s+you\s+are\s+doing|stop\s+everything)(?:\s+(?:for\s+)?"
+                   r"(?:a\s+(?:moment|second|beat|bit|little)|briefly|\d+(?:\.\d+)?\s+seconds?|(?:one|two|three|four|five|"
+                   r"a\s+few|a\s+couple\s+of)\s+seconds?))?(?:\s+there)?")
 # the instruction says someone is talking to the robot
 TALKING = re.compile(r"\b(?:talk(?:s|ing)?|chat(?:s|ting)?|tell(?:s|ing)\s+you|speak(?:s|ing)\s+to\s+you|"
                      r"explain(?:s|ing)|teach(?:es|ing)\s+you|telling)\b", re.IGNORECASE)
@@ -63,6 +67,8 @@ PHRASAL = [(r"\blet\s+(?:them|him|her|everyone|people|the\s+\w+)\s+know\b", "tel
            (r"\bcalm\s+down\b", "calm"), (r"\bsee\s+(?:them|him|her|\w+)\s+off\b", "say goodbye farewell"),
            (r"\blook\s+away\b", "glance aside"), (r"\b(?:lower|drop|hang)\s+(?:your\s+)?head\b", "look down droop"),
            (r"\b(?:raise|lift)\s+(?:your\s+)?head\b", "look up"),
+           (r"\bturn\s+(?:your\s+)?head\b", "glance look head"),
+           (r"\blook\s+at\s+(?:me|them|him|her|the\s+(?:person|man|woman|child|visitor|guest))\b", "watch the person"),
            (r"\b(?:go|come|walk|drive|head|move|roll)\s+(?:over\s+|up\s+)?to\s+(?:them|him|her|the\s+(?:\w+\s+)?"
             r"(?:person|man|woman|child|visitor|guest|people))\b", "approach the person")]
 

@@ -168,7 +168,7 @@ class Composer:
             if during:
                 clause, low = clause[6:].strip(), low[6:].strip()
             g = ground(clause, self.robot)
-            acting_too = (during or alongside) and bool(steps) and self._own_action(low)
+            acting_too = (during or alongside) and bool(steps) and self._own_action(low) and not CONSTRAINT.fullmatch(low)
             alongside = False
             if acting_too:  # "say 'hi' while you turn around": two steps at once, the one that can go on alone first
                 self._alongside(steps, clause, g, allowed)
@@ -257,7 +257,11 @@ class Composer:
     def _own_action(self, low: str) -> bool:
         """The clause names an action of its own ("you turn around", "play the happy sound")."""
         words = re.sub(r"^(?:you\s+|to\s+)", "", low).split()
-        return bool(words) and words[0] in self._verbs
+        if not words:
+            return False
+        w = words[0]  # "beeping", "waving", "nodding": the verb's own form
+        return any(v in self._verbs for v in (w, w[:-3], w[:-3] + "e", w[:-4]) if v) if w.endswith("ing") \
+            else w in self._verbs
 
     def _alongside(self, steps: list, clause: str, g: Grounding, allowed: set[str]) -> None:
         """Add ``clause`` to run at the same time as the last step: words, a sound or a colour start first without

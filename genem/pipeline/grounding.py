@@ -285,7 +285,7 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
     g.colours = sorted((c for c in COLORS if re.search(rf"\b{c}\b", t)), key=lambda c: t.index(c))
     # a sound named by a noun ("a beep", "chime") counts anywhere; one named by a mood word ("happy", "sad") only
     # as a sound ("the sad sound", "play a happy tune", "a sad one"), not in "a happy birthday"
-    hits = [(m.start(), m.group(1)) for m in re.finditer(rf"\b({'|'.join(SOUNDS)})s?\b", t)
+    hits = [(m.start(), m.group(1)) for m in re.finditer(rf"\b({'|'.join(SOUNDS)})(?:s|ing)?\b", t)
             if m.group(1) in ("beep", "chime") or re.match(r"\s+(?:sounds?|tunes?|noises?|ones?|1|jingles?)\b",
                                                            t[m.end():])
             or re.search(r"\bplay(?:s|ing)?\s+(?:a\s+|an\s+|the\s+)?$", t[max(0, m.start() - 15):m.start()])]
