@@ -236,7 +236,8 @@ def test_two_clients_get_separate_folders_and_jobs_run_one_at_a_time(studio):
     jobs = [studio.post("/api/generate", json={"instruction": NOD_GREEN, "backend": "null"}).json()
             for _ in range(3)]
     assert len({j["behaviour"] for j in jobs}) == 3
-    assert [j["position"] for j in jobs][1:] in ([2, 3], [1, 2])  # the first may have finished already
+    positions = [j["position"] for j in jobs]
+    assert positions[0] == 1 and all(p >= 1 for p in positions)  # (the queue's order: the cancel test below)
     for j in jobs:
         assert events_of(studio, j["job"])[-1]["type"] == "done"
     snaps = sorted((studio.get(f"/api/jobs/{j['job']}").json() for j in jobs), key=lambda s: s["started"])
