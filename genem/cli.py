@@ -126,6 +126,14 @@ def _check_out(out: Path, force: bool) -> None:
              "kept), or choose another --out")
 
 
+def _check_bag(out: Path, formats) -> None:
+    """--render mcap writes OUT/bag/: refuse one genem did not write before any work is done."""
+    from genem.execution.artifacts import foreign_subfolder
+
+    if (bag := foreign_subfolder(out, formats)) is not None:
+        fail(f"{bag} was not written by genem: move it away (--render mcap writes the bag there) or choose another --out")
+
+
 JSON_OPTION = typer.Option(False, "--json", help="Print JSON.")
 
 
@@ -302,7 +310,7 @@ def run(
                                         "or mobile)."),
     scenario: Optional[str] = typer.Option(None, "--scenario", "-s", help="Scenario (default: the oracle's, or empty)."),
     out: Path = typer.Option(Path("out/run"), "--out", "-o", help="Folder for the results."),
-    render: str = typer.Option("", "--render", help="Comma-separated clips: mp4,gif,html,png."),
+    render: str = typer.Option("", "--render", help="Comma-separated clips: mp4,gif,html,png,mcap (a ROS 2 bag in bag/)."),
     oracle: Optional[str] = typer.Option(None, "--oracle", help="Run a built-in oracle behaviour instead of a file."),
     name: Optional[str] = typer.Option(None, "--name", help="Name of the behaviour function (default: inferred)."),
     set_: list[str] = typer.Option([], "--set", help="Override a behaviour parameter, NAME=VALUE (repeatable)."),
@@ -362,6 +370,7 @@ def run(
     if not (math.isfinite(min_distance) and MIN_PERSON_DISTANCE_M <= min_distance <= 5.0):
         fail(f"--min-distance must be a distance in metres from {MIN_PERSON_DISTANCE_M:g} to 5, not {min_distance}")
     _check_out(out, force)
+    _check_bag(out, formats)
     params = parse_sets(set_)
     from genem.skills.library import callable_code
 
@@ -409,7 +418,7 @@ def generate(
     samples: int = typer.Option(1, "--samples", "-n", help="Candidates to generate; the critic keeps the best."),
     max_repairs: int = typer.Option(3, "--max-repairs", help="Repair attempts after a rejected program."),
     out: Path = typer.Option(Path("out/behaviour"), "--out", "-o", help="Folder for the results."),
-    render: str = typer.Option("", "--render", help="Comma-separated clips: mp4,gif,html,png."),
+    render: str = typer.Option("", "--render", help="Comma-separated clips: mp4,gif,html,png,mcap (a ROS 2 bag in bag/)."),
     as_json: bool = typer.Option(False, "--json", help="Print a JSON summary instead of the stages."),
     library: Optional[Path] = typer.Option(None, "--library", help="Learned-skill library (default: GENEM_HOME or "
                                            "the user data folder)."),
@@ -446,6 +455,7 @@ def generate(
         formats = parse_formats(render)
     except ValueError as e:
         fail(str(e))
+    _check_bag(out, formats)
     with _Progress(not as_json) as progress:
         try:
             engine = GenEM(robot, backend=backend, model=model, mode=mode, strategy=strategy, samples=samples,
@@ -478,6 +488,27 @@ def generate(
         err_console.print(f"[bold red]error:[/] {_t(behaviour.error)}", highlight=False, soft_wrap=True)
         raise typer.Exit(EXIT_BAD_INPUT if rnd.error_kind == "input" else EXIT_FAILED_RUN)
     _say_missing(behaviour, strict)
+
+
+@app.command()
+def export(
+    folder: Path = typer.Argument(..., metavar="DIR", help="A behaviour folder written by generate or run."),
+    fmt: str = typer.Option("mcap", "--format", "-f", help="mcap: a ROS 2 bag (MCAP file and rosbag2 metadata.yaml)."),
+    out: Optional[Path] = typer.Option(None, "--out", "-o", help="Bag folder, or a FILE.mcap (default: DIR/bag/)."),
+    force: bool = typer.Option(False, "--force", help="Replace files genem did not write there."),
+) -> None:
+    """Export a behaviour for other tools: ``--format mcap`` writes a ROS 2 bag that `ros2 bag play` and Foxglove
+    open (joint states, tf, people and light markers, speech, clock). Needs ``pip install 'genem[ros]'``."""
+    if fmt.strip().lower() != "mcap":
+        fail(f"unknown export format {fmt!r}; choose from: mcap")
+    from genem.export.mcap_bag import ExportError, export_bag
+
+    try:
+        files = export_bag(folder, out, force=force)
+    except ExportError as e:
+        fail(str(e))
+    for path in files:
+        out_console.print(f"wrote {_t(path)}", highlight=False)
 
 
 def _say_missing(behaviour, strict: bool) -> None:

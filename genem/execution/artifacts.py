@@ -21,7 +21,7 @@ from typing import Iterator
 from genem.execution.errors import ProgramError
 from genem.execution.runner import RunResult
 
-RENDER_FORMATS = ("mp4", "gif", "html", "png")
+RENDER_FORMATS = ("mp4", "gif", "html", "png", "mcap")  # mcap: a ROS 2 bag folder, bag/
 
 
 def parse_formats(text: str | None) -> set[str]:
@@ -32,13 +32,30 @@ def parse_formats(text: str | None) -> set[str]:
     unknown = sorted(formats - set(RENDER_FORMATS))
     if unknown:
         raise ValueError(f"unknown render format {', '.join(unknown)}; choose from {', '.join(RENDER_FORMATS)}")
+    if "mcap" in formats:
+        import importlib.util
+
+        if importlib.util.find_spec("mcap_ros2") is None:
+            raise ValueError("render format mcap needs the ros extra: pip install 'genem[ros]' "
+                             "(mcap, mcap-ros2-support)")
     return formats
+
+
+def foreign_subfolder(out: Path, formats: set[str] | None) -> Path | None:
+    """The bag/ folder in ``out`` that the mcap format would write into but genem did not write, else None."""
+    out = Path(out)
+    if not formats or "mcap" not in formats or not (out / "bag").exists():
+        return None
+    bag = out / "bag"
+    if bag.is_dir() and not any(bag.iterdir()):
+        return None
+    return None if any(n.startswith("bag/") for n in manifest(out)) else bag
 
 
 MANIFEST = ".genem.json"
 # what genem writes into a behaviour or run folder (a folder written before the manifest existed is read by these)
 KNOWN_FILES = ("behaviour.json", "program.py", "trajectory.json", "trajectory.csv", "trace.json", "errors.json",
-               "clip.mp4", "clip.gif", "replay.html", "paths.png")
+               "clip.mp4", "clip.gif", "replay.html", "paths.png", "bag/bag_0.mcap", "bag/metadata.yaml")
 
 
 class FolderRefused(ValueError):
@@ -98,23 +115,61 @@ def user_folder(out: Path, replace: bool = False) -> Iterator[Path]:
     tmp.chmod(0o777 & ~umask)  # mkdtemp makes it private; the result is an ordinary folder
     try:
         yield tmp
-        written = {p.name: file_hash(p) for p in sorted(tmp.iterdir()) if p.is_file() and p.name != MANIFEST}
+        # files in sub-folders (the bag/ of a ROS 2 bag) are listed by their relative path, "bag/bag_0.mcap"
+        written = {p.relative_to(tmp).as_posix(): file_hash(p) for p in sorted(tmp.rglob("*"))
+                   if p.is_file() and p.name != MANIFEST}
         _write_json(tmp / MANIFEST, {"files": written})
         if not out.exists():
             os.replace(tmp, out)
             return
         before = manifest(out) or {n: "" for n in KNOWN_FILES if (out / n).is_file() and is_genem_folder(out)}
+        for sub in sorted({n.split("/")[0] for n in written if "/" in n}):  # a sub-folder genem did not make
+            mine = any(n.startswith(sub + "/") for n in before)
+            if (out / sub).exists() and not mine and (not (out / sub).is_dir() or any((out / sub).iterdir())):
+                raise FolderRefused(f"{out / sub} was not written by genem: move it away (genem writes its own "
+                                    f"{sub}/ there) or choose another --out")
         for name in written:
+            if "/" in name:
+                (out / name).parent.mkdir(parents=True, exist_ok=True)
             os.replace(tmp / name, out / name)
         for name in set(before) - set(written):  # genem's own files this write no longer makes
             stale = out / name
             if stale.is_file() and not stale.is_symlink():
                 stale.unlink()
+                if "/" in name and stale.parent != out and not any(stale.parent.iterdir()):
+                    stale.parent.rmdir()
         os.replace(tmp / MANIFEST, out / MANIFEST)
         shutil.rmtree(tmp, ignore_errors=True)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
+
+
+@contextmanager
+def add_files(out: Path, replace: bool = False) -> Iterator[Path]:
+    """Yield a temporary folder; on success its files (sub-folders too) are added to the existing genem folder
+    ``out`` and to its manifest, leaving every other file as it is. A file there that genem's manifest does not
+    list is never replaced unless ``replace`` (`--force`); then it is refused before anything moves."""
+    out = Path(out)
+    refuse_target(out)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".tmp", dir=out))
+    try:
+        yield tmp
+        files = {p.relative_to(tmp).as_posix(): p for p in sorted(tmp.rglob("*")) if p.is_file()}
+        before = manifest(out) or {n: file_hash(out / n) for n in KNOWN_FILES if (out / n).is_file()}
+        foreign = [n for n in files if (out / n).exists() and n not in before]
+        if foreign and not replace:
+            raise FolderRefused(f"{out / foreign[0]} was not written by genem: pass --force to replace it, "
+                                "or choose another --out")
+        for name, path in files.items():
+            digest = file_hash(path)
+            (out / name).parent.mkdir(parents=True, exist_ok=True)
+            os.replace(path, out / name)
+            before[name] = digest
+        _write_json(tmp / MANIFEST, {"files": before})
+        os.replace(tmp / MANIFEST, out / MANIFEST)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 @contextmanager

@@ -28,7 +28,7 @@ def _choose_gl_backend() -> None:
 
 _choose_gl_backend()
 
-FILES = {"mp4": "clip.mp4", "gif": "clip.gif", "html": "replay.html", "png": "paths.png"}
+FILES = {"mp4": "clip.mp4", "gif": "clip.gif", "html": "replay.html", "png": "paths.png", "mcap": "bag/bag_0.mcap"}
 
 
 def render(traj: Trajectory, out_dir: Path, formats: set[str], *, width: int = 320, height: int = 240,
@@ -51,6 +51,10 @@ def render(traj: Trajectory, out_dir: Path, formats: set[str], *, width: int = 3
         write_topdown(traj, paths["png"])
     if "html" in paths:
         write_html(traj, paths["html"])
+    if "mcap" in paths:  # a ROS 2 bag folder: bag/bag_0.mcap and bag/metadata.yaml (genem.export.mcap_bag)
+        from genem.export.mcap_bag import write_bag
+
+        write_bag(traj, paths["mcap"].parent)
     return paths
 
 

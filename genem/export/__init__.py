@@ -1,0 +1,1 @@
+"""Exporting behaviours to other tools' formats (ROS 2 bags)."""
