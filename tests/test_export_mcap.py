@@ -199,3 +199,23 @@ def test_a_folder_that_is_not_a_behaviour(tmp_path):
     r = runner.invoke(app, ["export", str(tmp_path), "--format", "zip"])
     assert r.exit_code == 2 and "unknown export format" in r.output
     assert list(tmp_path.iterdir()) == [tmp_path / "f.txt"]
+
+
+@pytest.mark.parametrize("edit", [
+    lambda d: d["channels"]["head_pan" if "head_pan" in d["channels"] else "body_yaw"].pop(),
+    lambda d: d["t"].__setitem__(1, -1.0),
+    lambda d: d["events"].append({"kind": "say", "text": "no time"}),
+    lambda d: d.pop("channels"),
+])
+def test_a_trajectory_edited_into_nonsense_is_refused_in_one_line(folder, tmp_path, edit):
+    import shutil
+
+    bad = tmp_path / "bad"
+    shutil.copytree(folder, bad)
+    data = json.loads((bad / "trajectory.json").read_text())
+    edit(data)
+    (bad / "trajectory.json").write_text(json.dumps(data))
+    before = sorted(p.relative_to(bad).as_posix() for p in bad.rglob("*"))
+    r = runner.invoke(app, ["export", str(bad)])
+    assert r.exit_code == 2 and "cannot be exported" in r.output and len(r.output.strip().splitlines()) == 1, r.output
+    assert sorted(p.relative_to(bad).as_posix() for p in bad.rglob("*")) == before

@@ -233,9 +233,30 @@ def load_behaviour_trajectory(folder: Path) -> Trajectory:
             "is not a behaviour folder (no behaviour.json or .genem.json)"
         raise ExportError(f"{folder} {what}: give a folder written by genem generate or run")
     try:
-        return Trajectory.load(folder / "trajectory.json")
-    except (OSError, ValueError, KeyError, TypeError) as e:
-        raise ExportError(f"{folder / 'trajectory.json'} cannot be read: {e}") from e
+        traj = Trajectory.load(folder / "trajectory.json")
+        check_trajectory(traj)
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as e:
+        raise ExportError(f"{folder / 'trajectory.json'} cannot be exported: {e}") from e
+    return traj
+
+
+def check_trajectory(traj: Trajectory) -> None:
+    """ValueError naming the first thing in ``traj`` that a bag cannot carry (a file edited by hand)."""
+    n = len(traj.t)
+    if any(not isinstance(t, (int, float)) or not math.isfinite(t) or t < 0 for t in traj.t) or \
+            any(b < a for a, b in zip(traj.t, traj.t[1:])):
+        raise ValueError("its times must be finite, non-negative and increasing")
+    series = {f"channel {k}": v for k, v in traj.channels.items()}
+    for pid, rec in traj.people.items():
+        series.update({f"person {pid} {key}": rec.get(key) for key in ("x", "y", "yaw")})
+    for name, values in series.items():
+        if not isinstance(values, list) or len(values) != n or \
+                any(isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) for v in values):
+            raise ValueError(f"{name} must be {n} finite numbers, one per time")
+    for event in traj.events:
+        if not isinstance(event, dict) or not isinstance(event.get("t"), (int, float)) or \
+                not math.isfinite(event["t"]) or event["t"] < 0:
+            raise ValueError(f"event {str(event)[:60]} has no valid time t")
 
 
 def export_bag(folder: Path, out: Path | None = None, force: bool = False) -> list[Path]:
@@ -249,6 +270,8 @@ def export_bag(folder: Path, out: Path | None = None, force: bool = False) -> li
     _writer()
     try:
         if out is None:
+            if (folder / "bag").is_symlink() or ((folder / "bag").exists() and not (folder / "bag").is_dir()):
+                raise ExportError(f"{folder / 'bag'} is not a folder genem wrote: move it away, or give --out")
             with add_files(folder, replace=force) as tmp:
                 write_bag(traj, tmp / "bag")
             return [folder / "bag" / n for n in BAG_FILES]
