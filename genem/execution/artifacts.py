@@ -55,7 +55,7 @@ def foreign_subfolder(out: Path, formats: set[str] | None) -> Path | None:
 MANIFEST = ".genem.json"
 # what genem writes into a behaviour or run folder (a folder written before the manifest existed is read by these)
 KNOWN_FILES = ("behaviour.json", "program.py", "trajectory.json", "trajectory.csv", "trace.json", "errors.json",
-               "clip.mp4", "clip.gif", "replay.html", "paths.png", "bag/bag_0.mcap", "bag/metadata.yaml")
+               "clip.mp4", "clip.gif", "replay.html", "paths.png")  # (a bag/ is genem's only if a manifest says so)
 
 
 class FolderRefused(ValueError):
