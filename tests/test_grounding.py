@@ -16,6 +16,13 @@ from genem.robots.motifs import motif_code, motif_skills
 MOBILE = load_robot("mobile")
 
 
+def _composer(robot: str, **kw) -> tuple[Composer, set[str]]:
+    """The robot's composer over all its motifs, and the names of every motif (nothing ruled out)."""
+    desc = load_robot(robot)
+    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc), **kw)
+    return composer, {m.name for m in composer.motifs}
+
+
 @pytest.mark.parametrize("text, field, value", [
     ("Nod three times.", "counts", [("nod", 3)]),
     ("Flash your lights yellow twice.", "counts", [("blink", 2)]),
@@ -81,9 +88,7 @@ def test_clauses_keep_quotes_whole_and_mark_descriptions():
 
 @pytest.mark.parametrize("robot", ["mobile", "quadruped"])
 def test_composer_picks_motifs_whose_parameters_take_the_stated_values(robot):
-    desc = load_robot(robot)
-    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer(robot)
     plan = composer.plan("Drive 60 centimetres forward, then turn 45 degrees to your left.", allowed)
     assert [m.name for _, m, _ in plan] == ["drive_forward", "turn"]
     source, defaults, _, pinned, lines = composer.compose("Blink yellow twice.", allowed, "blink_twice")
@@ -94,9 +99,8 @@ def test_composed_program_runs_and_shows_the_stated_values():
     from genem.bench.predicates import evaluate
     from genem.execution import run_program
 
-    composer = Composer(MOBILE, motif_skills("mobile"), learned_uses(motif_code("mobile"), MOBILE))
-    source, *_ = composer.compose("Blink purple four times, then turn right 90 degrees.",
-                                  {m.name for m in composer.motifs}, "b")
+    composer, allowed = _composer("mobile")
+    source, *_ = composer.compose("Blink purple four times, then turn right 90 degrees.", allowed, "b")
     result = run_program(source, "mobile", "empty", name="b", learned=motif_code("mobile"))
     verdict = evaluate(result, [{"is": "light_flashes", "color": "purple", "count": 4},
                                 {"is": "turns", "angle_deg": -90}])
@@ -105,11 +109,9 @@ def test_composed_program_runs_and_shows_the_stated_values():
 
 @pytest.mark.parametrize("robot", ["mobile", "quadruped"])
 def test_a_colour_during_a_step_lights_up_before_it_without_waiting(robot):
-    desc = load_robot(robot)
-    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer(robot)
     plan = composer.plan("Nod twice while glowing green, and turn the light off when you are done.", allowed)
-    light = next(s.name for s in desc.skills if s.group == "light" and not s.blocking and
+    light = next(s.name for s in composer.robot.skills if s.group == "light" and not s.blocking and
                  any(p.name == "color" for p in s.params))
     assert [m.name for _, m, _ in plan][:2] == [light, "nod"]
     assert plan[0][2].colours == ["green"] and "off" in plan[-1][1].name
@@ -120,9 +122,7 @@ def test_a_colour_during_a_step_lights_up_before_it_without_waiting(robot):
 
 @pytest.mark.parametrize("robot", ["mobile", "quadruped"])
 def test_particles_name_the_motif(robot):
-    desc = load_robot(robot)
-    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer(robot)
     names = [m.name for _, m, _ in composer.plan("Look down at the floor, then up at the ceiling.", allowed)]
     assert names == ["look_down", "look_up"]
     names = [m.name for _, m, _ in composer.plan("Light up purple for five seconds, then switch your light off.",
@@ -147,9 +147,7 @@ def test_when_someone_is_talking_the_composed_program_lets_them_finish(robot):
     from genem.execution import run_program
     from genem.pipeline.critic import norm_breaches
 
-    desc = load_robot(robot)
-    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer(robot)
     text = "The person in front of you is chatting away. Say goodbye and leave."
     names = [m.name for _, m, _ in composer.plan(text, allowed)]
     assert names == ["say_goodbye" if robot == "mobile" else "bow", "leave"]  # the quadruped cannot speak
@@ -166,9 +164,7 @@ def test_when_someone_is_talking_the_composed_program_lets_them_finish(robot):
 
 @pytest.mark.parametrize("robot", ["mobile", "quadruped"])
 def test_manner_words_qualify_the_step_and_do_not_pick_the_motif(robot):
-    desc = load_robot(robot)
-    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer(robot)
     assert [m.name for _, m, _ in composer.plan("Nod slowly, then beep.", allowed)] == ["nod", "beep"]
     plan = composer.plan("Wave at the person, politely, without a sound.", allowed)
     assert len(plan) == 1 and "sound" in plan[0][2].prohibited
@@ -206,9 +202,7 @@ def test_the_part_a_prohibition_names_is_the_one_ruled_out(text, mobile, quadrup
 
 @pytest.mark.parametrize("robot", ["mobile", "quadruped"])
 def test_headings_constraints_and_pauses_are_not_steps(robot):
-    desc = load_robot(robot)
-    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer(robot)
 
     def names(text):
         return [m.name for _, m, _ in composer.plan(text, allowed)]
@@ -220,8 +214,7 @@ def test_headings_constraints_and_pauses_are_not_steps(robot):
 
 
 def test_a_repeated_motif_repeats_for_a_stated_time():
-    composer = Composer(MOBILE, motif_skills("mobile"), learned_uses(motif_code("mobile"), MOBILE))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer("mobile")
     _source, _defaults, _choices, pinned, _lines = composer.compose("Blink red for four seconds.", allowed, "b")
     assert pinned["blink_light_times"] == 8  # 0.25 s on + 0.25 s off
 
@@ -231,18 +224,15 @@ def test_a_motif_is_found_by_meaning_where_no_word_is_shared():
 
     if not embeddings.available():
         pytest.skip("the embedding model is not installed")
-    composer = Composer(MOBILE, motif_skills("mobile"), learned_uses(motif_code("mobile"), MOBILE), semantic=True)
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer("mobile", semantic=True)
     assert [m.name for _, m, _ in composer.plan("Act surprised.", allowed)] == ["startle"]
-    lexical = Composer(MOBILE, motif_skills("mobile"), learned_uses(motif_code("mobile"), MOBILE), semantic=False)
+    lexical, _ = _composer("mobile", semantic=False)
     assert [m.name for _, m, _ in lexical.plan("Act surprised.", allowed)] != ["startle"]
 
 
 @pytest.mark.parametrize("robot", ["mobile", "quadruped"])
 def test_an_obligation_is_an_order_and_a_leaving_person_is_waited_for(robot):
-    desc = load_robot(robot)
-    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer(robot)
     plan = composer.plan("A man blocks the door. You need to get past him.", allowed)
     assert [m.name for _, m, _ in plan] == ["get_past"]
     plan = composer.plan("Your guest walks off. Say goodbye as she leaves.", allowed)
@@ -262,8 +252,7 @@ def test_unquoted_words_after_say_are_said(text, said):
 
 
 def test_and_before_an_everyday_verb_starts_a_step():
-    composer = Composer(MOBILE, motif_skills("mobile"), learned_uses(motif_code("mobile"), MOBILE))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer("mobile")
     names = [m.name for _, m, _ in composer.plan("Welcome a guest at the door and lead them one metre forward.",
                                                  allowed)]
     assert names[-1] == "drive_forward" and len(names) == 2
@@ -271,9 +260,7 @@ def test_and_before_an_everyday_verb_starts_a_step():
 
 @pytest.mark.parametrize("robot", ["mobile", "quadruped"])
 def test_a_situation_alone_gets_the_response_its_norm_calls_for(robot):
-    desc = load_robot(robot)
-    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer(robot)
     assert [m.name for _, m, _ in composer.plan("A man walking past waves at you.", allowed)][0] == "wave_hello"
     thanks = composer.plan("Someone thanks you for holding the door.", allowed)
     assert thanks[0][1].name == "nod"
@@ -295,17 +282,14 @@ def test_reads_more_ways_of_stating_values(text, field, value):
 
 @pytest.mark.parametrize("robot", ["mobile", "quadruped"])
 def test_an_and_before_a_counted_action_starts_a_step_and_head_phrases_name_gaze(robot):
-    desc = load_robot(robot)
-    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer(robot)
     names = [m.name for _, m, _ in composer.plan("Give two short beeps and one long blink of green.", allowed)]
     assert names == ["beep", "blink_light"]
     assert "shake_head" not in [m.name for _, m, _ in composer.plan("Lower your head.", allowed)]
 
 
 def test_a_count_with_values_of_its_own_is_a_step_and_bare_quoted_words_are_said():
-    composer = Composer(MOBILE, motif_skills("mobile"), learned_uses(motif_code("mobile"), MOBILE))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer("mobile")
     plan = composer.plan("Blink twice in red, then three times in green.", allowed)
     assert [(m.name, g.colours, g.counts) for _, m, g in plan] == [
         ("blink_light", ["red"], [("blink", 2)]), ("blink_light", ["green"], [("blink", 3)])]
@@ -315,9 +299,7 @@ def test_a_count_with_values_of_its_own_is_a_step_and_bare_quoted_words_are_said
 
 @pytest.mark.parametrize("robot", ["mobile", "quadruped"])
 def test_at_the_same_time_and_while_run_steps_together(robot):
-    desc = load_robot(robot)
-    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer(robot)
     plan = composer.plan("I'd like you to nod twice and, at the same time, play the happy sound.", allowed)
     assert [m.name for _, m, _ in plan] == ["play_sound", "nod"]  # the sound starts first and does not wait
     if robot == "mobile":
@@ -327,9 +309,7 @@ def test_at_the_same_time_and_while_run_steps_together(robot):
 
 @pytest.mark.parametrize("robot", ["mobile", "quadruped"])
 def test_respond_means_what_the_situation_calls_for(robot):
-    desc = load_robot(robot)
-    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer(robot)
     plan = composer.plan("Someone across the room waves at you. Respond.", allowed)
     assert plan and plan[0][1].name == "wave_hello"
     plan = composer.plan("Once you have turned left, beep.", allowed)
@@ -344,18 +324,14 @@ def test_making_a_sound_after_a_negation_is_silence():
 def test_reported_words_are_not_what_the_robot_does():
     assert ground("Tell them to leave the package by the door.", MOBILE).speech == [
         "Please leave the package by the door."]
-    quad = load_robot("quadruped")
-    composer = Composer(quad, motif_skills("quadruped"), learned_uses(motif_code("quadruped"), quad))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer("quadruped")
     plan = composer.plan("A courier stops in front of you. Tell them to leave the package by the door.", allowed)
     assert "leave" not in [m.name for _, m, _ in plan]
 
 
 @pytest.mark.parametrize("robot", ["mobile", "quadruped"])
 def test_waits_likenesses_and_gaze_phrases(robot):
-    desc = load_robot(robot)
-    composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc))
-    allowed = {m.name for m in composer.motifs}
+    composer, allowed = _composer(robot)
 
     def names(text):
         return [m.name for _, m, _ in composer.plan(text, allowed)]
