@@ -339,3 +339,20 @@ def test_waits_likenesses_and_gaze_phrases(robot):
     assert names("Beep, wait two seconds, and beep again.") == ["beep", "hold_still", "beep"]
     assert len(names("Glow red, then green, like a traffic light.")) == 2
     assert names("Glow yellow for 2 seconds while beeping.")[0] == "play_sound"  # the sound starts with the glow
+
+
+@pytest.mark.parametrize("text, said", [
+    ("A man walks off and leaves his scarf behind. No, he left his scarf on the bench. Let him know.",
+     ["Excuse me, you left your scarf!"]),
+    ("Someone dropped their ticket. Tell them before they go.", ["Excuse me, you dropped your ticket!"]),
+    ("Let them know before they leave.", []),
+])
+def test_what_to_let_someone_know_can_come_from_the_situation(text, said):
+    assert ground(text, MOBILE).speech == said
+
+
+def test_a_later_part_with_its_own_subject_is_not_a_step_and_let_them_know_says_the_situation():
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("A woman walks off and left her bag behind. Let her know before she gets too far away.",
+                         allowed)
+    assert len(plan) == 1 and plan[0][2].speech == ["Excuse me, you left your bag!"]

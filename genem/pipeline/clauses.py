@@ -50,6 +50,8 @@ PASSING = re.compile(r"\b(?:as|when|while|once)\s+you\s+(?:go|get|walk|drive|mov
                      r"through))?(?:\s+(?:them|him|her))?\b")
 # a clause that only says that the next one happens at the same time as the one before
 SAME_TIME = re.compile(r"(?:and\s+)?(?:at\s+the\s+same\s+time|simultaneously|meanwhile|all\s+the\s+while)(?:\s+as\s+well)?")
+# a clause whose subject is someone else ("they get too far away")
+OTHER_SUBJECT = re.compile(r"(?:they|he|she|it|there|someone|somebody|everyone|people|the\s+person)\s+(?!QUOTED)\w+")
 # a clause that asks for a response without saying which ("respond", "react to them", "answer them")
 RESPOND = re.compile(r"(?:\w+ly\s+)?(?:respond|react|reply|answer|acknowledge|reciprocate|return\s+the\s+gesture)\b"
                      r"(?:\s+(?:to\s+)?(?:them|him|her|it|this|that|the\s+\w+))?(?!\s+(?:with|by|saying)\b)")
@@ -102,7 +104,9 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
         if opening and mine and len(parts) > 1:  # "Once you have turned left, beep": the robot's own first step
             parts[0], opening = parts[0][mine.end():], False
         acting = imperative(parts[1]) if opening and len(parts) > 1 else imperative(parts[0])
-        out += [(re.sub(r"QUOTED(\d+)X", lambda m: protected[int(m.group(1))], p), acting and not (opening and i == 0))
+        # "let them know before they get too far away": a later part with a subject of its own describes
+        out += [(re.sub(r"QUOTED(\d+)X", lambda m: protected[int(m.group(1))], p),
+                 acting and not (opening and i == 0) and not (i > 0 and OTHER_SUBJECT.match(p.lower())))
                 for i, p in enumerate(parts)]
     return out
 

@@ -138,6 +138,9 @@ def _speech(text: str) -> list[str]:
         if m and not PARTICIPLE.search(_same_sentence(low, m.start())):
             words = re.split(r",?\s+(?:and\s+)?then\b|,\s+", m.group("words").strip())[0].strip()
             asking = (m.group("verb") or "").lower() in ("ask", "invite", "request")
+            if re.match(r"(?:before|when|once|after|as\s+soon\s+as|while|until|if|now|right\s+away|quickly|"
+                        r"immediately|straight\s+away)\b", words, re.IGNORECASE):
+                words = ""  # "let them know before they get too far away": when, not what
             if asking and not words.lower().startswith("to "):
                 words = ""  # "ask them whether...": no words to say as written
             about = (m.group("about") or "").strip().lower() == "about"
@@ -150,6 +153,13 @@ def _speech(text: str) -> list[str]:
             if m and not PARTICIPLE.search(_same_sentence(low, m.start())):
                 out.append(words(m) if callable(words) else words)
                 break
+    if not out:  # "... left their umbrella next to you. Let them know": what they should know is what they left
+        told = re.search(r"\b(?:let\s+(?:them|him|her)\s+know|tell\s+(?:them|him|her)|alert\s+(?:them|him|her)|"
+                         r"call\s+after\s+(?:them|him|her))\b", low)
+        thing = re.search(r"\b(left|forgot|forgotten|dropped)\s+(?:their|his|her)\s+([a-z]+)", low)
+        if told and thing:
+            verb = {"forgotten": "forgot"}.get(thing.group(1), thing.group(1))
+            out.append(f"Excuse me, you {verb} your {thing.group(2)}!")
     if not out:  # "then say excuse me", "say that you are ready": short unquoted words after "say"
         m = UNQUOTED_SAY.search(low)
         if m and not PARTICIPLE.search(_same_sentence(low, m.start())):
