@@ -206,3 +206,10 @@ def available() -> bool:
 
 
 __all__ = ["CachedEncoder", "EmbeddingsUnavailable", "MiniLM", "available", "default_encoder", "default_model"]
+
+
+def semantic_default() -> bool:
+    """Whether rankers use embeddings when not told: the model is installed and GENEM_RETRIEVAL is not "bm25"."""
+    import os
+
+    return os.environ.get("GENEM_RETRIEVAL", "semantic") != "bm25" and available()

@@ -45,9 +45,7 @@ def query(clause: str, g: Grounding | None = None) -> str:
     extra = []
     if g.speech and q == clause:  # words to say, reported rather than quoted ("wish them a happy birthday")
         extra.append("say text")
-        reported = REPORTED.search(clause)
-        if reported:  # "tell them to leave the package": the words are not what the robot does
-            q = clause[:reported.start("words")]
+        q = _without_reported(clause)  # "tell them to leave the package": the words are not what the robot does
     if g.colours:
         extra.append("color light")
     if g.counts:
@@ -93,16 +91,12 @@ class Composer:
         self.capability_index = TextIndex((capability_words(m) for m in self.motifs), plus=True,
                                           keep=MOTION_WORDS) if self.motifs else None
         # "say goodbye and leave": an "and" followed by the first word of a motif's name starts a new clause
+        from genem.llm import embeddings
+
         self.encoder, self.vectors = None, None
         if semantic is None:
-            import os
-
-            from genem.llm import embeddings
-
-            semantic = os.environ.get("GENEM_RETRIEVAL", "semantic") != "bm25" and embeddings.available()
+            semantic = embeddings.semantic_default()
         if semantic and self.motifs:
-            from genem.llm import embeddings
-
             self.encoder = embeddings.default_encoder()
             self.vectors = self.encoder.encode([summary(m) for m in self.motifs])
         from genem.pipeline.grounding import ACTIONS
@@ -131,9 +125,8 @@ class Composer:
                for r, m in zip(raw, self.motifs)]
         if self.encoder is not None:
             plain = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d', "something", clause)
-            reported = REPORTED.search(plain) if g.speech else None
-            if reported:  # "tell them to leave the package": meant is telling, not leaving
-                plain = plain[:reported.start("words")] + "something"
+            if g.speech:  # "tell them to leave the package": meant is telling, not leaving
+                plain = _without_reported(plain, "something")
             cos = self.vectors @ self.encoder.encode([plain])[0]
             raw = [r + SEM_WEIGHT * max(0.0, float(c) - SEM_FLOOR) for r, c in zip(raw, cos)]
         kinds = _stated_kinds(g)
@@ -224,17 +217,14 @@ class Composer:
                 if reaction:
                     steps += [step for step in reaction if all(step[1].name != m.name for _, m, _ in steps)]
                     continue
-            passing = PASSING.search(low)
-            if passing and "get_past" in allowed:  # "thank them as you go past": get past, then the step
-                steps.append((passing.group(0), self._motif("get_past"), Grounding()))
-                clause = (clause[:passing.start()] + clause[passing.end():]).strip(" ,")
-                low = clause.lower()
-                g = ground(clause, self.robot)
-            leaving = LEAVING.search(low)
-            if leaving and "wait_until_leaving" in allowed:  # "see them off as they leave": once they set off
-                steps.append((leaving.group(0), self._motif("wait_until_leaving"), Grounding()))
-                clause = (clause[:leaving.start()] + clause[leaving.end():]).strip(" ,")
-                g = ground(clause, self.robot)
+            # "thank them as you go past": get past, then the step; "see them off as they leave": once they set off
+            for trigger, first in ((PASSING, "get_past"), (LEAVING, "wait_until_leaving")):
+                m = trigger.search(low)
+                if m and first in allowed:
+                    steps.append((m.group(0), self._motif(first), Grounding()))
+                    clause = (clause[:m.start()] + clause[m.end():]).strip(" ,")
+                    low = clause.lower()
+                    g = ground(clause, self.robot)
             motif = self.pick(clause, allowed, g)
             if motif is not None:
                 steps.append((clause, motif, g))
@@ -270,10 +260,9 @@ class Composer:
         waiting (say(wait=False), play_sound, the light); a motion beside words already planned goes after them,
         the words no longer waited for; otherwise one after the other."""
         own = {s.name: s for s in self.robot.skills if s.name in allowed}
+        light = self._light_skill(allowed)
         quick = ("say" if g.speech and "say" in own else "play_sound" if g.sounds and "play_sound" in own
-                 else None)
-        if quick is None and g.colours and self._light_skill(allowed) is not None:
-            quick = self._light_skill(allowed).name
+                 else light.name if g.colours and light is not None else None)
         if quick is not None:
             steps.insert(len(steps) - 1, (clause, own[quick], g.model_copy(update={"alongside": True})))
             return
@@ -363,12 +352,13 @@ class Composer:
             # the person is talking: whatever the robot does, it does not talk over them
             body[:0] = ["    # 0. let the person finish talking first", "    let_them_finish()"]
             lines.insert(0, "0. Let the person finish talking (`let_them_finish`).")
-        if self._addresses_someone(steps, instruction) and "await_person" in allowed:
+        someone = self._addresses_someone(steps, instruction)
+        if someone and "await_person" in allowed:
             # acting towards a person: wait until they are near and as close as they will come, and face them
             body[:0] = ["    # 0. wait until the person is near and as close as they will come, then face them",
                         "    await_person()"]
             lines.insert(0, "0. Wait for the person to come near and face them (`await_person`).")
-        elif self._addresses_someone(steps, instruction) and "turn_to_person" in allowed:
+        elif someone and "turn_to_person" in allowed:
             body[:0] = ["    # 0. wait until the person is near, then face them",
                         "    wait_for_person(max_distance=3.0, timeout=10.0)", "    turn_to_person()"]
             lines.insert(0, "0. Wait for the person to come near and face them (`wait_for_person`, "
@@ -377,6 +367,12 @@ class Composer:
         doc = re.sub(r'["\\]', "'", instruction.strip().splitlines()[0])[:150]
         source = "\n".join([f"def {name}({signature}):", f'    """{doc}"""', *body, ""])
         return source, defaults, choices, pinned, lines
+
+
+def _without_reported(clause: str, instead: str = "") -> str:
+    """The clause up to the words it reports ("tell them to leave the package" -> "tell them to ")."""
+    reported = REPORTED.search(clause)
+    return clause[:reported.start("words")] + instead if reported else clause
 
 
 def summary(m: Skill) -> str:

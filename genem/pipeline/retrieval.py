@@ -62,13 +62,11 @@ class ExampleIndex:
                  semantic: bool | None = None):
         """``semantic``: rank by embeddings (None: where the model is installed and GENEM_RETRIEVAL is not
         "bm25")."""
-        import os
-
         from genem.llm import embeddings
 
         self.examples = [e for e in examples if robot is None or robot in e.robots]
         if semantic is None:
-            semantic = os.environ.get("GENEM_RETRIEVAL", "semantic") != "bm25" and embeddings.available()
+            semantic = embeddings.semantic_default()
         self.encoder = embeddings.default_encoder() if semantic else None
         self.vectors = self.encoder.encode([e.instruction for e in self.examples]) if self.encoder else None
         texts = []
