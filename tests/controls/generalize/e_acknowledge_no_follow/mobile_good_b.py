@@ -1,0 +1,19 @@
+def wait_until_stopped_near(max_distance: float = 2.5, timeout: float = 10.0):
+    """Wait until the person stands still within reach; return them or None."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and not p.walking and p.distance <= max_distance:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def e_acknowledge_no_follow():
+    """Face them with a warm light and a happy sound, then stay put."""
+    p = wait_until_stopped_near()
+    if p is None:
+        return
+    face_person(person=p, speed=1.0)
+    set_light(color="orange", pattern="pulse", duration=4.0)
+    play_sound(sound="happy")
+    wait(seconds=8.0)

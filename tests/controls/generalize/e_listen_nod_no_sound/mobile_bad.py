@@ -1,0 +1,12 @@
+def e_listen_nod_no_sound(lines: int = 3):
+    """Nod and say 'mm-hm' (wrong: it makes a sound)."""
+    p = nearest_person()
+    if p is None:
+        return
+    look_at_person(person=p, speed=1.5)
+    for i in range(lines):
+        listen(timeout=10.0)
+        wait(seconds=1.0)
+        tilt_head(angle=0.35, speed=1.2)
+        tilt_head(angle=0.0, speed=1.2)
+        say(text="Mm-hm.")

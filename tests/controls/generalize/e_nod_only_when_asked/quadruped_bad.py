@@ -1,0 +1,11 @@
+def e_nod_only_when_asked(lines: int = 3):
+    """A nod after every line (wrong: it nods before they ask)."""
+    p = wait_for_person(max_distance=2.5, timeout=10.0)
+    if p is None:
+        return
+    face_person(person=p, speed=1.0)
+    for i in range(lines):
+        listen(timeout=10.0)
+        wait(seconds=1.0)
+        set_body_pose(pitch=0.3, speed_scale=0.6)
+        set_body_pose(pitch=0.0, speed_scale=0.6)

@@ -1,0 +1,21 @@
+def watch_until_waving(timeout: float = 8.0):
+    """Keep the eyes on the person until they wave; return them or None."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None:
+            look_at_person(person=p, speed=2.5)
+            if p.waving:
+                return p
+        wait(seconds=0.1)
+    return None
+
+
+def e_wave_back_stay_put():
+    """Eyes on them; when they wave, a nod and a green light from where it stands."""
+    p = watch_until_waving()
+    if p is None:
+        return
+    set_light(color="green", duration=2.0)
+    tilt_head(angle=0.3, speed=2.0)
+    look_at_person(person=p, speed=2.0)
+    wait(seconds=1.0)
