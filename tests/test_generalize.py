@@ -24,10 +24,15 @@ def _norm(text: str) -> str:
     return " ".join(re.findall(r"[a-z0-9']+", text.lower()))
 
 
-def test_at_least_forty_cases_split_in_halves():
+def test_a_held_out_test_half_of_at_least_forty_cases():
+    """Parts A-D alternate dev and test; part E (``e_*``) is all dev, written later to improve the pipeline on,
+    so the test halves of A-D stay the held-out measure."""
     assert len(CASES) >= 40
     dev, test = generalize_cases("dev"), generalize_cases("test")
-    assert abs(len(dev) - len(test)) <= 2
+    assert len(test) >= 40
+    alternating = [c for c in CASES if not c.name.startswith("e_")]
+    assert abs(sum(c.split == "dev" for c in alternating) - sum(c.split == "test" for c in alternating)) <= 2
+    assert all(c.split == "dev" for c in CASES if c.name.startswith("e_"))
     for robot in ("mobile", "quadruped"):
         assert len(generalize_cases(robot=robot)) >= 20
     assert {c.kind for c in dev} == {c.kind for c in test} == {"command", "social"}

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import re
 
 import pytest
 
@@ -356,3 +357,64 @@ def test_a_later_part_with_its_own_subject_is_not_a_step_and_let_them_know_says_
     plan = composer.plan("A woman walks off and left her bag behind. Let her know before she gets too far away.",
                          allowed)
     assert len(plan) == 1 and plan[0][2].speech == ["Excuse me, you left your bag!"]
+
+
+@pytest.mark.parametrize("text, pace", [("Nod slowly.", "slow"), ("A quick glance to the left.", "fast"),
+                                        ("Gently lie down.", "slow"), ("The person is fast asleep. Wake up.", ""),
+                                        ("Nod twice.", "")])
+def test_pace_is_read(text, pace):
+    assert ground(text, MOBILE).pace == pace
+
+
+@pytest.mark.parametrize("text, pattern", [("Let your light pulse purple.", "pulse"), ("Flash red.", "blink"),
+                                           ("Glow a steady blue.", "solid"), ("Turn left.", "")])
+def test_light_pattern_is_read(text, pattern):
+    assert ground(text, MOBILE).light_pattern == pattern
+
+
+def test_dim_light_and_a_couple_of_seconds_are_read():
+    g = ground("Glow a dim white for a couple of seconds, then nod a few times.", MOBILE)
+    assert g.brightness == [0.3] and g.durations_s == [2.0] and g.counts == [("nod", 3)]
+    assert ground("A couple of people walk in.", MOBILE).empty()
+
+
+def _program(robot: str, text: str) -> str:
+    composer, allowed = _composer(robot)
+    source, *_ = composer.compose(text, allowed, "b")
+    return source
+
+
+def test_slowly_and_quickly_move_speeds_and_repeat_times_within_range():
+    slow, plain, fast = (_program("mobile", t) for t in ("Nod slowly three times.", "Nod three times.",
+                                                          "Nod quickly three times."))
+    speed = [float(re.search(r"nod_speed: float = ([\d.]+)", p).group(1)) for p in (slow, plain, fast)]
+    assert speed[0] < speed[1] < speed[2] <= 3.0
+    blink = _program("mobile", "Blink red slowly for four seconds.")
+    on = float(re.search(r"blink_light_on_s: float = ([\d.]+)", blink).group(1))
+    times = int(re.search(r"blink_light_times: int = (\d+)", blink).group(1))
+    assert on > 0.25 and abs(times * 2 * on - 4.0) <= 0.6  # slower blinks, still about four seconds in all
+
+
+def test_a_pulsing_light_is_pulsed_and_a_stated_side_picks_the_leg():
+    assert "set_light_pattern: str = 'pulse'" in _program("mobile", "Spin around once while your light pulses purple.")
+    assert "_leg: str = 'left'" in _program("quadruped", "Raise your left front paw and hold it for two seconds.")
+
+
+def test_headings_and_colons():
+    composer, allowed = _composer("quadruped")
+    names = [m.name for _, m, _ in composer.plan("Show that you are excited: wiggle your body and flash green.",
+                                                  allowed)]
+    assert names == ["wiggle", "blink_light"]
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("Say this: 'hello there'.", allowed)
+    assert len(plan) == 1 and plan[0][2].speech == ["hello there"]
+    plan = composer.plan("You need to get past, but you are in no hurry: wait for them to move aside.", allowed)
+    assert plan[0][1].name == "get_past"  # a long clause before a colon is a step, not a heading
+
+
+def test_an_instruction_naming_nobody_gets_no_motif_for_a_person():
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("Go forward two metres, then turn 90 degrees to your left, and finally go another 50 cm.",
+                         allowed)
+    assert "person" not in plan[-1][1].name and plan[-1][1].name in ("drive_forward", "move_forward")
+    assert composer.plan("Walk up to the person.", allowed)[0][1].name == "approach_person"

@@ -351,3 +351,16 @@ def test_let_them_finish_returns_only_once_they_are_done():
     done = _person_onset(b, b.person(), "done_speaking")
     chime = next(e["t"] for e in result.trajectory.events if e["kind"] == "sound")
     assert done is not None and done <= chime <= done + 2.0
+
+
+def test_a_circle_ends_where_it_began_and_a_wiggle_goes_both_ways():
+    r = run('drive_circle(radius=0.5, side="right")')
+    holds(r, {"is": "ends_offset", "forward": 0.0, "left": 0.0, "tol": 0.15}, {"is": "turns", "angle_deg": -360})
+    holds(run("wiggle(times=3)"), {"is": "looks", "side": "left", "min_deg": 10},
+          {"is": "looks", "side": "right", "min_deg": 10}, {"is": "stays_put"})
+
+
+def test_make_way_backs_off_from_the_person_and_return_to_start_comes_home():
+    holds(run("make_way()", "stop_by"), {"is": "retreats", "by": 0.5}, {"is": "silent"})
+    holds(run("drive_forward(metres=1.0)\n    return_to_start()"),
+          {"is": "ends_offset", "forward": 0.0, "left": 0.0, "tol": 0.1})

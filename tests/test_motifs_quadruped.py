@@ -307,3 +307,16 @@ def test_let_them_finish_returns_only_once_they_are_done():
     done = _person_onset(b, b.person(), "done_speaking")
     chime = next(e["t"] for e in result.trajectory.events if e["kind"] == "sound")
     assert done is not None and done <= chime <= done + 2.0
+
+
+def test_a_walked_circle_ends_where_it_began_and_stretch_and_wiggle_return_to_standing():
+    v = verdict('drive_circle(radius=0.6, side="left")', [{"is": "ends_offset", "forward": 0.0, "left": 0.0, "tol": 0.15}])
+    assert v.passed, str(v)
+    for call in ("stretch()", "wiggle()"):
+        v = verdict(call, [{"is": "posture_end", "pose": "upright"}, {"is": "stays_put"}])
+        assert v.passed, str(v)
+
+
+def test_make_way_steps_aside_from_the_person():
+    v = verdict("make_way()", [{"is": "keeps_distance"}, {"is": "silent"}, {"is": "never", "marker": "turn"}], "stop_by")
+    assert v.passed, str(v)

@@ -87,6 +87,12 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
     # "Count down with sounds: three beeps, then a chime": a heading that the steps after its colon spell out
     text = re.sub(r"(^|[.;!?]\s+)[^.;!?:]+:\s+(?=(?:\d|a\b|an\b|one\b|two\b|three\b|four\b|five\b|six\b|"
                   r"some\b|several\b|first\b))", r"\1", text, flags=re.IGNORECASE)
+    # "Say this: 'hello'": the words after the colon are what the clause before it says
+    text = re.sub(r":\s+(?=QUOTED\d+X)", " ", text)
+    # "Show that you are excited: wiggle and flash green": a heading whose colon is followed by orders
+    text = re.sub(r"(^|[.;!?]\s+)[^.;!?:]+:\s+(?=(?!QUOTED)[A-Za-z])",
+                  lambda m: m.group(1) if imperative(text[m.end():]) and _short_heading(m.group(0)) else m.group(0),
+                  text)
     # "You need to get past": an obligation is an order
     text = re.sub(r"(^|[.;!?:]\s+)you\s+(?:need|have|must|should|ought|are\s+(?:asked|supposed))\s+(?:to\s+)?",
                   lambda m: m.group(1), text, flags=re.IGNORECASE)
@@ -109,6 +115,13 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
                  acting and not (opening and i == 0) and not (i > 0 and OTHER_SUBJECT.match(p.lower())))
                 for i, p in enumerate(parts)]
     return out
+
+
+def _short_heading(text: str) -> bool:
+    """A heading is one short clause ("Show that you are excited:"); "You need to get past, but you are in no
+    hurry:" is a step of its own."""
+    head = text.strip(" :.;!?")
+    return len(SPLIT.split(head)) == 1 and "," not in head and len(head.split()) <= 6
 
 
 def imperative(clause: str) -> bool:

@@ -20,7 +20,7 @@ from genem.pipeline.clauses import (CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE
 from genem.pipeline.grounding import REPORTED, Grounding, bind, ground
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import SOUNDS
-from genem.robots.description import RobotDescription, Skill
+from genem.robots.description import Param, RobotDescription, Skill
 
 # words that stand for a kind of value in an instruction: the query names the kind, so motifs with such a
 # parameter match ("purple" -> color, "'lunch is ready'" -> say text words)
@@ -149,6 +149,8 @@ class Composer:
         alongside = False
         parts = [(part, acting) for clause, acting in clauses(instruction)
                  for part in (self._and_verb.split(clause) if self._and_verb else [clause])]
+        # an instruction that names nobody ("go another 50 cm") is not done to a person: no motif for one
+        pickable = allowed if PERSON.search(unquoted(instruction)) else {a for a in allowed if "person" not in a}
         for clause, acting in parts:
             if not acting:
                 continue
@@ -225,7 +227,7 @@ class Composer:
                     clause = (clause[:m.start()] + clause[m.end():]).strip(" ,")
                     low = clause.lower()
                     g = ground(clause, self.robot)
-            motif = self.pick(clause, allowed, g)
+            motif = self.pick(clause, pickable, g)
             if motif is not None:
                 steps.append((clause, motif, g))
         return steps or self.react(instruction, allowed)
@@ -309,7 +311,9 @@ class Composer:
             keys = {}
             for p in motif.params:
                 if p.type == "person" or (motif.group != "motif" and not p.required
-                                          and p.name not in ("color", "sound", "text", "pattern", "duration")):
+                                          and p.name not in ("color", "sound", "text", "pattern", "duration")
+                                          and not (g.pace and p.name in PACED)
+                                          and not (_sided(p) and {"left", "right"} & set(g.directions))):
                     continue  # a skill's optional details stay at their defaults
                 key = f"{motif.name}_{p.name}"
                 n = 2
@@ -329,8 +333,13 @@ class Composer:
             fixed, narrowed, _ = bind(g, ast.parse(call), step_defaults, {k: choices[k] for k in keys.values()
                                                                           if k in choices}, SOUNDS)
             params = {keys[p.name]: p for p in motif.params if p.name in keys}
-            fixed.update(_count_from_duration(motif, g, keys, fixed, step_defaults))
+            if "times" in keys and not EACH.search(clause):
+                # a stated time is how long a repeated motif goes on, not each repeat's length ("one second apart" is)
+                fixed = {k: v for k, v in fixed.items() if params.get(k) is None or params[k].name not in _CYCLE_TIMES}
             fixed = {k: v for k, v in fixed.items() if _in_range(params.get(k), v)}  # no value the motif refuses
+            fixed.update(_paced(motif, g, keys, fixed, step_defaults))
+            fixed.update(_count_from_duration(motif, g, keys, fixed, {**step_defaults, **fixed}))
+            fixed = {k: v for k, v in fixed.items() if _in_range(params.get(k), v)}
             pinned.update(fixed)
             choices.update(narrowed)
             text = re.sub(r'["\\]', "'", clause)
@@ -398,6 +407,40 @@ def _count_from_duration(motif: Skill, g: Grounding, keys: dict[str, str], fixed
     return {keys["times"]: min(n, int(times.max)) if times.max is not None else n}
 
 
+PERSON = re.compile(r"\b(?:them|him|her|person|someone|somebody|everyone|visitor|child|they|man|woman|guest|people|"
+                    r"me|you're\s+being|anyone|anybody|kids?|customer|friend|stranger|user|lady|gentleman|boy|girl)\b",
+                    re.IGNORECASE)
+EACH = re.compile(r"\b(?:apart|between|each|every|per|gaps?|pauses?|intervals?)\b", re.IGNORECASE)
+PACED = ("speed", "speed_scale")  # what "slowly" / "quickly" changes, beside the per-repeat times below
+_CYCLE_TIMES = ("on_s", "off_s", "gap_s", "period_s", "pause_s")
+SLOW_SPEED, FAST_SPEED = 0.45, 0.6  # slow: this far from the minimum towards the default; fast: towards the maximum
+SLOW_TIME, FAST_TIME = 1.6, 0.6  # per-repeat times, stretched or shortened
+
+
+def _paced(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defaults: dict) -> dict:
+    """"Nod slowly", "a quick glance": the step's speeds and per-repeat times move from their defaults, within
+    the motif's ranges; a value the instruction states stays as stated."""
+    if g.pace not in ("slow", "fast"):
+        return {}
+    slow = g.pace == "slow"
+    out = {}
+    for p in motif.params:
+        key = keys.get(p.name)
+        if key is None or key in fixed or p.type != "float" or not isinstance(defaults.get(key), (int, float)):
+            continue
+        d = float(defaults[key])
+        lo = p.min if p.min is not None else 0.0
+        hi = p.max if p.max is not None else 2 * d
+        if p.name in PACED or p.name.endswith("_speed"):
+            value = lo + (d - lo) * SLOW_SPEED if slow else d + (hi - d) * FAST_SPEED
+        elif p.name in _CYCLE_TIMES:
+            value = d * (SLOW_TIME if slow else FAST_TIME)
+        else:
+            continue
+        out[key] = round(min(hi, max(lo, value)), 3)
+    return out
+
+
 @cache
 def _reactions() -> tuple[tuple[str, str], ...]:
     import tomllib
@@ -437,7 +480,15 @@ def _param_kinds(m: Skill) -> set[str]:
             kinds.add("sound")
         elif n == "side":
             kinds.add("side")
+    names = {p.name for p in m.params}
+    if "times" in names and names & set(_CYCLE_TIMES):  # a repeated motif repeats for a stated time
+        kinds.add("duration")
     return kinds
+
+
+def _sided(p: Param) -> bool:
+    """A choice between left and right ("which front leg"): a side the instruction states picks it."""
+    return bool(p.choices) and {"left", "right"} <= set(p.choices)
 
 
 def _in_range(p, value) -> bool:

@@ -60,6 +60,15 @@ STAY_PUT = re.compile(r"\b(?:stay|remain|staying|remaining)\s+(?:where\s+you\s+a
                       r"on\s+the\s+spot|right\s+there|right\s+here)\b")
 SILENT = re.compile(r"\b(?:silent(?:ly)?|quiet(?:ly)?|in silence|without (?:making )?(?:a|any) (?:sound|word|noise)s?|"
                     r"making no (?:sound|noise)s?)\b")
+# how fast the instruction says to move ("nod slowly", "a quick glance"); "fast asleep" is not a pace
+SLOW = re.compile(r"\b(?:slow(?:ly|er)?|gentl[ey]|gently|calm(?:ly)?|gradual(?:ly)?|leisurely|unhurried(?:ly)?|"
+                  r"lazily|lazy|languid(?:ly)?)\b")
+FAST = re.compile(r"\b(?:quick(?:ly|er)?|fast(?:er)?(?!\s+asleep)|rapid(?:ly)?|brisk(?:ly)?|swift(?:ly)?|"
+                  r"hurried(?:ly)?|energetic(?:ally)?|speedy|speedily|hast(?:y|ily))\b")
+# how the light shows, by the words for it; the first one said wins
+LIGHT_PATTERNS = (("pulse", r"\bpuls(?:e|es|ed|ing)\b|\bbreath(?:e|es|ing)\b|\bthrob(?:s|bing)?\b"),
+                  ("blink", r"\bblink(?:s|ed|ing)?\b|\bflash(?:es|ed|ing)?\b|\bstrob(?:e|es|ing)\b"),
+                  ("solid", r"\bsteady\b|\bsolid\b|\bconstant(?:ly)?\b|\bsteadily\b"))
 STILL = re.compile(r"\b(?:stand|stay|keep|remain|hold|standing|staying|keeping|remaining)\s+(?:\w+\s+){0,2}?"
                    r"(perfectly|completely|totally)?\s*still\b")
 
@@ -77,6 +86,8 @@ class Grounding(BaseModel):
     sounds: list[str] = Field(default_factory=list)  # the robot's sound names mentioned
     brightness: list[float] = Field(default_factory=list)  # "half brightness", "at 30% brightness", "dimly"
     prohibited: list[str] = Field(default_factory=list)  # capability groups ruled out
+    pace: str = ""  # "slow" ("slowly", "gently") or "fast" ("quickly", "a quick glance"); "" when not said
+    light_pattern: str = ""  # "pulse", "blink" or "solid", when the words say how the light shows
     alongside: bool = Field(default=False, exclude=True)  # (a composed step) it starts without waiting, the next step running at once
 
     def empty(self) -> bool:
@@ -108,6 +119,10 @@ class Grounding(BaseModel):
             parts.append("sounds " + ", ".join(self.sounds))
         if self.speech:
             parts.append("say " + "; ".join(repr(s) for s in self.speech))
+        if self.pace:
+            parts.append(f"pace {self.pace}")
+        if self.light_pattern:
+            parts.append(f"light pattern {self.light_pattern}")
         if self.prohibited:
             parts.append("no " + ", ".join(self.prohibited))
         return "; ".join(parts) or "nothing stated outright"
@@ -239,6 +254,9 @@ def _prepare_numbers(text: str) -> str:
     t = re.sub(r"\b(?:a\s+)?full\s+(?:turn|circle)\b|\ball\s+the\s+way\s+(?:a)?round\b", "1 turn", t)
     t = re.sub(r"\bhalf\s+(?:a\s+)?(metre|meter|second|minute)\b", r"0.5 \1", t)
     t = re.sub(r"\b(?:a|one|another|one\s+more)\s+(metre|meter|second|minute)\b", r"1 \1", t)
+    t = re.sub(r"\ba\s+couple\s+(?:of\s+)?(?=(?:more\s+)?(?:times|seconds?|metres?|meters?|minutes?|nods|blinks|"
+               r"beeps|flashes|steps)\b)", "2 ", t)
+    t = re.sub(r"\ba\s+few\s+(?=(?:more\s+)?(?:times|seconds|metres|meters|minutes|nods|blinks|beeps|flashes)\b)", "3 ", t)
     t = re.sub(r"\bcounter[\s-]clockwise\b|\banti[\s-]clockwise\b", "counterclockwise", t)
     t = re.sub(r"\bseconds\b", "SECSUNIT", t)  # text2num reads "second" as an ordinal
     t = re.sub(r"\bsecond\b", "SECUNIT", t)
@@ -302,12 +320,16 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
     g.sounds = [name for _, name in sorted(hits)]  # in the order said, repeats kept
     for m in re.finditer(r"\b(half|full|low|(\d+(?:\.\d+)?)\s*(?:%|percent))\s+brightness\b|\b(dim|dimly|faint|faintly)\b",
                          t):
-        word = m.group(1) or m.group(4)
+        word = m.group(1) or m.group(3)
         value = {"half": 0.5, "full": 1.0, "low": 0.3, "dim": 0.3, "dimly": 0.3, "faint": 0.2,
                  "faintly": 0.2}.get(word) if not m.group(2) else float(m.group(2)) / 100
         if value is not None and 0.0 < value <= 1.0:
             g.brightness.append(value)
     g.prohibited = sorted(_prohibited(t))
+    slow, fast = SLOW.search(t), FAST.search(t)
+    g.pace = "slow" if slow and not fast else "fast" if fast and not slow else ""
+    found = [(m.start(), name) for name, pattern in LIGHT_PATTERNS for m in [re.search(pattern, t)] if m]
+    g.light_pattern = min(found)[1] if found else ""
     if robot is not None:
         groups = {s.group for s in robot.skills}
         if "head" in g.prohibited and "head" not in groups:  # a robot that looks with its body
@@ -413,7 +435,11 @@ def bind(g: Grounding, tree, defaults: dict, choices: dict[str, list[str]],
             value = sounds.pop(0) if len(sounds) > 1 else sounds[0]
             if p not in choices or value in choices[p]:
                 fixed[p] = value
-        elif isinstance(default, str) and "side" in names | {p} and len(set(sides)) == 1:
+        elif isinstance(default, str) and "pattern" in names | {p.rsplit("_", 1)[-1]} and g.light_pattern and (
+                p not in choices or g.light_pattern in choices[p]):
+            fixed[p] = g.light_pattern
+        elif isinstance(default, str) and ("side" in names | {p} or {"left", "right"} <= set(choices.get(p, ()))) \
+                and len(set(sides)) == 1:
             fixed[p] = sides[0]
         elif isinstance(default, int) and not isinstance(default, bool) and (
                 _COUNT_NAMES.search(p) or "times" in names):
