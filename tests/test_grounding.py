@@ -418,3 +418,38 @@ def test_an_instruction_naming_nobody_gets_no_motif_for_a_person():
                          allowed)
     assert "person" not in plan[-1][1].name and plan[-1][1].name in ("drive_forward", "move_forward")
     assert composer.plan("Walk up to the person.", allowed)[0][1].name == "approach_person"
+
+
+def test_order_words_repeats_and_the_same_amount():
+    composer, allowed = _composer("mobile")
+
+    def plan(text):
+        return composer.plan(text, allowed)
+
+    lights = plan("First turn your light green, second make it yellow, and last make it red, about a second each.")
+    assert [g.colours for _, _, g in lights] == [["green"], ["yellow"], ["red"]]
+    assert all(g.durations_s == [1.0] and not g.counts for _, _, g in lights)  # "first" is an order, not a count
+    triangle = plan("Go forward a metre, turn left 120 degrees, and do that three times in all.")
+    assert [m.name for _, m, _ in triangle] == ["drive_forward", "turn"] * 3
+    back = plan("Turn 90 degrees to the right, then turn back to the left by the same amount.")
+    assert back[-1][2].angles_deg == [90.0]
+
+
+def test_a_colour_with_a_motion_lights_up_and_colours_in_a_row_each_show():
+    source = _program("mobile", "Turn 90 degrees to the right with your light red, then turn left in green.")
+    assert source.index("set_light(") < source.index("turn(") and source.count("set_light(") == 2
+    source = _program("mobile", "Turn your light green, then make it yellow, then make it red.")
+    assert source.count("set_light(") == 3 and source.count("wait(seconds=") == 2  # each held before the next
+    composer, allowed = _composer("mobile")
+    assert [m.name for _, m, _ in composer.plan("Glow green, then yellow, then red.", allowed)] == ["glow"] * 3
+
+
+def test_a_little_and_briefly():
+    assert "drive_backward_metres: float = 0.2" in _program("mobile", "Go forward two metres, then back up a little.")
+    assert "blink_light_times: int = 1" in _program("mobile", "Briefly flash orange.")
+
+
+def test_reported_words_keep_when_after_a_comma():
+    assert ground("Tell everyone that the lab is closing early today, at four o'clock.", MOBILE).speech == [
+        "The lab is closing early today, at four o'clock."]
+    assert ground("Tell them the taxi is here, and wave.", MOBILE).speech == ["The taxi is here."]

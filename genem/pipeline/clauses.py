@@ -20,9 +20,19 @@ SENTENCE = re.compile(r"[.;!?:]+(?:\s+|$)")
 MODIFIER = re.compile(r"^(?:no|not|nothing|none|without|with|keeping|keep\s+\w+\s+off|"
                       r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still|facing|each|every|all|"
                       r"for|in|on|but|so|until|twice|once|instead|starting|ending|finish(?:ing)?\s+where|like|"
-                      r"as\s+if|as\s+though|just\s+like|"
+                      r"as\s+if|as\s+though|just\s+like|at\s+(?:\d|(?:\w+\s+){0,2}?(?:o'clock|noon|midnight)\b)|"
+                      r"(?:and\s+)?(?:hold|keep)\s+(?:it|that|this|the\s+(?:pose|position|look))(?:\s+there)?\b|"
+                      r"(?:about|around|roughly|some)\s+(?:a|one|\d+|two|three|four|five)\s+(?:\w+\s+)?(?:each|apart)\b|"
                       r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten|half|a)\s+(?:\w+\s+)?"
                       r"(?:apart|each|times|seconds?|metres?|meters?|degrees?)\b)\b")
+# words that only say where a step comes in the order ("First turn green, second yellow, last of all red")
+ORDINAL = re.compile(r"^(?:and\s+)?(?:first(?:ly)?|second(?:ly)?|third(?:ly)?|next|last(?:ly)?(?:\s+of\s+all)?|"
+                     r"finally|after\s+that|afterwards|to\s+finish|to\s+start(?:\s+with)?|to\s+begin(?:\s+with)?|"
+                     r"at\s+the\s+end|in\s+the\s+end)\b[\s,]*", re.IGNORECASE)
+# "do that three times in all": the steps so far, repeated
+REPEAT_ALL = re.compile(r"^(?:and\s+)?(?:do|repeat)\s+(?:that|this|it|all\s+(?:of\s+)?(?:that|this)|the\s+(?:whole\s+)?"
+                        r"(?:thing|sequence|lot))\s+(?P<n>\w+)(?:\s+times)?(?:\s+in\s+all|\s+altogether|\s+in\s+total)?",
+                        re.IGNORECASE)
 # a clause that happens during the step before it ("while glowing green", "keeping your light yellow")
 CONCURRENT = re.compile(r"^(?:while|keeping|keep|with|in|glowing|lit|shining)\b")
 # a clause that starts like this has lost its verb ("look down, then up at the ceiling"): it takes the verb of
@@ -64,7 +74,8 @@ PAUSE = re.compile(r"(?:and\s+)?(?:stop|halt|pause|freeze|wait|hold\s+on|stop\s+
 TALKING = re.compile(r"\b(?:talk(?:s|ing)?|chat(?:s|ting)?|tell(?:s|ing)\s+you|speak(?:s|ing)\s+to\s+you|"
                      r"explain(?:s|ing)|teach(?:es|ing)\s+you|telling)\b", re.IGNORECASE)
 # phrasal verbs whose particle would name the wrong motif
-PHRASAL = [(r"\blet\s+(?:them|him|her|everyone|people|the\s+\w+)\s+know\b", "tell get attention"),
+PHRASAL = [(r"\bback\s+up\b", "reverse drive backward"), (r"\bback\s+off\b", "back away"),
+           (r"\blook\s+over\s+(?:to\s+)?", "glance "), (r"\blet\s+(?:them|him|her|everyone|people|the\s+\w+)\s+know\b", "tell get attention"),
            (r"\b(light|lights|glow|shine)\s+up\b", r"\1 glow"), (r"\bsettle\s+down\b", "settle"),
            (r"\bcalm\s+down\b", "calm"), (r"\bsee\s+(?:them|him|her|\w+)\s+off\b", "say goodbye farewell"),
            (r"\blook\s+away\b", "glance aside"), (r"\b(?:lower|drop|hang)\s+(?:your\s+)?head\b", "look down droop"),

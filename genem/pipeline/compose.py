@@ -15,11 +15,12 @@ import ast
 import re
 from functools import cache
 
-from genem.pipeline.clauses import (CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, PASSING,
-                                    PAUSE, PHRASAL, RESPOND, SAME_TIME, TALKING, clauses, imperative, unquoted)
+from genem.pipeline.clauses import (CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, ORDINAL,
+                                    PASSING, PAUSE, PHRASAL, REPEAT_ALL, RESPOND, SAME_TIME, TALKING, clauses,
+                                    imperative, unquoted)
 from genem.pipeline.grounding import REPORTED, Grounding, bind, ground
 from genem.pipeline.retrieval import TextIndex
-from genem.robots.common import SOUNDS
+from genem.robots.common import COLORS, SOUNDS
 from genem.robots.description import Param, RobotDescription, Skill
 
 # words that stand for a kind of value in an instruction: the query names the kind, so motifs with such a
@@ -154,7 +155,21 @@ class Composer:
         for clause, acting in parts:
             if not acting:
                 continue
+            clause = ORDINAL.sub("", clause.strip()).strip()  # "second, make it yellow": the order is the plan's
+            if not clause:
+                continue
             low = clause.lower()
+            again = REPEAT_ALL.match(low)
+            if again and steps:  # "go forward a metre, turn left 120 degrees, and do that three times in all"
+                n = _times(again.group("n"), more=bool(re.search(r"\b(?:more|again|over)\b", low)))
+                if n and n > 1:
+                    steps[:] = steps * min(n, 10)
+                continue
+            same = {}  # "turn back by the same amount": the values of the step before, for the pick below
+            if SAME.search(low) and steps:
+                prev, own = steps[-1][2], ground(clause, self.robot)
+                same = {k: getattr(prev, k) for k in ("angles_deg", "distances_m", "durations_s", "counts")
+                        if getattr(prev, k) and not getattr(own, k)}
             if SAME_TIME.fullmatch(low):  # "nod twice and, at the same time, play the happy sound"
                 alongside = True
                 continue
@@ -187,6 +202,15 @@ class Composer:
                 clause, low = f"{verb} {clause}", f"{verb} {clause}".lower()
                 g = ground(clause, self.robot)
             elif MODIFIER.match(low) or during or manner:  # "one second apart": it qualifies the step before
+                each = ground(clause, self.robot)
+                if steps and re.search(r"\beach\b", low) and each.durations_s:
+                    # "green, then yellow, then red, about a second each": every step of the run takes the time
+                    for j in range(len(steps) - 1, -1, -1):
+                        c, m, gj = steps[j]
+                        if m.group not in ("light",) and not (j == len(steps) - 1):
+                            break
+                        steps[j] = (c, m, gj.model_copy(update={"durations_s": each.durations_s}))
+                    continue
                 if steps:
                     last_clause, last_motif, last_g = steps[-1]
                     merged = ground(f"{last_clause}, {clause}", self.robot)
@@ -194,7 +218,7 @@ class Composer:
                         merged = merged.model_copy(update={"speech": last_g.speech})
                     steps[-1] = (f"{last_clause}, {clause}", last_motif, merged)
                 continue
-            if ELLIPTIC.match(low) and verb:
+            if (ELLIPTIC.match(low) or _COLOUR_ONLY.fullmatch(low)) and verb:  # "glow green, then yellow"
                 clause = f"{verb} {clause}"
                 g = ground(clause, self.robot)
             elif clause.split() and not ELLIPTIC.match(low):
@@ -227,8 +251,14 @@ class Composer:
                     clause = (clause[:m.start()] + clause[m.end():]).strip(" ,")
                     low = clause.lower()
                     g = ground(clause, self.robot)
+            if same:
+                g = g.model_copy(update=same)
             motif = self.pick(clause, pickable, g)
             if motif is not None:
+                if g.colours and light is not None and "light" not in g.prohibited and motif.name != light.name \
+                        and not any(p.name == "color" for p in motif.params):
+                    # "turn right with your light red": the light comes on in that colour as the step starts
+                    steps.append((clause, light, Grounding(colours=g.colours[:1], light_pattern=g.light_pattern)))
                 steps.append((clause, motif, g))
         return steps or self.react(instruction, allowed)
 
@@ -284,6 +314,14 @@ class Composer:
         return next((s for s in self.robot.skills if s.group == "light" and s.name in allowed
                      and any(p.name == "color" for p in s.params) and not s.blocking), None)
 
+    def _light_only(self, step: Skill) -> bool:
+        """The step only changes the light (a light skill, or a motif that calls nothing else)."""
+        groups = {s.name: s.group for s in self.robot.skills}
+        if step.group == "light":
+            return True
+        used = self.uses.get(step.name, set()) - {"wait"}
+        return bool(used) and all(groups.get(u) == "light" for u in used)
+
     @staticmethod
     def _addresses_someone(steps, instruction: str = "") -> bool:
         """The behaviour is for a person (the instruction names one), and its first step does not find them."""
@@ -315,11 +353,7 @@ class Composer:
                                           and not (g.pace and p.name in PACED)
                                           and not (_sided(p) and {"left", "right"} & set(g.directions))):
                     continue  # a skill's optional details stay at their defaults
-                key = f"{motif.name}_{p.name}"
-                n = 2
-                while key in defaults:
-                    key = f"{motif.name}_{p.name}_{n}"
-                    n += 1
+                key = _fresh(f"{motif.name}_{p.name}", defaults)
                 keys[p.name] = key
                 defaults[key] = p.default if p.default is not None else _start_value(p)
                 types[key] = {"float": "float", "int": "int", "bool": "bool"}.get(p.type, "str")
@@ -338,6 +372,7 @@ class Composer:
                 fixed = {k: v for k, v in fixed.items() if params.get(k) is None or params[k].name not in _CYCLE_TIMES}
             fixed = {k: v for k, v in fixed.items() if _in_range(params.get(k), v)}  # no value the motif refuses
             fixed.update(_paced(motif, g, keys, fixed, step_defaults))
+            fixed.update(_amounts(motif, g, keys, fixed, step_defaults))
             fixed.update(_count_from_duration(motif, g, keys, fixed, {**step_defaults, **fixed}))
             fixed = {k: v for k, v in fixed.items() if _in_range(params.get(k), v)}
             pinned.update(fixed)
@@ -346,14 +381,20 @@ class Composer:
             body.append(f"    # {i}. {text}")
             counted = any(p.name in ("times", "turns") for p in motif.params)
             if g.counts and not counted:  # "play the alert sound three times": the call, repeated
-                key = f"{motif.name}_repeats"
-                while key in defaults:
-                    key += "_"
+                key = _fresh(f"{motif.name}_repeats", defaults)
                 defaults[key] = pinned[key] = int(g.counts[0][1])
                 types[key] = "int"
                 body += [f"    for i in range({key}):", f"        {call}"]
             else:
                 body.append(f"    {call}")
+            nxt = steps[i][1] if i < len(steps) else None
+            if not motif.blocking and motif.group == "light" and nxt is not None and self._light_only(nxt):
+                # "green, then yellow, then red": each colour shows for a while before the next one
+                key = _fresh(f"{motif.name}_hold_s", defaults)
+                shown = fixed.get(keys.get("duration", ""), 0.0) or 1.0
+                defaults[key] = pinned[key] = float(shown)
+                types[key] = "float"
+                body.append(f"    wait(seconds={key})")
             lines.append(f"{i}. {clause} (`{motif.name}`).")
         defaults.update(pinned)
         if TALKING.search(unquoted(instruction)) and "let_them_finish" in allowed and all(
@@ -410,6 +451,19 @@ def _count_from_duration(motif: Skill, g: Grounding, keys: dict[str, str], fixed
 PERSON = re.compile(r"\b(?:them|him|her|person|someone|somebody|everyone|visitor|child|they|man|woman|guest|people|"
                     r"me|you're\s+being|anyone|anybody|kids?|customer|friend|stranger|user|lady|gentleman|boy|girl)\b",
                     re.IGNORECASE)
+_COLOUR_ONLY = re.compile(rf"(?:and\s+)?(?:in\s+|to\s+)?(?:{'|'.join(COLORS)})(?:\s+(?:again|too|next|now))?")
+SAME = re.compile(r"\b(?:(?:the\s+)?same\s+(?:amount|distance|angle|way|number|length|again)|as\s+(?:far|much)\s+again|"
+                  r"as\s+far|as\s+much)\b", re.IGNORECASE)
+_NUMBER_WORDS = {"once": 1, "twice": 2, "thrice": 3, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
+                 "seven": 7, "eight": 8, "nine": 9, "ten": 10}
+
+
+def _times(word: str, more: bool = False) -> int | None:
+    """'three' -> 3, '4' -> 4; ``more`` ("twice more"): that many after the first time."""
+    n = int(word) if word.isdigit() else _NUMBER_WORDS.get(word.lower())
+    return None if n is None else n + 1 if more else n
+
+
 EACH = re.compile(r"\b(?:apart|between|each|every|per|gaps?|pauses?|intervals?)\b", re.IGNORECASE)
 PACED = ("speed", "speed_scale")  # what "slowly" / "quickly" changes, beside the per-repeat times below
 _CYCLE_TIMES = ("on_s", "off_s", "gap_s", "period_s", "pause_s")
@@ -439,6 +493,43 @@ def _paced(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defaul
             continue
         out[key] = round(min(hi, max(lo, value)), 3)
     return out
+
+
+def _fresh(key: str, taken: dict) -> str:
+    """``key``, or ``key_2``, ``key_3``, ... : the first name not yet a behaviour parameter."""
+    name, n = key, 2
+    while name in taken:
+        name, n = f"{key}_{n}", n + 1
+    return name
+
+
+def _amounts(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defaults: dict) -> dict:
+    """"Back up a little": a small part of the step's distance or angle; "briefly flash": one repeat, a short
+    time. Stated values stay as stated; results stay within the motif's ranges."""
+    out = {}
+    for p in motif.params:
+        key = keys.get(p.name)
+        if key is None or key in fixed or p.type not in ("float", "int") or isinstance(defaults.get(key), bool):
+            continue
+        d = defaults.get(key)
+        if not isinstance(d, (int, float)):
+            continue
+        if g.little and p.name in ("metres", "distance", "degrees", "angle"):
+            value = d * LITTLE
+        elif g.brief and p.name == "times":
+            value = 1
+        elif g.brief and p.name in ("seconds", "duration", "hold_s", "on_s"):
+            value = d * BRIEF if d > 0 else BRIEF_S
+        else:
+            continue
+        lo = p.min if p.min is not None else value
+        hi = p.max if p.max is not None else value
+        value = min(hi, max(lo, value)) if value >= 0 else max(-hi, min(-lo, value)) if lo >= 0 else min(hi, max(lo, value))
+        out[key] = int(round(value)) if p.type == "int" else round(float(value), 3)
+    return out
+
+
+LITTLE, BRIEF, BRIEF_S = 0.4, 0.6, 0.5  # "a little": this part of the default amount; "briefly": of the default time
 
 
 @cache

@@ -86,6 +86,8 @@ class Grounding(BaseModel):
     sounds: list[str] = Field(default_factory=list)  # the robot's sound names mentioned
     brightness: list[float] = Field(default_factory=list)  # "half brightness", "at 30% brightness", "dimly"
     prohibited: list[str] = Field(default_factory=list)  # capability groups ruled out
+    brief: bool = False  # "briefly", "a brief flash": as short as the step can be
+    little: bool = False  # "a little", "slightly", "a bit": a small amount of the step's motion
     pace: str = ""  # "slow" ("slowly", "gently") or "fast" ("quickly", "a quick glance"); "" when not said
     light_pattern: str = ""  # "pulse", "blink" or "solid", when the words say how the light shows
     alongside: bool = Field(default=False, exclude=True)  # (a composed step) it starts without waiting, the next step running at once
@@ -121,6 +123,10 @@ class Grounding(BaseModel):
             parts.append("say " + "; ".join(repr(s) for s in self.speech))
         if self.pace:
             parts.append(f"pace {self.pace}")
+        if self.brief:
+            parts.append("brief")
+        if self.little:
+            parts.append("a little")
         if self.light_pattern:
             parts.append(f"light pattern {self.light_pattern}")
         if self.prohibited:
@@ -151,7 +157,9 @@ def _speech(text: str) -> list[str]:
     if not out:  # reported speech: "tell them (that) the taxi has arrived", "announce that ...", "ask them to ..."
         m = REPORTED.search(text)
         if m and not PARTICIPLE.search(_same_sentence(low, m.start())):
-            words = re.split(r",?\s+(?:and\s+)?then\b|,\s+", m.group("words").strip())[0].strip()
+            # the words end at the next clause, not at a comma before when or where ("..., at four o'clock")
+            words = re.split(r",?\s+(?:and\s+)?then\b|,\s+(?!(?:at|in|on|by|from|until|around|tomorrow|today|tonight|"
+                             r"this|next)\b)", m.group("words").strip())[0].strip()
             asking = (m.group("verb") or "").lower() in ("ask", "invite", "request")
             if re.match(r"(?:before|when|once|after|as\s+soon\s+as|while|until|if|now|right\s+away|quickly|"
                         r"immediately|straight\s+away)\b", words, re.IGNORECASE):
@@ -291,6 +299,8 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
     for i, w in enumerate(words):
         nxt = words[i + 1] if i + 1 < len(words) else ""
         if re.fullmatch(r"\d+(?:\.\d+)?", w):
+            if nxt in ("st", "nd", "rd", "th"):  # "first", "2nd": an order, not a count
+                continue
             n = float(w)
             if nxt == "times" or nxt == "time":
                 g.counts.append((_actions_before(words, i), int(n)))
@@ -326,6 +336,9 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
         if value is not None and 0.0 < value <= 1.0:
             g.brightness.append(value)
     g.prohibited = sorted(_prohibited(t))
+    g.brief = bool(re.search(r"\b(?:briefly|brief|momentarily|fleeting(?:ly)?)\b", t))
+    g.little = bool(re.search(r"\b(?:a\s+(?:little|bit|touch|tad)(?!\s+(?:more|louder|longer|faster))|slightly|"
+                              r"a\s+small\s+(?:step|amount|way|distance))\b", t))
     slow, fast = SLOW.search(t), FAST.search(t)
     g.pace = "slow" if slow and not fast else "fast" if fast and not slow else ""
     found = [(m.start(), name) for name, pattern in LIGHT_PATTERNS for m in [re.search(pattern, t)] if m]
