@@ -178,12 +178,15 @@ def test_manner_words_qualify_the_step_and_do_not_pick_the_motif(robot):
     ("Let the visitor know that lunch is ready", "Lunch is ready."),
     ("Remind him to take his umbrella", "Please remember to take your umbrella."),
     ("Tell her that you can help", "I can help."),
+    ("Ask them whether they are okay.", "Are you okay?"),  # an indirect question, asked directly
+    ("Ask them, in a friendly way, whether they need directions.", "Do you need directions?"),
+    ("Ask her politely if she can move aside.", "Can you move aside?"),
 ])
 def test_reported_speech_is_said_from_the_listeners_point_of_view(text, said):
     assert ground(text, MOBILE).speech == [said]
 
 
-@pytest.mark.parametrize("text", ["Tell a joke.", "Ask for help.", "Ask them whether they are okay."])
+@pytest.mark.parametrize("text", ["Tell a joke.", "Ask for help.", "Ask them what they would like."])
 def test_no_words_are_made_up_where_none_are_reported(text):
     assert ground(text, MOBILE).speech == []
 
@@ -453,3 +456,29 @@ def test_reported_words_keep_when_after_a_comma():
     assert ground("Tell everyone that the lab is closing early today, at four o'clock.", MOBILE).speech == [
         "The lab is closing early today, at four o'clock."]
     assert ground("Tell them the taxi is here, and wave.", MOBILE).speech == ["The taxi is here."]
+
+
+def test_prohibitions_scoped_to_a_pause_and_negated_clauses():
+    assert ground("Say 'wait', then stay completely still and quiet for five seconds, then say 'ready'.",
+                  MOBILE).prohibited == []
+    assert ground("Stay quiet and nod.", MOBILE).prohibited == ["sound", "speech"]
+    composer, allowed = _composer("mobile")
+    names = [m.name for _, m, _ in composer.plan("Nod to them, and don't follow them when they go.", allowed)]
+    assert "follow_person" not in names and "wait_until_leaving" not in names
+
+
+def test_an_answer_waits_for_what_it_answers():
+    source = _program("mobile", "Someone across the room waves at you. Wave back, but stay where you are.")
+    assert source.index("wait_for_wave()") < source.index("wave_hello(")
+    composer, allowed = _composer("mobile")
+    assert composer.plan("Wave back.", allowed)[0][1].name == "wave_hello"  # a waiting motif needs words of waiting
+    assert ground("Wave back.", MOBILE).directions == []  # in return, not backwards
+    passing = composer.plan("Someone walks across in front of you. Let them cross first, then go two metres.", allowed)
+    assert [m.name for _, m, _ in passing] == ["let_them_pass", "drive_forward"]
+
+
+def test_a_person_who_cannot_hear_gets_a_signal_they_can_see():
+    composer, allowed = _composer("quadruped")
+    plan = composer.plan("They are hard of hearing and stand in the way. Get past them.", allowed)
+    assert plan[0][1].name == "blink_light" and plan[-1][1].name == "get_past"
+    assert ground("Call out 'See you tomorrow!'", MOBILE).speech == ["See you tomorrow!"]

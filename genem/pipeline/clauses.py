@@ -33,6 +33,11 @@ ORDINAL = re.compile(r"^(?:and\s+)?(?:first(?:ly)?|second(?:ly)?|third(?:ly)?|ne
 REPEAT_ALL = re.compile(r"^(?:and\s+)?(?:do|repeat)\s+(?:that|this|it|all\s+(?:of\s+)?(?:that|this)|the\s+(?:whole\s+)?"
                         r"(?:thing|sequence|lot))\s+(?P<n>\w+)(?:\s+times)?(?:\s+in\s+all|\s+altogether|\s+in\s+total)?",
                         re.IGNORECASE)
+# a clause that forbids rather than asks ("don't follow them when they go"): the grounding reads it, it is no step
+NEGATED = re.compile(r"^(?:and\s+|but\s+)?(?:do\s+not|don't|never|no\s+(?!more\b|longer\b))\b(?!\s+forget\b)", re.IGNORECASE)
+# the person does something the robot answers ("waves hello at you", "waves to you"): it is answered once done
+WAVES_AT_YOU = re.compile(r"\b(?:wav(?:es|ing)|beckons?|beckoning)\b(?:\s+\w+){0,3}?\s+(?:at|to|towards)\s+(?:you|the\s+robot)\b|"
+                          r"\bwav(?:es|ing)\s+(?:hello|hi|goodbye|bye)\b", re.IGNORECASE)
 # a clause that happens during the step before it ("while glowing green", "keeping your light yellow")
 CONCURRENT = re.compile(r"^(?:while|keeping|keep|with|in|glowing|lit|shining)\b")
 # a clause that starts like this has lost its verb ("look down, then up at the ceiling"): it takes the verb of
@@ -72,9 +77,12 @@ PAUSE = re.compile(r"(?:and\s+)?(?:stop|halt|pause|freeze|wait|hold\s+on|stop\s+
                    r"a\s+few|a\s+couple\s+of)\s+seconds?))?(?:\s+there)?")
 # the instruction says someone is talking to the robot
 TALKING = re.compile(r"\b(?:talk(?:s|ing)?|chat(?:s|ting)?|tell(?:s|ing)\s+you|speak(?:s|ing)\s+to\s+you|"
+                     r"calls?\s+(?:you|out\s+to\s+you|to\s+you)|ask(?:s|ing)\s+you|says?\s+to\s+you|"
                      r"explain(?:s|ing)|teach(?:es|ing)\s+you|telling)\b", re.IGNORECASE)
 # phrasal verbs whose particle would name the wrong motif
 PHRASAL = [(r"\bback\s+up\b", "reverse drive backward"), (r"\bback\s+off\b", "back away"),
+           (r"\b(?:get|getting|gets)\s+up\b", "wake up stand up"),
+           (r"\blet\s+(?:them|him|her|the\s+\w+)\s+(?:cross|pass|go\s+by|go\s+past|through)\b", "let them pass"),
            (r"\blook\s+over\s+(?:to\s+)?", "glance "), (r"\blet\s+(?:them|him|her|everyone|people|the\s+\w+)\s+know\b", "tell get attention"),
            (r"\b(light|lights|glow|shine)\s+up\b", r"\1 glow"), (r"\bsettle\s+down\b", "settle"),
            (r"\bcalm\s+down\b", "calm"), (r"\bsee\s+(?:them|him|her|\w+)\s+off\b", "say goodbye farewell"),
@@ -115,6 +123,14 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
         parts = [p.strip(" ,.") for p in SPLIT.split(sentence) if p and p.strip(" ,.")]
         if not parts:
             continue
+        for i in range(len(parts) - 1, 0, -1):  # "Ask them, in a friendly way, whether they need directions"
+            asking = [j for j in range(i) if re.match(r"(?:\w+ly\s+)?(?:ask|tell|find\s+out|check)\b", parts[j],
+                                                       re.IGNORECASE)]
+            if asking and i < len(parts) and re.match(r"(?:whether|if\s+(?:they|he|she|you)|what|where|how|why|"
+                                                     r"when\s+(?:they|he|she)\s+(?:will|would|can))\b", parts[i],
+                                                     re.IGNORECASE):
+                j = asking[-1]
+                parts[j:i + 1] = [", ".join(parts[j:i + 1])]
         # "When they ask, repeat it back": a sentence that opens with a time clause asks for its main clause
         opening = bool(re.match(r"(?:when|whenever|once|after|as\s+soon\s+as|before|until|if)\b", parts[0].lower()))
         mine = re.match(r"(?:once|after|as\s+soon\s+as)\s+you(?:'ve|\s+have)?\s+", parts[0], re.IGNORECASE)

@@ -15,10 +15,10 @@ import ast
 import re
 from functools import cache
 
-from genem.pipeline.clauses import (CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, ORDINAL,
-                                    PASSING, PAUSE, PHRASAL, REPEAT_ALL, RESPOND, SAME_TIME, TALKING, clauses,
-                                    imperative, unquoted)
-from genem.pipeline.grounding import REPORTED, Grounding, bind, ground
+from genem.pipeline.clauses import (CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, NEGATED,
+                                    ORDINAL, PASSING, PAUSE, PHRASAL, REPEAT_ALL, RESPOND, SAME_TIME, TALKING,
+                                    WAVES_AT_YOU, clauses, imperative, unquoted)
+from genem.pipeline.grounding import REPORTED, Grounding, bind, ground, without_manner
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import COLORS, SOUNDS
 from genem.robots.description import Param, RobotDescription, Skill
@@ -134,6 +134,11 @@ class Composer:
         # a stated value needs a home: a motif with a parameter for each kind of value the clause states ranks up
         scores = [r + KIND_BONUS * (len(kinds & _param_kinds(m)) - len(kinds - _param_kinds(m) - {"count"}))
                   if r > 0 else 0.0 for r, m in zip(raw, self.motifs)]
+        if not re.search(r"\b(?:wait|waits|waiting|until|till|await|once|for\s+(?:them|him|her|someone))\b", clause.lower()):
+            allowed = {a for a in allowed if not a.startswith(("wait_", "await_"))}  # waiting is picked by its words
+        speaking = [i for i, m in enumerate(self.motifs) if m.name in allowed and any(p.name == "text" for p in m.params)]
+        if g.speech and speaking:  # words to say need a step that says them
+            allowed = {self.motifs[i].name for i in speaking}
         order = sorted((i for i, m in enumerate(self.motifs) if m.name in allowed), key=lambda i: (-scores[i], i))
         if not order or scores[order[0]] < MIN_SCORE:
             return None
@@ -159,6 +164,8 @@ class Composer:
             if not clause:
                 continue
             low = clause.lower()
+            if NEGATED.match(low):  # "don't follow them when they go": a prohibition (grounded), not a step
+                continue
             again = REPEAT_ALL.match(low)
             if again and steps:  # "go forward a metre, turn left 120 degrees, and do that three times in all"
                 n = _times(again.group("n"), more=bool(re.search(r"\b(?:more|again|over)\b", low)))
@@ -260,7 +267,12 @@ class Composer:
                     # "turn right with your light red": the light comes on in that colour as the step starts
                     steps.append((clause, light, Grounding(colours=g.colours[:1], light_pattern=g.light_pattern)))
                 steps.append((clause, motif, g))
-        return steps or self.react(instruction, allowed)
+        steps = steps or self.react(instruction, allowed)
+        if steps and ground(instruction, self.robot).unheard and "blink_light" in allowed and not any(
+                self._light_only(m) for _, m, _ in steps):
+            # they cannot hear: whatever else the robot does, it first gives a signal they can see
+            steps.insert(0, ("a signal they can see", self._motif("blink_light"), Grounding()))
+        return steps
 
     def react(self, instruction: str, allowed: set[str]) -> list[tuple[str, Skill, Grounding]]:
         """For an instruction that only describes a situation: the response its social norm calls for, the steps
@@ -403,7 +415,13 @@ class Composer:
             body[:0] = ["    # 0. let the person finish talking first", "    let_them_finish()"]
             lines.insert(0, "0. Let the person finish talking (`let_them_finish`).")
         someone = self._addresses_someone(steps, instruction)
-        if someone and "await_person" in allowed:
+        if WAVES_AT_YOU.search(unquoted(instruction)) and "wait_for_wave" in allowed and steps[0][1].name not in (
+                "wait_for_wave", "await_person"):
+            # they wave at the robot: it answers the wave once it is made, watching them until then
+            first = ["    turn_to_person()"] if someone and "turn_to_person" in allowed else []
+            body[:0] = ["    # 0. watch the person until they wave, then face them", "    wait_for_wave()", *first]
+            lines.insert(0, "0. Wait for the person's wave and face them (`wait_for_wave`).")
+        elif someone and "await_person" in allowed:
             # acting towards a person: wait until they are near and as close as they will come, and face them
             body[:0] = ["    # 0. wait until the person is near and as close as they will come, then face them",
                         "    await_person()"]
@@ -421,6 +439,7 @@ class Composer:
 
 def _without_reported(clause: str, instead: str = "") -> str:
     """The clause up to the words it reports ("tell them to leave the package" -> "tell them to ")."""
+    clause = without_manner(clause)
     reported = REPORTED.search(clause)
     return clause[:reported.start("words")] + instead if reported else clause
 

@@ -51,7 +51,8 @@ GROUP_OF = {"speak": ["speech"], "speaking": ["speech"], "talk": ["speech"], "ta
             "distract": ["speech", "sound", "light"], "distracting": ["speech", "sound", "light"],
             "disturb": ["speech", "sound", "light"], "disturbing": ["speech", "sound", "light"]}
 NEGATIONS = {"not", "no", "never", "without", "cannot", "can't", "don't", "dont", "won't", "nor", "instead"}
-SPEECH_VERBS = r"(?:say|repeat|tell\s+(?:them|him|her|me|everyone|the\s+\w+)|announce|reply|answer|ask|shout|whisper|speak)"
+SPEECH_VERBS = (r"(?:say|repeat|tell\s+(?:them|him|her|me|everyone|the\s+\w+)|announce|reply|answer|ask|shout|whisper|speak|"
+                r"call(?:\s+out)?|yell|cry\s+out|exclaim|greet\s+(?:them|him|her)\s+with)")
 PARTICIPLE = re.compile(r"\b(?:saying|says|said|asks|asked|tells|told)\b")
 # body-part nouns: after a negation or in "keep your head still", they say which part is meant
 PARTS = {"head", "body", "base", "wheels", "legs", "feet", "light", "lights", "led", "leds", "lamp"}
@@ -86,6 +87,7 @@ class Grounding(BaseModel):
     sounds: list[str] = Field(default_factory=list)  # the robot's sound names mentioned
     brightness: list[float] = Field(default_factory=list)  # "half brightness", "at 30% brightness", "dimly"
     prohibited: list[str] = Field(default_factory=list)  # capability groups ruled out
+    unheard: bool = False  # "they are hard of hearing", "wearing headphones": a signal must be one they can see
     brief: bool = False  # "briefly", "a brief flash": as short as the step can be
     little: bool = False  # "a little", "slightly", "a bit": a small amount of the step's motion
     pace: str = ""  # "slow" ("slowly", "gently") or "fast" ("quickly", "a quick glance"); "" when not said
@@ -155,17 +157,19 @@ def _speech(text: str) -> list[str]:
         if re.search(rf"\b{SPEECH_VERBS}\b", clause) and not PARTICIPLE.search(clause):
             out.append(inner.rstrip())
     if not out:  # reported speech: "tell them (that) the taxi has arrived", "announce that ...", "ask them to ..."
-        m = REPORTED.search(text)
-        if m and not PARTICIPLE.search(_same_sentence(low, m.start())):
+        plain = without_manner(text)
+        m = REPORTED.search(plain)
+        if m and not PARTICIPLE.search(_same_sentence(plain.lower(), m.start())):
             # the words end at the next clause, not at a comma before when or where ("..., at four o'clock")
             words = re.split(r",?\s+(?:and\s+)?then\b|,\s+(?!(?:at|in|on|by|from|until|around|tomorrow|today|tonight|"
                              r"this|next)\b)", m.group("words").strip())[0].strip()
             asking = (m.group("verb") or "").lower() in ("ask", "invite", "request")
-            if re.match(r"(?:before|when|once|after|as\s+soon\s+as|while|until|if|now|right\s+away|quickly|"
-                        r"immediately|straight\s+away)\b", words, re.IGNORECASE):
+            question = asking and re.match(r"(?:whether|if)\s+(?:they|he|she|you)\b", words, re.IGNORECASE)
+            if not question and re.match(r"(?:before|when|once|after|as\s+soon\s+as|while|until|if|now|right\s+away|"
+                                         r"quickly|immediately|straight\s+away)\b", words, re.IGNORECASE):
                 words = ""  # "let them know before they get too far away": when, not what
-            if asking and not words.lower().startswith("to "):
-                words = ""  # "ask them whether...": no words to say as written
+            if asking and not question and not words.lower().startswith("to "):
+                words = ""  # "ask them what...": no words to say as written
             about = (m.group("about") or "").strip().lower() == "about"
             if len(words.split()) >= (1 if about else 2):
                 said = _as_said(words, asking=asking, reminding=(m.group("verb") or "").lower() == "remind")
@@ -222,6 +226,21 @@ def _as_said(words: str, asking: bool = False, reminding: bool = False) -> str:
     if re.match(r"to\s", said):  # "remind them to take an umbrella", "tell them to wait here"
         said = ("please remember " + said) if reminding else said[3:] if asking else ("please " + said[3:])
         said = re.sub(r"\b(?:his|her)\b", "your", said)
+    question = re.match(r"(?:whether|if)\s+(?P<rest>.+)$", said, re.IGNORECASE)
+    if question:  # "ask them whether they need directions" -> "Do you need directions?"
+        rest = question.group("rest").rstrip(" ?.")
+        rest = re.sub(r"^(?:he|she)\s+is\b", "you are", rest)
+        rest = re.sub(r"^(?:he|she)\s+has\b", "you have", rest)
+        rest = re.sub(r"^(?:he|she)\s+(can|could|will|would|should|may|might|was|had)\b", r"you \1", rest)
+        rest = re.sub(r"^(?:he|she)\s+(\w+?)s\b", r"you \1", rest)
+        rest = re.sub(r"\b(?:his|her)\b", "your", rest)
+        aux = re.match(r"you\s+(are|can|could|will|would|have|had|were|should|may|might|want\s+to)\b(.*)$", rest)
+        if aux:
+            return f"{aux.group(1).split()[0].capitalize()} you{' to' if aux.group(1).startswith('want') else ''}{aux.group(2)}?" \
+                if not aux.group(1).startswith("want") else f"Do you want to{aux.group(2)}?"
+        if re.match(r"you\s+\w+", rest):
+            return f"Do {rest}?"
+        return f"Excuse me, {rest}?"
     if asking:
         said = re.sub(r"^(?:please\s+remember\s+)?to\s+", "", said)
         return f"Could you please {said}?"
@@ -232,6 +251,11 @@ UNQUOTED_SAY = re.compile(
     r"\bsay\s+(?!(?:something|anything|nothing|it|so|this|a\s+word|a\s+few|some|what|how|why|who)\b)"
     rf"(?P<that>that\s+)?(?P<words>[a-z0-9' ,]+?)(?:\s+to\s+{_LISTENER})?(?:\s+\w+ly)?"
     r"(?=\s*[.;!?]|,?\s+(?:and|then|while|before|but|as|when|once|after)\b|\s*$)")
+
+
+def without_manner(text: str) -> str:
+    """"Ask them, in a friendly way, whether ...": the manner between commas is not part of what is said."""
+    return re.sub(r",\s*(?:in\s+an?\s+\w+\s+(?:way|manner|voice|tone)|\w+ly)\s*,", " ", text)
 
 
 def _same_sentence(low: str, start: int) -> str:
@@ -317,6 +341,9 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                 w == "up" and i and words[i - 1] in ("light", "lights", "glow", "shine", "lit", "settle")):
             if w == "back" and nxt not in ("up", "to", "away", ",", ".", "") and nxt not in UNITS:
                 continue  # "come back to", "back up": handled as words, not a direction of travel
+            if w == "back" and i and words[i - 1] in ("wave", "waves", "nod", "nods", "smile", "smiles", "wink", "call",
+                                                      "say", "beep", "flash", "blink", "greet", "talk", "reply", "it"):
+                continue  # "wave back": in return, not backwards
             g.directions.append(DIRECTIONS[w])
     if re.search(r"\bturn\s+(?:a)?round\b", t) and not g.angles_deg:
         g.angles_deg.append(180.0)
@@ -336,6 +363,8 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
         if value is not None and 0.0 < value <= 1.0:
             g.brightness.append(value)
     g.prohibited = sorted(_prohibited(t))
+    g.unheard = bool(re.search(r"\b(?:hard\s+of\s+hearing|deaf|can(?:no|')?t\s+hear|cannot\s+hear|wearing\s+(?:ear|head)phones|"
+                               r"(?:ear|head)phones\s+on)\b", t))
     g.brief = bool(re.search(r"\b(?:briefly|brief|momentarily|fleeting(?:ly)?)\b", t))
     g.little = bool(re.search(r"\b(?:a\s+(?:little|bit|touch|tad)(?!\s+(?:more|louder|longer|faster))|slightly|"
                               r"a\s+small\s+(?:step|amount|way|distance))\b", t))
@@ -352,6 +381,11 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
 
 
 def _prohibited(t: str) -> set[str]:
+    # "stay completely still and quiet for five seconds, then say 'ready'": a stillness with a time of its own is a
+    # pause in the behaviour, not a rule for all of it
+    t = " , ".join(seg for seg in re.split(r"[,;]|\bthen\b", t) if not (
+        re.search(r"\b(?:still|quiet|silent|silence|motionless)\b", seg)
+        and re.search(r"\bfor\s+(?:\d+(?:\.\d+)?\s+(?:seconds?|minutes?)|a\s+(?:moment|while|bit|second|minute))\b", seg)))
     out: set[str] = set()
     words = re.findall(r"[a-z]+(?:'t)?|[.,;:!?]", t)
     for i, w in enumerate(words):

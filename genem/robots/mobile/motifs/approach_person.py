@@ -16,5 +16,6 @@ def approach_person(distance: float = 1.0, speed: float = 0.4):
         if now is None or now.distance > person.distance - 0.03:
             break
         person = now
+    look_forward(speed=2.0)  # the base turns to them: the head looks ahead, so the gaze stays on them
     navigate_to_person(person=person, distance=distance, speed=speed, timeout=20.0)
     look_at_person(person=person, speed=2.0)

@@ -1,0 +1,15 @@
+def wait_for_wave(timeout: float = 10.0):
+    """Wait for a wave: watch the person until they wave at you (a greeting is answered after it is made).
+
+    timeout: 0.0..30.0 s
+    """
+    seen = -1
+    for i in range(int(timeout / 0.2)):
+        p = nearest_person()
+        if seen >= 0 and (p is None or not p.waving or i - seen >= 5):
+            return  # seen them wave for a moment (or to the end): now answer it
+        if p is not None:
+            look_at_person(person=p, speed=2.0)
+            if p.waving and seen < 0:
+                seen = i
+        wait(seconds=0.2)
