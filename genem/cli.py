@@ -306,7 +306,7 @@ def _read_program(path: Path) -> str:
 def run(
     program: Optional[Path] = typer.Argument(None, metavar="PROGRAM", help="Behaviour program (.py) to run, or a "
                                              "behaviour folder (its program.py, robot and scenario)."),
-    robot: Optional[str] = typer.Option(None, "--robot", "-r", help="mobile or quadruped (default: the folder's, "
+    robot: Optional[str] = typer.Option(None, "--robot", "-r", help="A robot of `genem robots` (default: the folder's, "
                                         "or mobile)."),
     scenario: Optional[str] = typer.Option(None, "--scenario", "-s", help="Scenario (default: the oracle's, or empty)."),
     out: Path = typer.Option(Path("out/run"), "--out", "-o", help="Folder for the results."),
@@ -400,7 +400,7 @@ def run(
 @app.command()
 def generate(
     instruction: str = typer.Argument(..., metavar="INSTRUCTION", help="What the robot should express, or the social situation."),
-    robot: str = typer.Option("mobile", "--robot", "-r", help="mobile or quadruped."),
+    robot: str = typer.Option("mobile", "--robot", "-r", help="A robot of `genem robots`: mobile, quadruped, reachy_mini."),
     scenario: Optional[str] = typer.Option(None, "--scenario", "-s", help="Scenario (default: the one that fits)."),
     backend: Optional[str] = typer.Option(None, "--backend", "-b", help="local, openai, replay or null (default: "
                                           "the config's, or local)."),

@@ -53,7 +53,7 @@ def generate(client, instruction=NOD_GREEN, **kw) -> tuple[str, list[dict]]:
 
 def test_info_lists_robots_scenarios_backends_and_oracles(studio):
     info = studio.get("/api/info").json()
-    assert {r["name"] for r in info["robots"]} == {"mobile", "quadruped"}
+    assert {r["name"] for r in info["robots"]} == {"mobile", "quadruped", "reachy_mini"}
     walk_by = next(s for s in info["scenarios"] if s["name"] == "walk_by")
     assert walk_by["summary"] and walk_by["people"] == 1
     replay = next(b for b in info["backends"] if b["name"] == "replay")

@@ -7,12 +7,17 @@ and the call trace of a :class:`~genem.execution.RunResult` and returns a :class
 The checks are robot-agnostic where they can be. They look at a few derived signals rather than
 at which skills were called, so any program that produces the motion passes:
 
-* **nod channel**: the mobile robot's ``head_tilt``, the quadruped's ``body_pitch`` (+ is down).
+The robot-specific signals come from the robot's description (``RobotDescription.signals``, in
+``genem/robots/<robot>/config.py``):
+
+* **nod channel**: the mobile robot's ``head_tilt``, the quadruped's ``body_pitch``, Reachy Mini's ``head_pitch``
+  (+ is down).
   A nod is a down-up cycle found with hysteresis: a rise of at least :data:`NOD_AMPLITUDE` followed
   by a fall of at least as much.
 * **gaze**: where the robot is looking in the world frame: ``base_yaw + head_pan`` on the mobile
-  robot, ``base_yaw + body_yaw`` on the quadruped. "Looking at a person" means the gaze is within
-  :data:`GAZE_TOLERANCE` of the direction from the robot to them; "facing" uses the base heading.
+  robot, ``base_yaw + body_yaw`` on the quadruped, ``base_yaw + body_yaw + head_yaw`` on Reachy Mini. "Looking
+  at a person" means the gaze is within :data:`GAZE_TOLERANCE` of the direction from the robot to them;
+  "facing" uses the base heading (plus Reachy Mini's turning body: it has no base that turns).
 * **posture**: lowered / asleep / upright, from the head tilt (mobile) or the body height and pitch
   (quadruped). Waking up is checked from a robot that the scenario starts asleep (``asleep``: the robot
   description's ``asleep`` start pose, light off), so the first sample must already be asleep.
@@ -37,6 +42,7 @@ from pydantic import BaseModel
 
 from genem.execution.runner import RunResult
 from genem.robots import load_robot
+from genem.robots.description import BodySignals
 
 # --- thresholds -----------------------------------------------------------------------------------------------
 
@@ -249,27 +255,29 @@ class Body:
         self.y = tr.channel("base_y")
         self.heading = tr.channel("base_yaw")
         ch = tr.channels
-        if "head_tilt" in ch:
-            self.kind = "head"
-            self.nod_name = "head_tilt"
-            self.nod = tr.channel("head_tilt")
-            turn = tr.channel("head_pan")
-            self.gaze_name = "base_yaw + head_pan"
-        else:
-            self.kind = "body"
-            self.nod_name = "body_pitch"
-            self.nod = tr.channel("body_pitch") if "body_pitch" in ch else np.zeros_like(self.t)
-            turn = tr.channel("body_yaw") if "body_yaw" in ch else np.zeros_like(self.t)
-            self.gaze_name = "base_yaw + body_yaw"
+        try:
+            desc = load_robot(self.result.robot)
+        except KeyError:
+            desc = None
+        sig = desc.signals if desc is not None else None
+        if sig is None:  # a robot without a description (a trajectory made by hand): read what its channels say
+            sig = (BodySignals(nod="head_tilt", gaze=["head_pan"]) if "head_tilt" in ch else
+                   BodySignals(nod="body_pitch", gaze=["body_yaw"], posture="body", height="body_height",
+                               legs=["leg_fl_lift", "leg_fr_lift"]))
+        self.signals = sig
+        self.kind = sig.posture
+        self.nod_name = sig.nod
+        self.nod = tr.channel(sig.nod) if sig.nod in ch else np.zeros_like(self.t)
+        turn = sum((tr.channel(n) for n in sig.gaze if n in ch), np.zeros_like(self.t))
+        self.gaze_name = " + ".join(["base_yaw", *sig.gaze])
         self.gaze = wrap(self.heading + turn)
         self.gaze_unwrapped = np.unwrap(self.gaze) if len(self.gaze) else self.gaze
-        self.height = tr.channel("body_height") if "body_height" in ch else None
+        # where its front faces: the base heading, plus a body that turns on the base (Reachy Mini's)
+        self.front = wrap(self.heading + sum((tr.channel(n) for n in sig.facing if n in ch), np.zeros_like(self.t)))
+        self.height = tr.channel(sig.height) if sig.height and sig.height in ch else None
         self.rgb = np.stack([tr.channel("light_r"), tr.channel("light_g"), tr.channel("light_b")], axis=1)
         self.intensity = self.rgb.max(axis=1) if len(self.rgb) else np.zeros(0)
-        try:
-            skills = {s.name for s in load_robot(self.result.robot).skills}
-        except KeyError:
-            skills = {c["skill"] for c in self.result.trace}
+        skills = ({s.name for s in desc.skills} if desc is not None else {c["skill"] for c in self.result.trace})
         self.can_speak = "say" in skills
 
     # time
@@ -305,7 +313,8 @@ class Body:
         return np.abs(wrap(self.direction_to(pid) - self.gaze))
 
     def heading_error(self, pid: str) -> np.ndarray:
-        return np.abs(wrap(self.direction_to(pid) - self.heading))
+        """How far the robot's front (its base, or a turning body on it) is from facing the person."""
+        return np.abs(wrap(self.direction_to(pid) - self.front))
 
     # posture
     def lowered(self) -> np.ndarray:
@@ -340,7 +349,7 @@ class Body:
         robots without legs."""
         ch = self.traj.channels
         n = 0
-        for leg in ("leg_fl_lift", "leg_fr_lift"):
+        for leg in self.signals.legs:
             if leg in ch:
                 cycles = down_up_cycles(self.traj.channel(leg), 0.1)  # the foot goes up, then down again
                 n += sum(1 for _, top, _ in cycles if t0 <= self.t[top] <= t1)

@@ -7,13 +7,16 @@ from genem.robots.mobile.config import DESCRIPTION as MOBILE
 from genem.robots.mobile.robot import MobileRobot
 from genem.robots.quadruped.config import DESCRIPTION as QUADRUPED
 from genem.robots.quadruped.robot import QuadrupedRobot
+from genem.robots.reachy_mini.config import DESCRIPTION as REACHY_MINI
+from genem.robots.reachy_mini.robot import ReachyMiniRobot
 from genem.robots.sim_robot import SimRobot
 
-ROBOTS: dict[str, type[SimRobot]] = {"mobile": MobileRobot, "quadruped": QuadrupedRobot}
+ROBOTS: dict[str, type[SimRobot]] = {"mobile": MobileRobot, "quadruped": QuadrupedRobot,
+                                     "reachy_mini": ReachyMiniRobot}
 
 
 def load_robot(name: str) -> RobotDescription:
-    """The description of a robot by name (``mobile`` or ``quadruped``)."""
+    """The description of a robot by name (a key of :data:`ROBOTS`)."""
     return robot_class(name).description
 
 
@@ -24,5 +27,5 @@ def robot_class(name: str) -> type[SimRobot]:
         raise KeyError(f"unknown robot {name!r}; choose one of: {', '.join(ROBOTS)}") from None
 
 
-__all__ = ["ROBOTS", "MOBILE", "QUADRUPED", "Joint", "Param", "RobotDescription", "Skill", "load_robot",
+__all__ = ["ROBOTS", "MOBILE", "QUADRUPED", "REACHY_MINI", "Joint", "Param", "RobotDescription", "Skill", "load_robot",
            "robot_class", "SimRobot"]

@@ -103,6 +103,18 @@ class Joint(BaseModel):
     doc: str = ""
 
 
+class BodySignals(BaseModel):
+    """What the behaviour checks read on this body, so that they need no per-robot constants: which channel
+    nods, which channels turn the gaze and the front, and how posture is read (genem.bench.checks.Body)."""
+
+    nod: str  # the channel whose down-then-up is a nod (+ is down)
+    gaze: list[str]  # joint channels added to the base heading: where the robot looks
+    facing: list[str] = Field(default_factory=list)  # joint channels added to the base heading: where its front faces
+    posture: Literal["head", "body"] = "head"  # head: lowered/asleep/upright from the nod channel; body: from height
+    height: str | None = None  # the body-height channel (posture "body")
+    legs: list[str] = Field(default_factory=list)  # foot-lift channels whose up-down is a leg wave
+
+
 class RobotDescription(BaseModel):
     """One embodiment: its skills, its limits and how it is described in prompts."""
 
@@ -121,6 +133,7 @@ class RobotDescription(BaseModel):
     # named start poses: pose -> joint -> position ("asleep": {"head_tilt": 0.7}); a scenario may start the robot
     # in one of them (Scenario.robot_pose), joints a pose leaves out start at their rest
     poses: dict[str, dict[str, float]] = Field(default_factory=dict)
+    signals: BodySignals | None = None
 
     @model_validator(mode="after")
     def _poses_within_limits(self) -> "RobotDescription":
@@ -132,6 +145,11 @@ class RobotDescription(BaseModel):
                 j = joints[name]
                 if not j.min <= value <= j.max:
                     raise ValueError(f"pose {pose!r} puts {name} at {value}, outside [{j.min}, {j.max}]")
+        if self.signals is not None:
+            s = self.signals
+            for name in [s.nod, *s.gaze, *s.facing, *s.legs, *([s.height] if s.height else [])]:
+                if name not in joints:
+                    raise ValueError(f"signals name {name!r}, which is not a joint of {self.name!r}")
         return self
 
     def start_positions(self, pose: str | None = None) -> dict[str, float]:

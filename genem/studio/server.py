@@ -25,7 +25,7 @@ from typing import Annotated, Any, Literal, Optional, Union
 from fastapi import FastAPI, HTTPException, Query, Request
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
-from pydantic import BaseModel, ConfigDict, Field, StrictBool, StrictFloat, StrictInt, StringConstraints
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, StrictBool, StrictFloat, StrictInt, StringConstraints
 
 from genem.studio.jobs import Job, JobQueue, StudioLLM
 from genem.studio.workspace import ID_PATTERN, Busy, NotFound, Workspace
@@ -47,13 +47,25 @@ Number = Union[StrictBool, Annotated[StrictInt, Field(ge=-10**9, le=10**9)],
 Backend = Literal["local", "openai", "replay", "null"]
 
 
+def _known_robot(name: str) -> str:
+    """A robot of genem.robots.ROBOTS (imported here, not at start-up, as the other heavy modules are)."""
+    from genem.robots import ROBOTS
+
+    if name not in ROBOTS:
+        raise ValueError(f"unknown robot {name!r}; choose one of: {', '.join(ROBOTS)}")
+    return name
+
+
+RobotName = Annotated[str, StringConstraints(max_length=40), AfterValidator(_known_robot)]
+
+
 class Body(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
 
 class GenerateBody(Body):
     instruction: str = Field(min_length=1, max_length=MAX_INSTRUCTION_CHARS)
-    robot: Literal["mobile", "quadruped"] = "mobile"
+    robot: RobotName = "mobile"
     scenario: Optional[ScenarioName] = None
     backend: Optional[Backend] = None
     model: Optional[Annotated[str, StringConstraints(max_length=200)]] = None  # a server's model name (openai)

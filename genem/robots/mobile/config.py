@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from genem.robots.common import (PERSON_FIELDS, GROUP_WORDS, base_skills, light_params, perception_skills, person_param,
                                  sound_skill)
-from genem.robots.description import Joint, Param, RobotDescription, Skill
+from genem.robots.description import BodySignals, Joint, Param, RobotDescription, Skill
 
 MAX_LIN = 0.8  # m/s
 MAX_ANG = 1.5  # rad/s
@@ -34,6 +34,7 @@ DESCRIPTION = RobotDescription(
     person_fields=PERSON_FIELDS,
     group_words=GROUP_WORDS,
     poses={"asleep": {"head_pan": 0.0, "head_tilt": SLEEP_TILT}},
+    signals=BodySignals(nod="head_tilt", gaze=["head_pan"], posture="head"),
     skills=[
         Skill(name="pan_head", group="head", doc="Turn the head left or right to an absolute angle (+ is left, 0 is straight ahead).",
               params=[Param(name="angle", type="float", unit="rad", min=-2.6, max=2.6, required=True,

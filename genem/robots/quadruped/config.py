@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from genem.robots.common import PERSON_FIELDS, GROUP_WORDS, base_skills, light_params, perception_skills, sound_skill
-from genem.robots.description import Joint, Param, RobotDescription, Skill
+from genem.robots.description import BodySignals, Joint, Param, RobotDescription, Skill
 
 MAX_LIN = 1.0  # m/s
 MAX_ANG = 1.2  # rad/s
@@ -43,6 +43,8 @@ DESCRIPTION = RobotDescription(
     group_words=GROUP_WORDS,
     poses={"asleep": {"body_height": LIE_HEIGHT, "body_pitch": 0.0, "body_roll": 0.0, "body_yaw": 0.0,
                       "leg_fl_lift": 0.0, "leg_fr_lift": 0.0}},  # lying down flat on the floor
+    signals=BodySignals(nod="body_pitch", gaze=["body_yaw"], posture="body", height="body_height",
+                        legs=["leg_fl_lift", "leg_fr_lift"]),
     skills=[
         Skill(name="set_body_pose", group="body",
               doc="Move the body to a pose while the feet stay put: height offset from standing, pitch (+ nose down), roll (+ right), yaw (+ left).",

@@ -1,8 +1,10 @@
 """The MuJoCo scene of a trajectory, and the per-frame poses that drive it kinematically.
 
 The models are data files in ``genem/sim/models``: ``scene.xml`` (floor, lights, placeholders),
-``mobile.xml`` / ``quadruped.xml`` (robot fragments) and ``person.xml``. Nothing is simulated: each
-frame sets joint positions and mocap poses, runs ``mj_forward`` and colours the light geoms.
+``<robot>.xml`` (one robot fragment per robot in :data:`genem.robots.ROBOTS`) and ``person.xml``. Nothing is
+simulated: each frame sets joint positions and mocap poses, runs ``mj_forward`` and colours the light geoms.
+The mobile robot and the quadruped are posed by code below (the quadruped's legs by IK); any other robot's
+fragment names its joints as the trajectory's channels, and each channel is copied into its joint.
 """
 
 from __future__ import annotations
@@ -16,11 +18,12 @@ from string import Template
 import mujoco
 import numpy as np
 
+from genem.robots import ROBOTS as _ROBOT_CLASSES, load_robot
 from genem.sim.render.scene import Frames, person_colour
 from genem.sim.world import Wall
 
 MODELS_DIR = Path(__file__).resolve().parents[1] / "models"
-ROBOTS = ("mobile", "quadruped")
+ROBOTS = tuple(name for name in _ROBOT_CLASSES if (MODELS_DIR / f"{name}.xml").is_file())  # robots with a model
 LEGS = ("fl", "fr", "hl", "hr")
 WALL_HEIGHT = 0.8
 WALL_THICKNESS = 0.08
@@ -134,7 +137,8 @@ class SceneModel:
         self.model = mujoco.MjModel.from_xml_string(scene_xml(robot, n_people, walls))
         m = self.model
         self.n_people = n_people
-        self.light_geoms = np.array([g for g in range(m.ngeom) if (m.geom(g).name or "").startswith("light")])
+        self.light_geoms = np.array([g for g in range(m.ngeom) if (m.geom(g).name or "").startswith("light")],
+                                    dtype=int)
 
     def _qadr(self, joint: str) -> int:
         return int(self.model.jnt_qposadr[self.model.joint(joint).id])
@@ -152,6 +156,10 @@ class SceneModel:
             qpos[:, root + 3:root + 7] = _quat_z(c["base_yaw"])
             qpos[:, self._qadr("head_pan")] = c["head_pan"]
             qpos[:, self._qadr("head_tilt")] = c["head_tilt"]
+        elif self.robot != "quadruped":  # a model whose joints are named as the channels
+            qpos[:, root + 3:root + 7] = _quat_z(c["base_yaw"])
+            for name in load_robot(self.robot).joints:
+                qpos[:, self._qadr(name.name)] = c[name.name]
         else:
             rot = _rotation(c["base_yaw"] + c["body_yaw"], c["body_pitch"], c["body_roll"])
             qpos[:, root + 2] = c["body_height"]

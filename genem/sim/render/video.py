@@ -12,7 +12,7 @@ import mujoco
 import numpy as np
 from PIL import Image, ImageDraw
 
-from genem.sim.render.mjcf import scene_model
+from genem.sim.render.mjcf import ROBOTS, scene_model
 from genem.sim.render.scene import GL_HELP, MIN_SOUND_S, PERSON_LINE_S, Frames, font, person_colour, sample, walls_of
 from genem.sim.trajectory import Trajectory
 
@@ -180,8 +180,8 @@ def write_clips(traj: Trajectory, mp4: Path | None, gif: Path | None, *, width: 
     """Render the trajectory once and write it as an MP4 at ``fps`` and/or a GIF at about 10 fps."""
     if mp4 is None and gif is None:
         return
-    if traj.robot not in ("mobile", "quadruped"):
-        raise ValueError(f"cannot render robot {traj.robot!r}: only mobile and quadruped have models")
+    if traj.robot not in ROBOTS:
+        raise ValueError(f"cannot render robot {traj.robot!r}: models exist for {', '.join(ROBOTS)}")
     gif_step = max(1, round(fps / GIF_FPS))
     render_fps = fps if mp4 is not None else fps / gif_step
     frames = sample(traj, render_fps)
