@@ -279,6 +279,8 @@ class Body:
         self.intensity = self.rgb.max(axis=1) if len(self.rgb) else np.zeros(0)
         skills = ({s.name for s in desc.skills} if desc is not None else {c["skill"] for c in self.result.trace})
         self.can_speak = "say" in skills
+        # a robot without a light (Reachy Mini) is not asked to light up
+        self.has_light = any(s.group == "light" for s in desc.skills) if desc is not None else True
 
     # time
     def idx(self, t: float) -> int:
@@ -337,7 +339,7 @@ class Body:
 
     def posture_text(self, i: int) -> str:
         if self.kind == "head":
-            return f"head_tilt {self.nod[i]:.2f} rad"
+            return f"{self.nod_name} {self.nod[i]:.2f} rad"
         return f"body_height {self.height[i]:.2f} m, body_pitch {self.nod[i]:.2f} rad"
 
     def nods(self, amplitude: float = NOD_AMPLITUDE) -> list[tuple[float, float, float]]:
@@ -468,7 +470,8 @@ def check_shake(result: RunResult) -> CheckResult:
 
 def check_wake(result: RunResult) -> CheckResult:
     """Starts asleep (the scenario's sleeping pose, light off, from the first sample); the light comes up
-    gradually while the robot rises to upright; it looks around to both sides and ends upright with the light on."""
+    gradually while the robot rises to upright; it looks around to both sides and ends upright with the light on.
+    A robot without a light (Reachy Mini) is judged on its pose and gaze alone."""
     rep, b = _start(result, "wake")
     asleep = b.asleep()
     if not rep.require(bool(asleep[0]) and b.intensity[0] < LIT,
@@ -485,26 +488,30 @@ def check_wake(result: RunResult) -> CheckResult:
                                          f"(>= {WAKE_RISE_S} s)")
     else:
         first_up = len(b.t) - 1
-    bright = np.flatnonzero(b.intensity >= WAKE_BRIGHT)
-    if rep.require(bright.size > 0, f"the light comes up (to >= {WAKE_BRIGHT} brightness)"):
-        j = int(bright[0])
-        dim = np.flatnonzero(b.intensity[:j] <= WAKE_DIM)
-        t_dim = b.t[int(dim[-1])] if dim.size else b.t[0]
-        ramp = b.t[j] - t_dim
-        rep.require(ramp >= WAKE_RAMP_S, f"the light comes up gradually: {ramp:.1f} s from <= {WAKE_DIM} to >= "
-                                         f"{WAKE_BRIGHT} brightness (>= {WAKE_RAMP_S} s)")
-        lit = np.flatnonzero(b.intensity >= LIT)
-        rep.note(f"light first on at t={b.t[int(lit[0])]:.1f} s, bright at t={b.t[j]:.1f} s; left the sleeping "
-                 f"pose at t={b.t[last_asleep]:.1f} s, upright at t={b.t[first_up]:.1f} s")
+    if b.has_light:
+        bright = np.flatnonzero(b.intensity >= WAKE_BRIGHT)
+        if rep.require(bright.size > 0, f"the light comes up (to >= {WAKE_BRIGHT} brightness)"):
+            j = int(bright[0])
+            dim = np.flatnonzero(b.intensity[:j] <= WAKE_DIM)
+            t_dim = b.t[int(dim[-1])] if dim.size else b.t[0]
+            ramp = b.t[j] - t_dim
+            rep.require(ramp >= WAKE_RAMP_S, f"the light comes up gradually: {ramp:.1f} s from <= {WAKE_DIM} to >= "
+                                             f"{WAKE_BRIGHT} brightness (>= {WAKE_RAMP_S} s)")
+            lit = np.flatnonzero(b.intensity >= LIT)
+            rep.note(f"light first on at t={b.t[int(lit[0])]:.1f} s, bright at t={b.t[j]:.1f} s; left the sleeping "
+                     f"pose at t={b.t[last_asleep]:.1f} s, upright at t={b.t[first_up]:.1f} s")
+    else:
+        rep.note("the robot has no light: waking is read from its pose alone")
     rel = b.gaze_unwrapped[last_asleep:] - b.gaze_unwrapped[last_asleep]
     left, right = (float(rel.max()), float(rel.min())) if rel.size else (0.0, 0.0)
     rep.require(left >= LOOK_AROUND and right <= -LOOK_AROUND,
                 f"looks around once awake: +{left:.2f} rad left and {right:.2f} rad right (each >= {LOOK_AROUND})")
     end = len(b.t) - 1
     rep.require(bool(b.upright()[end]), f"ends upright ({b.posture_text(end)})")
-    tail = b.intensity[b.window(b.t[-1] - 0.5, b.t[-1])]
-    rep.require(tail.size > 0 and tail.max() >= LIT_AT_END, f"ends with the light on (brightness {tail.max():.2f} "
-                                                            f"in the last 0.5 s, >= {LIT_AT_END})")
+    if b.has_light:
+        tail = b.intensity[b.window(b.t[-1] - 0.5, b.t[-1])]
+        rep.require(tail.size > 0 and tail.max() >= LIT_AT_END, f"ends with the light on (brightness "
+                                                                f"{tail.max():.2f} in the last 0.5 s, >= {LIT_AT_END})")
     return rep.result()
 
 

@@ -40,7 +40,7 @@ def _duration(default: float = 0.6) -> Param:
 
 
 def _angle(name: str, limit: float, doc: str, default: float | None = 0.0, required: bool = False) -> Param:
-    return Param(name=name, type="float", unit="rad", min=-round(limit, 4), max=round(limit, 4),
+    return Param(name=name, type="float", unit="rad", min=-limit, max=limit,
                  default=None if required else default, required=required, doc=doc)
 
 
