@@ -68,7 +68,7 @@ def test_examples_load_with_unique_names_matching_their_files():
 
 @pytest.mark.parametrize("example", EXAMPLES, ids=lambda e: e.name)
 def test_example_is_complete(example: Example):
-    assert set(example.robots) == set(ROBOTS)
+    assert {"mobile", "quadruped"} <= set(example.robots) <= set(ROBOTS)  # the paper's robots serve every example
     assert example.scenario in SCENARIOS
     for text in (example.instruction, example.h_cot, example.h_exp):
         assert text.strip() and "\n" not in text.strip()
@@ -124,6 +124,34 @@ def test_the_bank_does_not_import_the_oracle():
              "print(sorted(m for m in sys.modules if m == 'genem.oracle' or m.startswith('genem.oracle.')))")
     out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]", out
+
+
+def test_each_robots_side_lives_in_its_folder_and_is_merged():
+    """A robot's side of an example is genem/robots/<robot>/examples/<name>.toml; the shared file holds no robot
+    tables, and a robot serves exactly the examples it has a side for."""
+    from genem.pipeline.examples import robot_sides
+
+    for f in resources.files("genem.pipeline.examples").iterdir():
+        if f.name.endswith(".toml") and f.name != PARAPHRASES_FILE:
+            assert "\n[" not in "\n" + f.read_text(encoding="utf-8"), f"{f.name} holds a robot table"
+    for robot in ROBOTS:
+        sides = robot_sides(robot)
+        assert set(sides) == {e.name for e in EXAMPLES if robot in e.robots}
+        for name, table in sides.items():
+            assert BY_NAME[name].robots[robot].code == table["code"].strip() + "\n"
+    assert len(robot_sides("reachy_mini")) >= 20
+
+
+def test_a_robot_side_inline_and_in_its_folder_is_rejected():
+    from genem.pipeline.examples import _parse_example
+
+    side = {"r_cot": "Tilt.", "r_exp": "1. Nod (`tilt_head`).", "code": "def nod():\n    pass\n"}
+    data = {"name": "nod", "instruction": "Nod.", "scenario": "empty", "h_cot": "A nod.", "h_exp": "Nod.",
+            "mobile": side}
+    with pytest.raises(ValueError, match=r"nod\.toml: \[mobile\] is both inline and in genem/robots/mobile"):
+        _parse_example("nod", data, {"mobile": side})
+    merged = _parse_example("nod", {k: v for k, v in data.items() if k != "mobile"}, {"mobile": side})
+    assert set(merged.robots) == {"mobile"} and merged.robots["mobile"].r_cot == "Tilt."
 
 
 def test_a_robot_table_without_code_is_rejected():
@@ -198,7 +226,7 @@ def test_procedure_names_skills_in_the_order_the_code_calls_them(name, robot):
 
 
 @pytest.mark.parametrize("name,robot", [(n, r) for n, r in PAIRS
-                                         if r == "quadruped" or "cannot speak" in BY_NAME[n].instruction.lower()])
+                                         if "say" not in skill_names(r) or "cannot speak" in BY_NAME[n].instruction.lower()])
 def test_no_speech_where_the_robot_cannot_speak(name, robot):
     assert not example_run(name, robot).called("say")
 

@@ -1,11 +1,15 @@
 """The bank of worked examples: retrieved few-shot examples for the pipeline's prompts.
 
-Each ``<name>.toml`` in this package is one social situation worked through the whole GenEM chain:
-the instruction ``l_in`` and the scenario it is performed in, the human expressive motion
-``h = [h_cot, h_exp]``, and per robot the robot expressive motion ``r = [r_cot, r_exp]`` and the
-parametrised behaviour program ``code`` (its function is named after the example). Every robot table
-carries its own program: the bank never reads the benchmark's reference (oracle) programs, and which
-examples to leave out of an evaluation is the evaluation's business, not the loader's.
+Each ``<name>.toml`` in this package is one social situation worked through the whole GenEM chain: the
+instruction ``l_in`` and the scenario it is performed in and the human expressive motion ``h = [h_cot, h_exp]``,
+shared by every robot. A robot's side of it lives in the robot's folder, ``genem/robots/<robot>/examples/
+<name>.toml``: the robot expressive motion ``r = [r_cot, r_exp]`` and the parametrised behaviour program ``code``
+(its function is named after the example). A robot serves the examples it has a file for (``Example.robots``),
+so adding a robot means adding its folder's files, not editing the shared ones; a robot's file with no shared
+example is an error. Every robot's side carries its own program: the bank never reads the benchmark's
+reference (oracle) programs, and which examples to leave out of an evaluation is the evaluation's business,
+not the loader's. (A shared file may still hold a ``[robot]`` table inline, as the bank once did; a robot may not
+have both.)
 
 ``paraphrases.toml`` holds labelled rewordings of every example's instruction (``[[case]]`` tables with
 ``text`` and ``expected``), used to measure how well a retriever finds the right example.
@@ -62,7 +66,17 @@ def _parse_robot(source: str, robot: str, table: dict) -> RobotExample:
     return RobotExample(r_cot=table["r_cot"].strip(), r_exp=table["r_exp"].strip(), code=table["code"].strip() + "\n")
 
 
-def _parse_example(stem: str, data: dict) -> Example:
+def robot_sides(robot: str) -> dict[str, dict]:
+    """A robot's sides of the examples, from ``genem/robots/<robot>/examples/<name>.toml``: name -> table."""
+    folder = resources.files(f"genem.robots.{robot}").joinpath("examples")
+    if not folder.is_dir():
+        return {}
+    return {f.name[: -len(".toml")]: tomllib.loads(f.read_text(encoding="utf-8"))
+            for f in sorted(folder.iterdir(), key=lambda f: f.name) if f.name.endswith(".toml")}
+
+
+def _parse_example(stem: str, data: dict, sides: dict[str, dict] | None = None) -> Example:
+    """One example from its shared table ``data`` and the robots' sides of it (robot -> table)."""
     source = f"{stem}.toml"
     missing = [f for f in _TOP_FIELDS if not str(data.get(f, "")).strip()]
     if missing:
@@ -70,6 +84,10 @@ def _parse_example(stem: str, data: dict) -> Example:
     if data["name"] != stem:
         raise ValueError(f"{source}: name {data['name']!r} differs from the file name")
     robot_tables = {k: v for k, v in data.items() if isinstance(v, dict)}
+    for robot, table in (sides or {}).items():
+        if robot in robot_tables:
+            raise ValueError(f"{source}: [{robot}] is both inline and in genem/robots/{robot}/examples/{source}")
+        robot_tables[robot] = table
     unknown = sorted(set(robot_tables) - set(ROBOTS))
     if unknown:
         raise ValueError(f"{source}: unknown robots {', '.join(unknown)}; choose from {', '.join(ROBOTS)}")
@@ -84,8 +102,16 @@ def _parse_example(stem: str, data: dict) -> Example:
 def _examples() -> tuple[Example, ...]:
     files = sorted((f for f in resources.files(__name__).iterdir()
                     if f.name.endswith(".toml") and f.name != PARAPHRASES_FILE), key=lambda f: f.name)
-    return tuple(_parse_example(f.name[: -len(".toml")], tomllib.loads(f.read_text(encoding="utf-8")))
-                 for f in files)
+    stems = [f.name[: -len(".toml")] for f in files]
+    sides = {robot: robot_sides(robot) for robot in ROBOTS}
+    for robot, by_name in sides.items():
+        orphans = sorted(set(by_name) - set(stems))
+        if orphans:
+            raise ValueError(f"genem/robots/{robot}/examples: {', '.join(o + '.toml' for o in orphans)} "
+                             f"side(s) of no example in genem/pipeline/examples")
+    return tuple(_parse_example(stem, tomllib.loads(f.read_text(encoding="utf-8")),
+                                {robot: by_name[stem] for robot, by_name in sides.items() if stem in by_name})
+                 for stem, f in zip(stems, files))
 
 
 def load_examples() -> list[Example]:
@@ -108,4 +134,4 @@ def load_paraphrases() -> list[tuple[str, str]]:
     return list(_paraphrases())
 
 
-__all__ = ["Example", "RobotExample", "load_examples", "load_paraphrases"]
+__all__ = ["Example", "RobotExample", "load_examples", "load_paraphrases", "robot_sides"]
