@@ -17,12 +17,13 @@ import pytest
 
 from genem.bench import run_check
 from genem.execution import run_program, validate
-from genem.oracle import BEHAVIOURS, oracle_source
+from genem.oracle import BEHAVIOURS, oracle_source, performs
 from genem.robots import ROBOTS, load_robot
 
 CONTROLS = Path(__file__).parent / "controls" / "study1"
 KINDS = ("good_a", "good_b", "bad")
-CASES = [(robot, behaviour, kind) for robot in ROBOTS for behaviour in BEHAVIOURS for kind in KINDS]
+SERVED = [(robot, behaviour) for robot in ROBOTS for behaviour in BEHAVIOURS if performs(robot, behaviour)]
+CASES = [(robot, behaviour, kind) for robot, behaviour in SERVED for kind in KINDS]
 
 
 def control_path(robot: str, behaviour: str, kind: str) -> Path:
@@ -51,7 +52,7 @@ def test_control_is_a_valid_behaviour_program(robot, behaviour, kind):
     assert prog.params and all(v is not None for v in prog.params.values())
 
 
-@pytest.mark.parametrize("robot,behaviour", [(r, b) for r in ROBOTS for b in BEHAVIOURS])
+@pytest.mark.parametrize("robot,behaviour", SERVED)
 def test_good_controls_differ_from_the_oracle_and_each_other(robot, behaviour):
     sources = {"oracle": oracle_source(robot, behaviour).strip()}
     runs = {"oracle": run_program(sources["oracle"], robot=robot, scenario=BEHAVIOURS[behaviour]["scenario"],

@@ -10,13 +10,13 @@ import pytest
 from genem.bench import CHECKS, CheckResult, run_check
 from genem.bench.checks import down_up_cycles, swings, zigzag
 from genem.execution import run_program, validate
-from genem.oracle import BEHAVIOURS, list_oracles, oracle_path, oracle_source
+from genem.oracle import BEHAVIOURS, behaviours_for, list_oracles, oracle_path, oracle_source, performs
 from genem.robots import ROBOTS, load_robot
 from genem.sim.scenarios import SCENARIOS
 
 ROBOT_NAMES = list(ROBOTS)
 NAMES = list(BEHAVIOURS)
-PAIRS = [(r, b) for r in ROBOT_NAMES for b in NAMES]
+PAIRS = [(r, b) for r in ROBOT_NAMES for b in NAMES if performs(r, b)]  # what each robot can perform
 TARGET_DURATION_S = 25.0  # the animator's brief: keep each behaviour short
 # A teaching session is approaching plus paying attention (the paper's footnote), so the teach oracle also
 # shows attentive listening when it is run in the talking scenario.
@@ -49,8 +49,10 @@ def test_catalogue_matches_checks_and_scenarios():
         assert spec["instruction"].strip() and spec["summary"].strip(), name
 
 
-def test_every_robot_has_every_oracle():
+def test_every_robot_has_an_oracle_for_each_behaviour_it_performs_and_no_other():
     assert list_oracles() == PAIRS
+    assert behaviours_for("mobile") == behaviours_for("quadruped") == NAMES
+    assert set(NAMES) - set(behaviours_for("reachy_mini")) == {"excuse", "follow", "approach"}  # they need a base
     for robot, behaviour in PAIRS:
         assert oracle_path(robot, behaviour).is_file()
 
@@ -144,7 +146,7 @@ def test_quadruped_wake_goes_lying_sitting_standing_with_the_leds_coming_up():
 
 
 def test_excuse_waits_for_the_person_before_passing():
-    for robot in ROBOT_NAMES:
+    for robot in (r for r in ROBOT_NAMES if performs(r, "excuse")):
         traj = own_run(robot, "excuse").trajectory
         py = np.asarray(traj.people["p1"]["y"])
         stepped = int(np.argmax(np.abs(py) > 0.5))
@@ -154,7 +156,7 @@ def test_excuse_waits_for_the_person_before_passing():
 
 
 def test_follow_stays_behind_on_both_robots():
-    for robot in ROBOT_NAMES:
+    for robot in (r for r in ROBOT_NAMES if performs(r, "follow")):
         traj = own_run(robot, "follow").trajectory
         d = traj.distance_to_person("p1")
         walking = np.asarray(traj.people["p1"]["walking"])
@@ -178,7 +180,7 @@ def test_doing_nothing_fails_every_check(robot, behaviour, body):
 def test_other_oracles_fail_this_check(robot, behaviour):
     """Every other behaviour, performed in this behaviour's scenario, fails this behaviour's check."""
     scenario = BEHAVIOURS[behaviour]["scenario"]
-    passing = [o for o in NAMES if o != behaviour and (o, behaviour) not in ALLOWED_OVERLAP
+    passing = [o for o in behaviours_for(robot) if o != behaviour and (o, behaviour) not in ALLOWED_OVERLAP
                and run_check(behaviour, oracle_run(robot, o, scenario)).passed]
     assert not passing, f"{passing} pass the {behaviour} check"
 
@@ -221,6 +223,18 @@ WRONG = [
     ("quadruped", "recoverable", "set_leds(color='red')\nplay_sound(sound='sad')\nrotate(angle=0.6)\n"
                                  "set_leds(color='green')\n", "recovers to the start pose"),
     ("mobile", "shake", "pan_head(angle=0.5)\npan_head(angle=0.0)\n", "swing"),
+    ("reachy_mini", "nod", "tilt_head(angle=0.3)\nwait(seconds=1.0)\n", "down-up cycle"),
+    ("reachy_mini", "nod", "for i in range(2):\n    turn_body(angle=0.3)\n    tilt_head(angle=0.3)\n"
+                           "    tilt_head(angle=0.0)\n    turn_body(angle=0.0)\n", "gaze stays ahead"),
+    ("reachy_mini", "shake", "for i in range(2):\n    roll_head(angle=0.4)\n    roll_head(angle=-0.4)\n"
+                             "roll_head(angle=0.0)\n", "swing"),  # rolling the head is a tilt, not a shake
+    ("reachy_mini", "acknowledge_stop", "p = wait_for_person(max_distance=2.0, timeout=10.0)\n"
+                                        "look_at_person(person=p)\nsay(text='Hello!')\n", "nods"),
+    ("reachy_mini", "attention", "p = nearest_person()\nlook_at_person(person=p)\nwait(seconds=10.0)\n", "nods"),
+    ("reachy_mini", "unrecoverable", "play_sound(sound='sad')\ntilt_head(angle=0.6, duration=2.0)\n"
+                                     "play_sound(sound='happy')\nwait(seconds=2.0)\n", "no sign of recovery"),
+    ("reachy_mini", "wake", "set_head_pose(duration=0.2)\nturn_body(angle=0.6)\nturn_body(angle=-0.6)\n"
+                            "look_forward()\n", "rises gradually"),
 ]
 
 
@@ -241,6 +255,9 @@ FAKED_SLEEP = {  # the old oracles' pre-roll: go to sleep first, then wake up, i
                  "    set_leds(color='white', brightness=(i + 1) / 6)\n"
                  "    set_body_pose(height=-0.35 + 0.35 * (i + 1) / 6, speed_scale=0.15)\n"
                  "set_body_pose(yaw=0.45)\nset_body_pose(yaw=-0.45)\nstand()\nset_leds(color='white')\n",
+    "reachy_mini": "set_antennas(left=3.0, right=3.0)\nset_head_pose(pitch=0.6, z=-0.04)\nwait(seconds=1.0)\n"
+                   "for i in range(6):\n    set_head_pose(pitch=0.6 * (5 - i) / 6, z=-0.04 * (5 - i) / 6, duration=0.5)\n"
+                   "set_antennas()\nturn_body(angle=0.6)\nturn_body(angle=-0.6)\nlook_forward()\n",
 }
 
 

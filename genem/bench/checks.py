@@ -264,7 +264,7 @@ class Body:
             sig = (BodySignals(nod="head_tilt", gaze=["head_pan"]) if "head_tilt" in ch else
                    BodySignals(nod="body_pitch", gaze=["body_yaw"], posture="body", height="body_height",
                                legs=["leg_fl_lift", "leg_fr_lift"]))
-        self.signals = sig
+        self.body_signals = sig  # what nods, looks and faces on this body (the description's signals)
         self.kind = sig.posture
         self.nod_name = sig.nod
         self.nod = tr.channel(sig.nod) if sig.nod in ch else np.zeros_like(self.t)
@@ -351,7 +351,7 @@ class Body:
         robots without legs."""
         ch = self.traj.channels
         n = 0
-        for leg in self.signals.legs:
+        for leg in self.body_signals.legs:
             if leg in ch:
                 cycles = down_up_cycles(self.traj.channel(leg), 0.1)  # the foot goes up, then down again
                 n += sum(1 for _, top, _ in cycles if t0 <= self.t[top] <= t1)

@@ -68,7 +68,7 @@ def colour_names(b: Body) -> np.ndarray:
 def _turn_channel(b: Body) -> np.ndarray:
     """How far the gaze is turned from the base heading (the robot's gaze channels, summed)."""
     ch = b.traj.channels
-    return sum((b.traj.channel(n) for n in b.signals.gaze if n in ch), np.zeros_like(b.t))
+    return sum((b.traj.channel(n) for n in b.body_signals.gaze if n in ch), np.zeros_like(b.t))
 
 
 def _yaw(b: Body) -> np.ndarray:
@@ -524,7 +524,7 @@ def _cycle_onsets(b: Body, kind: str) -> list[float]:
         chans = [b.nod]
         amp = NOD_AMPLITUDE
     else:
-        chans = [b.traj.channel(leg) for leg in b.signals.legs if leg in b.traj.channels]
+        chans = [b.traj.channel(leg) for leg in b.body_signals.legs if leg in b.traj.channels]
         amp = 0.1
     return sorted(float(b.t[_rise_start(x, a, p)]) for x in chans for a, p, _ in down_up_cycles(x, amp))
 
@@ -637,7 +637,7 @@ def marker_end(b: Body, marker: str) -> float | None:
         moving = np.flatnonzero(_moving(b.nod) | _moving(_turn_channel(b)))
         return float(b.t[moving[-1]]) if moving.size else None
     if kind == "leg_wave":
-        ends = [float(b.t[c[2]]) for leg in b.signals.legs if leg in b.traj.channels
+        ends = [float(b.t[c[2]]) for leg in b.body_signals.legs if leg in b.traj.channels
                 for c in down_up_cycles(b.traj.channel(leg), 0.1)]
         return max(ends) if ends else None
     raise ValueError(f"unknown marker {marker!r}")

@@ -29,7 +29,7 @@ from genem.bench.predicates import evaluate
 from genem.bench.runner import BenchError, Job
 from genem.bench.samples import Sample, finish, oracle_dtw
 from genem.llm import LLM, make_backend
-from genem.oracle import BEHAVIOURS
+from genem.oracle import BEHAVIOURS, performs
 from genem.pipeline.behaviour import Behaviour
 from genem.skills import SkillLibrary
 
@@ -121,6 +121,8 @@ def study1_jobs(o: Options, engines: Engines) -> list[Job]:
         for robot in o.robots:
             for mode in o.modes:
                 for name in names:
+                    if not performs(robot, name):  # e.g. following a person on a robot that cannot drive
+                        continue
                     for sample in range(o.samples):
                         proto = _proto(o, "study1", backend, robot, mode, name, sample)
                         jobs.append(Job(proto, _study1_run(o, engines, proto)))

@@ -11,9 +11,12 @@ import tomllib
 from importlib import resources
 from importlib.resources.abc import Traversable
 
-from genem.robots import ROBOTS
+from genem.robots import ROBOTS, load_robot
+from genem.robots.description import RobotDescription
 
 _FIELDS = ("scenario", "instruction", "summary", "check")
+# What a behaviour's ``needs`` mean on a robot description.
+_NEEDS = {"base": lambda robot: robot.max_linear_speed > 0}
 
 
 def _load_behaviours() -> dict[str, dict]:
@@ -22,6 +25,9 @@ def _load_behaviours() -> dict[str, dict]:
         missing = [f for f in _FIELDS if f not in table]
         if missing:
             raise ValueError(f"behaviours.toml: [{name}] lacks {', '.join(missing)}")
+        unknown = [n for n in table.get("needs", []) if n not in _NEEDS]
+        if unknown:
+            raise ValueError(f"behaviours.toml: [{name}] needs unknown {', '.join(unknown)}; known: {', '.join(_NEEDS)}")
     return data
 
 
@@ -35,6 +41,17 @@ def _check_names(robot: str, behaviour: str) -> None:
         raise KeyError(f"unknown robot {robot!r}; choose one of: {', '.join(ROBOTS)}")
     if behaviour not in BEHAVIOURS:
         raise KeyError(f"unknown behaviour {behaviour!r}; choose one of: {', '.join(BEHAVIOURS)}")
+
+
+def performs(robot: str | RobotDescription, behaviour: str) -> bool:
+    """Whether the robot can perform the behaviour at all: it has what the behaviour ``needs`` (a base ...)."""
+    desc = load_robot(robot) if isinstance(robot, str) else robot
+    return all(_NEEDS[n](desc) for n in BEHAVIOURS[behaviour].get("needs", []))
+
+
+def behaviours_for(robot: str) -> list[str]:
+    """The benchmark behaviours the robot performs, in catalogue order."""
+    return [b for b in BEHAVIOURS if performs(robot, b)]
 
 
 def oracle_path(robot: str, behaviour: str) -> Traversable:
@@ -57,4 +74,4 @@ def list_oracles() -> list[tuple[str, str]]:
             if resources.files(__name__).joinpath(robot, f"{behaviour}.py").is_file()]
 
 
-__all__ = ["BEHAVIOURS", "list_oracles", "oracle_path", "oracle_source"]
+__all__ = ["BEHAVIOURS", "behaviours_for", "list_oracles", "oracle_path", "oracle_source", "performs"]
