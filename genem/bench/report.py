@@ -92,7 +92,10 @@ def _study1(samples: list[Sample]) -> list[str]:
                 c = _counts(cell)
                 row += [_frac(c["executed"], c["n"]), _frac(c["check"], c["n"]), _dtw(cell)]
             rows.append(row)
-        for label, names in (("Study 1 (10)", STUDY1_TEN), ("all", None)):
+        ten_here = [n for n in STUDY1_TEN if any(s.case == n for s in group)]
+        ten_label = "Study 1 (10)" if len(ten_here) == len(STUDY1_TEN) else \
+            f"Study 1 ({len(ten_here)} of 10)"
+        for label, names in ((ten_label, STUDY1_TEN), ("all", None)):
             row = [f"**{label}**"]
             for b in backends:
                 cell = [s for s in group if s.backend == b and (names is None or s.case in names)]
