@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from genem.robots.description import Joint, Param, RobotDescription, Skill
+from genem.robots.description import BodySignals, Joint, Param, RobotDescription, Skill
 from genem.robots.mobile.config import DESCRIPTION as MOBILE
 from genem.robots.mobile.robot import MobileRobot
 from genem.robots.quadruped.config import DESCRIPTION as QUADRUPED
@@ -27,5 +27,5 @@ def robot_class(name: str) -> type[SimRobot]:
         raise KeyError(f"unknown robot {name!r}; choose one of: {', '.join(ROBOTS)}") from None
 
 
-__all__ = ["ROBOTS", "MOBILE", "QUADRUPED", "REACHY_MINI", "Joint", "Param", "RobotDescription", "Skill", "load_robot",
+__all__ = ["ROBOTS", "MOBILE", "QUADRUPED", "REACHY_MINI", "BodySignals", "Joint", "Param", "RobotDescription", "Skill", "load_robot",
            "robot_class", "SimRobot"]
