@@ -6,8 +6,9 @@ kinematics/analytical_kinematics.py): head pitch and roll within +-40 deg, body 
 at most 65 deg of yaw away from the body. Here ``head_yaw`` is that head-to-body yaw, so the 65 deg limit is a
 joint limit and where the robot looks is ``body_yaw + head_yaw``; the real-robot player turns it back into the
 SDK's world-frame head yaw. The head's height range brackets the SDK's sleep pose (4.4 cm down) and the
-documented 2 cm lifts. The SDK publishes no joint speeds: the maximum velocities below are a gentle fraction of
-what its XL330 servos do, so that a behaviour seen in the simulator is one the robot can follow.
+documented 2 cm lifts. The SDK publishes no joint speeds; its hardware page names the servos (Stewart platform:
+6 x XL330-M288, body: XC330-M288, antennas: 2 x XL330-M077), whose no-load speeds are several times the maximum
+velocities below: these are a gentle fraction, so that a behaviour seen in the simulator is one the robot follows.
 
 Antenna channels hold the SDK's own joint angles (0 upright; the SDK folds them to sleep at left +3.05,
 right -3.05 rad): on the left antenna + swings it out to the robot's left, on the right one - swings it out to
