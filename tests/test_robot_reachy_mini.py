@@ -231,3 +231,20 @@ def test_genem_run_and_robots_on_the_command_line(tmp_path):
     api = subprocess.run([sys.executable, "-m", "genem.cli", "robots", ROBOT], capture_output=True, text=True,
                          timeout=120)
     assert api.returncode == 0 and "def set_antennas(" in api.stdout and "def set_light(" not in api.stdout
+
+
+# --- its worked examples and the benchmark --------------------------------------------------------------------
+
+
+def test_its_worked_examples_of_the_benchmark_behaviours_pass_their_checks():
+    from genem.bench import run_check
+    from genem.oracle import behaviours_for
+    from genem.pipeline.examples import load_examples
+
+    bank = {e.name: e for e in load_examples() if ROBOT in e.robots}
+    served = behaviours_for(ROBOT)
+    assert served and set(served) <= set(bank)
+    for name in served:
+        result = run_program(bank[name].robots[ROBOT].code, ROBOT, bank[name].scenario, name=name)
+        check = run_check(name, result)
+        assert check.passed, str(check)
