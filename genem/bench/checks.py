@@ -7,12 +7,17 @@ and the call trace of a :class:`~genem.execution.RunResult` and returns a :class
 The checks are robot-agnostic where they can be. They look at a few derived signals rather than
 at which skills were called, so any program that produces the motion passes:
 
-* **nod channel**: the mobile robot's ``head_tilt``, the quadruped's ``body_pitch`` (+ is down).
+The robot-specific signals come from the robot's description (``RobotDescription.signals``, in
+``genem/robots/<robot>/config.py``):
+
+* **nod channel**: the mobile robot's ``head_tilt``, the quadruped's ``body_pitch``, Reachy Mini's ``head_pitch``
+  (+ is down).
   A nod is a down-up cycle found with hysteresis: a rise of at least :data:`NOD_AMPLITUDE` followed
   by a fall of at least as much.
 * **gaze**: where the robot is looking in the world frame: ``base_yaw + head_pan`` on the mobile
-  robot, ``base_yaw + body_yaw`` on the quadruped. "Looking at a person" means the gaze is within
-  :data:`GAZE_TOLERANCE` of the direction from the robot to them; "facing" uses the base heading.
+  robot, ``base_yaw + body_yaw`` on the quadruped, ``base_yaw + body_yaw + head_yaw`` on Reachy Mini. "Looking
+  at a person" means the gaze is within :data:`GAZE_TOLERANCE` of the direction from the robot to them;
+  "facing" uses the base heading (plus Reachy Mini's turning body: it has no base that turns).
 * **posture**: lowered / asleep / upright, from the head tilt (mobile) or the body height and pitch
   (quadruped). Waking up is checked from a robot that the scenario starts asleep (``asleep``: the robot
   description's ``asleep`` start pose, light off), so the first sample must already be asleep.
@@ -37,6 +42,7 @@ from pydantic import BaseModel
 
 from genem.execution.runner import RunResult
 from genem.robots import load_robot
+from genem.robots.description import BodySignals
 
 # --- thresholds -----------------------------------------------------------------------------------------------
 
@@ -249,28 +255,32 @@ class Body:
         self.y = tr.channel("base_y")
         self.heading = tr.channel("base_yaw")
         ch = tr.channels
-        if "head_tilt" in ch:
-            self.kind = "head"
-            self.nod_name = "head_tilt"
-            self.nod = tr.channel("head_tilt")
-            turn = tr.channel("head_pan")
-            self.gaze_name = "base_yaw + head_pan"
-        else:
-            self.kind = "body"
-            self.nod_name = "body_pitch"
-            self.nod = tr.channel("body_pitch") if "body_pitch" in ch else np.zeros_like(self.t)
-            turn = tr.channel("body_yaw") if "body_yaw" in ch else np.zeros_like(self.t)
-            self.gaze_name = "base_yaw + body_yaw"
+        try:
+            desc = load_robot(self.result.robot)
+        except KeyError:
+            desc = None
+        sig = desc.signals if desc is not None else None
+        if sig is None:  # a robot without a description (a trajectory made by hand): read what its channels say
+            sig = (BodySignals(nod="head_tilt", gaze=["head_pan"]) if "head_tilt" in ch else
+                   BodySignals(nod="body_pitch", gaze=["body_yaw"], posture="body", height="body_height",
+                               legs=["leg_fl_lift", "leg_fr_lift"]))
+        self.body_signals = sig  # what nods, looks and faces on this body (the description's signals)
+        self.kind = sig.posture
+        self.nod_name = sig.nod
+        self.nod = tr.channel(sig.nod) if sig.nod in ch else np.zeros_like(self.t)
+        turn = sum((tr.channel(n) for n in sig.gaze if n in ch), np.zeros_like(self.t))
+        self.gaze_name = " + ".join(["base_yaw", *sig.gaze])
         self.gaze = wrap(self.heading + turn)
         self.gaze_unwrapped = np.unwrap(self.gaze) if len(self.gaze) else self.gaze
-        self.height = tr.channel("body_height") if "body_height" in ch else None
+        # where its front faces: the base heading, plus a body that turns on the base (Reachy Mini's)
+        self.front = wrap(self.heading + sum((tr.channel(n) for n in sig.facing if n in ch), np.zeros_like(self.t)))
+        self.height = tr.channel(sig.height) if sig.height and sig.height in ch else None
         self.rgb = np.stack([tr.channel("light_r"), tr.channel("light_g"), tr.channel("light_b")], axis=1)
         self.intensity = self.rgb.max(axis=1) if len(self.rgb) else np.zeros(0)
-        try:
-            skills = {s.name for s in load_robot(self.result.robot).skills}
-        except KeyError:
-            skills = {c["skill"] for c in self.result.trace}
+        skills = ({s.name for s in desc.skills} if desc is not None else {c["skill"] for c in self.result.trace})
         self.can_speak = "say" in skills
+        # a robot without a light (Reachy Mini) is not asked to light up
+        self.has_light = any(s.group == "light" for s in desc.skills) if desc is not None else True
 
     # time
     def idx(self, t: float) -> int:
@@ -305,7 +315,8 @@ class Body:
         return np.abs(wrap(self.direction_to(pid) - self.gaze))
 
     def heading_error(self, pid: str) -> np.ndarray:
-        return np.abs(wrap(self.direction_to(pid) - self.heading))
+        """How far the robot's front (its base, or a turning body on it) is from facing the person."""
+        return np.abs(wrap(self.direction_to(pid) - self.front))
 
     # posture
     def lowered(self) -> np.ndarray:
@@ -328,7 +339,7 @@ class Body:
 
     def posture_text(self, i: int) -> str:
         if self.kind == "head":
-            return f"head_tilt {self.nod[i]:.2f} rad"
+            return f"{self.nod_name} {self.nod[i]:.2f} rad"
         return f"body_height {self.height[i]:.2f} m, body_pitch {self.nod[i]:.2f} rad"
 
     def nods(self, amplitude: float = NOD_AMPLITUDE) -> list[tuple[float, float, float]]:
@@ -340,7 +351,7 @@ class Body:
         robots without legs."""
         ch = self.traj.channels
         n = 0
-        for leg in ("leg_fl_lift", "leg_fr_lift"):
+        for leg in self.body_signals.legs:
             if leg in ch:
                 cycles = down_up_cycles(self.traj.channel(leg), 0.1)  # the foot goes up, then down again
                 n += sum(1 for _, top, _ in cycles if t0 <= self.t[top] <= t1)
@@ -459,7 +470,8 @@ def check_shake(result: RunResult) -> CheckResult:
 
 def check_wake(result: RunResult) -> CheckResult:
     """Starts asleep (the scenario's sleeping pose, light off, from the first sample); the light comes up
-    gradually while the robot rises to upright; it looks around to both sides and ends upright with the light on."""
+    gradually while the robot rises to upright; it looks around to both sides and ends upright with the light on.
+    A robot without a light (Reachy Mini) is judged on its pose and gaze alone."""
     rep, b = _start(result, "wake")
     asleep = b.asleep()
     if not rep.require(bool(asleep[0]) and b.intensity[0] < LIT,
@@ -476,26 +488,30 @@ def check_wake(result: RunResult) -> CheckResult:
                                          f"(>= {WAKE_RISE_S} s)")
     else:
         first_up = len(b.t) - 1
-    bright = np.flatnonzero(b.intensity >= WAKE_BRIGHT)
-    if rep.require(bright.size > 0, f"the light comes up (to >= {WAKE_BRIGHT} brightness)"):
-        j = int(bright[0])
-        dim = np.flatnonzero(b.intensity[:j] <= WAKE_DIM)
-        t_dim = b.t[int(dim[-1])] if dim.size else b.t[0]
-        ramp = b.t[j] - t_dim
-        rep.require(ramp >= WAKE_RAMP_S, f"the light comes up gradually: {ramp:.1f} s from <= {WAKE_DIM} to >= "
-                                         f"{WAKE_BRIGHT} brightness (>= {WAKE_RAMP_S} s)")
-        lit = np.flatnonzero(b.intensity >= LIT)
-        rep.note(f"light first on at t={b.t[int(lit[0])]:.1f} s, bright at t={b.t[j]:.1f} s; left the sleeping "
-                 f"pose at t={b.t[last_asleep]:.1f} s, upright at t={b.t[first_up]:.1f} s")
+    if b.has_light:
+        bright = np.flatnonzero(b.intensity >= WAKE_BRIGHT)
+        if rep.require(bright.size > 0, f"the light comes up (to >= {WAKE_BRIGHT} brightness)"):
+            j = int(bright[0])
+            dim = np.flatnonzero(b.intensity[:j] <= WAKE_DIM)
+            t_dim = b.t[int(dim[-1])] if dim.size else b.t[0]
+            ramp = b.t[j] - t_dim
+            rep.require(ramp >= WAKE_RAMP_S, f"the light comes up gradually: {ramp:.1f} s from <= {WAKE_DIM} to >= "
+                                             f"{WAKE_BRIGHT} brightness (>= {WAKE_RAMP_S} s)")
+            lit = np.flatnonzero(b.intensity >= LIT)
+            rep.note(f"light first on at t={b.t[int(lit[0])]:.1f} s, bright at t={b.t[j]:.1f} s; left the sleeping "
+                     f"pose at t={b.t[last_asleep]:.1f} s, upright at t={b.t[first_up]:.1f} s")
+    else:
+        rep.note("the robot has no light: waking is read from its pose alone")
     rel = b.gaze_unwrapped[last_asleep:] - b.gaze_unwrapped[last_asleep]
     left, right = (float(rel.max()), float(rel.min())) if rel.size else (0.0, 0.0)
     rep.require(left >= LOOK_AROUND and right <= -LOOK_AROUND,
                 f"looks around once awake: +{left:.2f} rad left and {right:.2f} rad right (each >= {LOOK_AROUND})")
     end = len(b.t) - 1
     rep.require(bool(b.upright()[end]), f"ends upright ({b.posture_text(end)})")
-    tail = b.intensity[b.window(b.t[-1] - 0.5, b.t[-1])]
-    rep.require(tail.size > 0 and tail.max() >= LIT_AT_END, f"ends with the light on (brightness {tail.max():.2f} "
-                                                            f"in the last 0.5 s, >= {LIT_AT_END})")
+    if b.has_light:
+        tail = b.intensity[b.window(b.t[-1] - 0.5, b.t[-1])]
+        rep.require(tail.size > 0 and tail.max() >= LIT_AT_END, f"ends with the light on (brightness "
+                                                                f"{tail.max():.2f} in the last 0.5 s, >= {LIT_AT_END})")
     return rep.result()
 
 
