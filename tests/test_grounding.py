@@ -482,3 +482,11 @@ def test_a_person_who_cannot_hear_gets_a_signal_they_can_see():
     plan = composer.plan("They are hard of hearing and stand in the way. Get past them.", allowed)
     assert plan[0][1].name == "blink_light" and plan[-1][1].name == "get_past"
     assert ground("Call out 'See you tomorrow!'", MOBILE).speech == ["See you tomorrow!"]
+
+
+def test_a_light_step_of_its_own_keeps_other_steps_off_the_light_and_a_call_waits_for_leaving():
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("First get up, then glow a dim white for a couple of seconds.", allowed)
+    assert plan[0][1].name != "wake_up" and plan[1][1].name == "glow"  # wake_up would light up first
+    source = _program("mobile", "Your colleague walks off. Call out 'See you tomorrow!', but stay where you are.")
+    assert source.index("wait_until_leaving()") < source.index("say_words(")

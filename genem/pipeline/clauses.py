@@ -60,6 +60,10 @@ cheer comfort reassure invite let answer reply respond acknowledge""".split())
 LEAVING = re.compile(r"\b(?:as|when|once|after|while)\s+(?:they|he|she|the\s+\w+)\s+(?:(?:is|are)\s+|(?:has|have)\s+)?"
                      r"(?:leav(?:e|es|ing)|left|go(?:es)?|going|gone|walk(?:s|ing|ed)?\s+(?:away|off)|head(?:s|ing)?\s+off|"
                      r"depart(?:s|ing)?|set(?:s|ting)?\s+off)\b")
+# the situation says the person is leaving now ("walks off", "is heading home"): what is said to them, is said as they go
+LEAVING_NOW = re.compile(r"\b(?:walks?|heads?|goes|go|is\s+(?:walking|heading|going)|are\s+(?:walking|heading|going)|"
+                         r"starts?\s+(?:walking|to\s+walk))\s+(?:off|away|home|out)\b|\b(?:is|are)\s+leaving\b",
+                         re.IGNORECASE)
 # a clause that says the robot passes someone ("as you go past"): it gets past them first
 PASSING = re.compile(r"\b(?:as|when|while|once)\s+you\s+(?:go|get|walk|drive|move|squeeze|head|pass)(?:\s+(?:past|by|"
                      r"through))?(?:\s+(?:them|him|her))?\b")

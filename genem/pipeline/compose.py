@@ -16,7 +16,7 @@ import re
 from functools import cache
 
 from genem.pipeline.clauses import (CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, NEGATED,
-                                    ORDINAL, PASSING, PAUSE, PHRASAL, REPEAT_ALL, RESPOND, SAME_TIME, TALKING,
+                                    LEAVING_NOW, ORDINAL, PASSING, PAUSE, PHRASAL, REPEAT_ALL, RESPOND, SAME_TIME, TALKING,
                                     WAVES_AT_YOU, clauses, imperative, unquoted)
 from genem.pipeline.grounding import REPORTED, Grounding, bind, ground, without_manner
 from genem.pipeline.retrieval import TextIndex
@@ -267,7 +267,7 @@ class Composer:
                     # "turn right with your light red": the light comes on in that colour as the step starts
                     steps.append((clause, light, Grounding(colours=g.colours[:1], light_pattern=g.light_pattern)))
                 steps.append((clause, motif, g))
-        steps = steps or self.react(instruction, allowed)
+        steps = self._light_to_light_steps(steps, pickable) if steps else self.react(instruction, allowed)
         if steps and ground(instruction, self.robot).unheard and "blink_light" in allowed and not any(
                 self._light_only(m) for _, m, _ in steps):
             # they cannot hear: whatever else the robot does, it first gives a signal they can see
@@ -325,6 +325,23 @@ class Composer:
         """The robot's own skill that lights its light in a colour (it does not wait)."""
         return next((s for s in self.robot.skills if s.group == "light" and s.name in allowed
                      and any(p.name == "color" for p in s.params) and not s.blocking), None)
+
+    def _uses_light(self, step: Skill) -> bool:
+        groups = {s.name: s.group for s in self.robot.skills}
+        return step.group == "light" or any(groups.get(u) == "light" for u in self.uses.get(step.name, set()))
+
+    def _light_to_light_steps(self, steps: list, pickable: set[str]) -> list:
+        """"Get up, then glow a dim white": where the plan has light steps of its own, a step that says nothing of
+        the light takes a motif that leaves the light alone (wake_up's own brightening would come first)."""
+        if not any(self._light_only(m) for _, m, _ in steps):
+            return steps
+        dark = {n for n in pickable if not self._uses_light(self._motif(n))} if pickable else set()
+        out = []
+        for clause, motif, g in steps:
+            if not self._light_only(motif) and self._uses_light(motif) and not g.colours:
+                motif = self.pick(clause, dark, g) or motif
+            out.append((clause, motif, g))
+        return out
 
     def _light_only(self, step: Skill) -> bool:
         """The step only changes the light (a light skill, or a motif that calls nothing else)."""
@@ -415,7 +432,14 @@ class Composer:
             body[:0] = ["    # 0. let the person finish talking first", "    let_them_finish()"]
             lines.insert(0, "0. Let the person finish talking (`let_them_finish`).")
         someone = self._addresses_someone(steps, instruction)
-        if WAVES_AT_YOU.search(unquoted(instruction)) and "wait_for_wave" in allowed and steps[0][1].name not in (
+        situation = " ".join(c for c, acting in clauses(instruction) if not acting)
+        if LEAVING_NOW.search(unquoted(situation)) and "wait_until_leaving" in allowed and all(
+                m.name != "wait_until_leaving" for _, m, _ in steps) and any(
+                m.group == "speech" or "text" in {p.name for p in m.params} for _, m, _ in steps):
+            # "your colleague walks off: call out 'see you tomorrow'": said to them as they go, once they set off
+            body[:0] = ["    # 0. watch the person until they set off", "    wait_until_leaving()"]
+            lines.insert(0, "0. Wait until the person sets off (`wait_until_leaving`).")
+        elif WAVES_AT_YOU.search(unquoted(instruction)) and "wait_for_wave" in allowed and steps[0][1].name not in (
                 "wait_for_wave", "await_person"):
             # they wave at the robot: it answers the wave once it is made, watching them until then
             first = ["    turn_to_person()"] if someone and "turn_to_person" in allowed else []

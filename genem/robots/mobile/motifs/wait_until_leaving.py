@@ -1,5 +1,5 @@
 def wait_until_leaving(timeout: float = 10.0):
-    """Wait until they leave: watch the person until they set off and walk away from you.
+    """Wait until they leave: watch the person (head only) until they set off and walk away from you.
 
     timeout: 0.0..30.0 s
     """
@@ -9,6 +9,5 @@ def wait_until_leaving(timeout: float = 10.0):
         p = nearest_person()
         if p is None or (p.walking and p.distance > start + 0.3):
             return
-        face_person(person=p, speed=1.0)
         look_at_person(person=p, speed=2.0)
         wait(seconds=0.2)
