@@ -134,6 +134,58 @@ def _check_bag(out: Path, formats) -> None:
         fail(f"{bag} was not written by genem: move it away (--render mcap writes the bag there) or choose another --out")
 
 
+LIVE_PORT = 8766  # genem.export.foxglove_live.DEFAULT_PORT (not imported here: the CLI starts without the SDK)
+LIVE_OPTION = typer.Option(False, "--live", help="Serve the run live to Foxglove over WebSocket on 127.0.0.1 "
+                           "(needs pip install 'genem[live]').")
+LIVE_PORT_OPTION = typer.Option(LIVE_PORT, "--live-port", help="Port of the live view (0: any free one).")
+LIVE_WAIT_OPTION = typer.Option(120.0, "--live-wait", help="Seconds the live view waits for a viewer before it "
+                                "gives up (0: play at once).")
+LIVE_SPEED_OPTION = typer.Option(1.0, "--live-speed", help="Live playback speed, a factor of real time.")
+LIVE_EXIT_OPTION = typer.Option(False, "--live-exit", help="Stop the live view when the run has played (default: "
+                                "keep showing the final frame until Ctrl-C).")
+
+
+class _Live:
+    """The live view of a run: bound before the work, played after the files are written."""
+
+    def __init__(self, server, wait_s: float, speed: float, hold: bool):
+        self.server, self.wait_s, self.speed, self.hold = server, wait_s, speed, hold
+
+    def play(self, traj) -> None:
+        from genem.export.foxglove_live import LiveError
+
+        say = lambda line: err_console.print(_t(line), highlight=False, soft_wrap=True)  # noqa: E731
+        try:
+            self.server.play(traj, wait_s=self.wait_s, speed=self.speed, hold=self.hold, say=say)
+        except LiveError as e:
+            err_console.print(f"[bold red]error:[/] {_t(e)}", highlight=False, soft_wrap=True)
+        except KeyboardInterrupt:
+            say("live view: stopped")
+        finally:
+            self.server.close()
+
+
+def _start_live(ctx: typer.Context, live: bool, port: int, wait_s: float, speed: float,
+                exit_: bool) -> Optional[_Live]:
+    """Check the live options and bind the live view's server before any work (bad input: nothing is written);
+    it is closed when the command ends."""
+    if not live:
+        if (port, wait_s, speed, exit_) != (LIVE_PORT, 120.0, 1.0, False):
+            fail("--live-port, --live-wait, --live-speed and --live-exit need --live")
+        return None
+    from genem.export.foxglove_live import LiveError, LiveServer, check_options
+
+    try:
+        check_options(port, wait_s, speed)
+        server = LiveServer(port)
+    except LiveError as e:
+        fail(str(e))
+    ctx.call_on_close(server.close)
+    err_console.print(f"live view: {server.url} (Foxglove: Open connection > Foxglove WebSocket > {server.url})",
+                      highlight=False, soft_wrap=True)
+    return _Live(server, wait_s, speed, hold=not exit_)
+
+
 JSON_OPTION = typer.Option(False, "--json", help="Print JSON.")
 
 
@@ -319,6 +371,12 @@ def run(
     as_json: bool = typer.Option(False, "--json", help="Print a JSON summary instead of tables."),
     force: bool = FORCE_OPTION,
     library: Optional[Path] = LIBRARY_OPTION,
+    live: bool = LIVE_OPTION,
+    live_port: int = LIVE_PORT_OPTION,
+    live_wait: float = LIVE_WAIT_OPTION,
+    live_speed: float = LIVE_SPEED_OPTION,
+    live_exit: bool = LIVE_EXIT_OPTION,
+    ctx: typer.Context = typer.Option(None, hidden=True),
 ) -> None:
     """Check a behaviour program, run it in the simulator and write trajectory, trace and clips. The program may
     call the robot's motifs and the library's learned skills.
@@ -372,6 +430,7 @@ def run(
     _check_out(out, force)
     _check_bag(out, formats)
     params = parse_sets(set_)
+    live_view = _start_live(ctx, live, live_port, live_wait, live_speed, live_exit)
     from genem.skills.library import callable_code
 
     try:
@@ -393,6 +452,8 @@ def run(
         raise typer.Exit(EXIT_BAD_INPUT)
     files = write_run(result, out, formats, replace=force)
     _report(result, files, as_json)
+    if live_view:
+        live_view.play(result.trajectory)
     if not result.ok:
         raise typer.Exit(EXIT_FAILED_RUN)
 
@@ -425,6 +486,12 @@ def generate(
     seed: int = typer.Option(0, "--seed", help="0 decodes greedily (repeatable); another seed samples."),
     force: bool = FORCE_OPTION,
     strict: bool = STRICT_OPTION,
+    live: bool = LIVE_OPTION,
+    live_port: int = LIVE_PORT_OPTION,
+    live_wait: float = LIVE_WAIT_OPTION,
+    live_speed: float = LIVE_SPEED_OPTION,
+    live_exit: bool = LIVE_EXIT_OPTION,
+    ctx: typer.Context = typer.Option(None, hidden=True),
 ) -> None:
     """Generate an expressive behaviour from language, run it in the simulator and save everything.
 
@@ -456,6 +523,7 @@ def generate(
     except ValueError as e:
         fail(str(e))
     _check_bag(out, formats)
+    live_view = _start_live(ctx, live, live_port, live_wait, live_speed, live_exit)
     with _Progress(not as_json) as progress:
         try:
             engine = GenEM(robot, backend=backend, model=model, mode=mode, strategy=strategy, samples=samples,
@@ -484,6 +552,10 @@ def generate(
             _report(behaviour.result, files, False)
         out_console.print(f"generated in {rnd.seconds:.1f} s with {engine.llm.name} ({engine.llm.model})",
                           highlight=False)
+    if live_view and behaviour.result is not None:
+        live_view.play(behaviour.result.trajectory)
+    elif live_view:
+        err_console.print("live view: nothing to show (no program ran)", highlight=False)
     if not behaviour.ran:
         err_console.print(f"[bold red]error:[/] {_t(behaviour.error)}", highlight=False, soft_wrap=True)
         raise typer.Exit(EXIT_BAD_INPUT if rnd.error_kind == "input" else EXIT_FAILED_RUN)

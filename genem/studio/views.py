@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from genem.execution.runner import RunResult
 from genem.pipeline.behaviour import Behaviour, BehaviourError, Round, current_round
-from genem.studio import scene
+from genem.sim.render import bodies as scene
 from genem.studio.params import parameter_specs
 
 MAX_TRACE_CALLS = 3000  # calls sent to the browser (the trace file keeps them all)

@@ -1,9 +1,10 @@
-"""What the studio's 3D view draws, taken from the MuJoCo scene itself (genem/sim/models, the robot description's
-MJCF): the geoms of every body, and per frame the pose of every body and the colour of the light geoms.
+"""A trajectory's 3D scene as bodies, geoms and per-frame body poses, taken from the MuJoCo scene itself
+(genem/sim/models, the robot description's MJCF): the geoms of every body, and per frame the pose of every body and
+the colour of the light geoms. The studio's 3D view and the live Foxglove view (genem.export.foxglove_live) draw it.
 
 The poses come from the same code that poses the rendered clips (genem.sim.render.mjcf: the trajectory's
 channels put into joint positions and mocap poses, the quadruped's legs by its two-link IK), then MuJoCo's
-forward kinematics; the browser only places the bodies. So the view and the clip cannot disagree.
+forward kinematics; the viewers only place the bodies. So the views and the clip cannot disagree.
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ def _r(values, digits: int = 4) -> list:
 def _geometry(robot: str, n_people: int, walls: tuple) -> dict:
     sm = scene_model(robot, n_people, walls)
     m = sm.model
-    bodies = [{"id": b, "name": m.body(b).name} for b in range(m.nbody)]
+    bodies = [{"id": b, "name": m.body(b).name, "parent": int(m.body_parentid[b])} for b in range(m.nbody)]
     geoms = []
     for g in range(m.ngeom):
         kind = GEOM_TYPES.get(int(m.geom_type[g]))
