@@ -46,6 +46,7 @@ class Session:
 
     server_info: dict
     channels: dict[str, dict]  # topic -> advertised channel
+    first_advertised: set[str] = field(default_factory=set)  # the topics of the first advertise message
     messages: dict[str, list[tuple[float, int, object]]] = field(default_factory=dict)  # topic -> (recv, ns, msg)
     times: list[int] = field(default_factory=list)  # the server's time broadcasts
     stderr: str = ""
@@ -123,6 +124,8 @@ async def _watch(args: list[str], out: Path, deadline_s: float = 90.0) -> Sessio
                 if isinstance(raw, str):
                     msg = json.loads(raw)
                     if msg["op"] == "advertise":
+                        if not session.channels:
+                            session.first_advertised = {ch["topic"] for ch in msg["channels"]}
                         for ch in msg["channels"]:
                             session.channels[ch["topic"]] = ch
                         if set(TOPICS) <= set(session.channels) and not subs:
@@ -186,11 +189,15 @@ def test_server_info_channels_and_schemas(teach):
     assert "time" in teach.server_info["capabilities"]
     assert teach.listening and set(teach.listening) == {"127.0.0.1"}, teach.listening
     assert {t: ch["schemaName"] for t, ch in teach.channels.items() if t in TOPICS} == TOPICS
+    # the client connected while the run was being simulated: every channel was already there to subscribe to
+    assert teach.first_advertised == set(TOPICS)
     for topic in ("/tf", "/scene", "/captions", "/speech"):
         assert teach.channels[topic]["encoding"] == "protobuf"
     state = teach.channels["/state"]
     assert state["encoding"] == "json" and state["schemaEncoding"] == "jsonschema"
-    assert set(json.loads(state["schema"])["properties"]) == {"t", *teach.traj.channel_names}
+    schema = json.loads(state["schema"])
+    assert schema["type"] == "object" and schema["additionalProperties"] == {"type": "number"}
+    assert all(set(msg) == {"t", *teach.traj.channel_names} for _, _, msg in teach.messages["/state"])
     assert set(teach.messages) == set(TOPICS), set(teach.messages)
 
 

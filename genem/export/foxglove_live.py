@@ -177,27 +177,30 @@ def _scene(traj: Trajectory) -> _Scene:
 
 
 class _Listener:
-    """The server's callbacks (called on its threads): who subscribed to what."""
+    """The server's callbacks (called on its threads): who is subscribed to what."""
 
     def __init__(self) -> None:
-        self.subscribed = threading.Event()
+        self.changed = threading.Condition()
         self.new_subscription = threading.Event()
-        self.lock = threading.Lock()
         self.subscriptions: set[tuple[int, int]] = set()
 
     def on_subscribe(self, client, channel) -> None:
-        with self.lock:
+        with self.changed:
             self.subscriptions.add((client.id, channel.id))
+            self.changed.notify_all()
         self.new_subscription.set()
-        self.subscribed.set()
 
     def on_unsubscribe(self, client, channel) -> None:
-        with self.lock:
+        with self.changed:
             self.subscriptions.discard((client.id, channel.id))
 
     def clients(self) -> int:
-        with self.lock:
+        with self.changed:
             return len({c for c, _ in self.subscriptions})
+
+    def wait_for_subscription(self, timeout_s: float) -> bool:
+        with self.changed:
+            return self.changed.wait_for(lambda: bool(self.subscriptions), timeout_s)
 
 
 class LiveServer:
@@ -222,8 +225,10 @@ class LiveServer:
                                 "running?): choose another with --live-port (0: any free port)") from e
             raise LiveError(f"the live view could not listen on {HOST}:{port}: {why}") from e
         self.port = int(self._server.port)
-        self._channels: dict[str, Any] = {}
         self._closed = False
+        # Every channel exists before anyone can know the address: a client that subscribes to a channel
+        # advertised while it connects can be told "Unknown channel ID" (seen with foxglove-sdk 0.30).
+        self._channels = self._open_channels()
 
     @property
     def url(self) -> str:
@@ -242,16 +247,13 @@ class LiveServer:
 
     # --- channels ---------------------------------------------------------------------------------------------
 
-    def _open_channels(self, traj: Trajectory) -> None:
-        """Advertise the channels (once; the state's JSON schema names the trajectory's channels)."""
-        if self._channels:
-            return
-        fg = self._fg
+    def _open_channels(self) -> dict[str, Any]:
         from foxglove import channels as ch
 
+        fg = self._fg
         number = {"type": "number"}
-        state_schema = {"title": "genem.RobotState", "type": "object",
-                        "properties": {"t": number, **{c: number for c in traj.channel_names}}}
+        state_schema = {"title": "genem.RobotState", "type": "object", "properties": {"t": number},
+                        "additionalProperties": number}  # the robot's channels: base pose, joints, light
         person = {"type": "object", "properties": {"x": number, "y": number, "yaw": number,
                                                    "walking": {"type": "boolean"}, "waving": {"type": "boolean"},
                                                    "speaking": {"type": "boolean"}}}
@@ -260,7 +262,7 @@ class LiveServer:
         events_schema = {"title": "genem.Event", "type": "object",
                          "properties": {"t": number, "kind": {"type": "string"}}}
         ctx = self._context
-        self._channels = {
+        return {
             "/tf": ch.FrameTransformsChannel("/tf", context=ctx),
             "/scene": ch.SceneUpdateChannel("/scene", context=ctx),
             "/captions": ch.SceneUpdateChannel("/captions", context=ctx),
@@ -276,8 +278,10 @@ class LiveServer:
     # --- playing ----------------------------------------------------------------------------------------------
 
     def wait_for_viewer(self, timeout_s: float) -> bool:
-        """True once a viewer has subscribed to a channel (then after SETTLE_S, for its other panels)."""
-        if not self._listener.subscribed.wait(timeout_s):
+        """True once a viewer is subscribed to a channel; one that just came gets SETTLE_S for its other panels."""
+        if self._listener.clients():
+            return True
+        if not self._listener.wait_for_subscription(timeout_s):
             return False
         time.sleep(SETTLE_S)
         return True
@@ -290,8 +294,7 @@ class LiveServer:
         if not traj.t:
             raise LiveError("the run has no frames to show")
         scene = _scene(traj)
-        self._open_channels(traj)
-        if wait_s > 0:
+        if wait_s > 0 and not self._listener.clients():
             say(f"live view: waiting up to {wait_s:g} s for a viewer at {self.url} "
                 "(Foxglove: Open connection > Foxglove WebSocket)")
             if not self.wait_for_viewer(wait_s):
