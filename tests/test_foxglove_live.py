@@ -113,10 +113,10 @@ async def _watch(args: list[str], out: Path, deadline_s: float = 90.0) -> Sessio
         port = await asyncio.wait_for(address(), deadline_s)
         reader = asyncio.create_task(rest())
         listening = _listening_addresses(port)
-        async with websockets.connect(f"ws://127.0.0.1:{port}", subprotocols=[SUBPROTOCOL],
-                                      max_size=None) as ws:
+        async with asyncio.timeout(deadline_s), websockets.connect(
+                f"ws://127.0.0.1:{port}", subprotocols=[SUBPROTOCOL], max_size=None) as ws:
             assert ws.subprotocol == SUBPROTOCOL
-            info = json.loads(await asyncio.wait_for(ws.recv(), deadline_s))
+            info = json.loads(await ws.recv())
             session = Session(server_info=info, channels={}, port=port, listening=listening)
             subs: dict[int, str] = {}
             decoders = {}

@@ -110,7 +110,6 @@ class PlayStats:
 
     frames: int = 0
     messages: int = 0
-    bytes: int = 0
     wall_s: float = 0.0
     late_ms_max: float = 0.0  # the most a frame went out after its time
     late_ms_median: float = 0.0
@@ -184,13 +183,13 @@ class _Listener:
         self.new_subscription = threading.Event()
         self.subscriptions: set[tuple[int, int]] = set()
 
-    def on_subscribe(self, client, channel) -> None:
+    def on_subscribe(self, client: Any, channel: Any) -> None:  # foxglove.websocket Client, ChannelView
         with self.changed:
             self.subscriptions.add((client.id, channel.id))
             self.changed.notify_all()
         self.new_subscription.set()
 
-    def on_unsubscribe(self, client, channel) -> None:
+    def on_unsubscribe(self, client: Any, channel: Any) -> None:
         with self.changed:
             self.subscriptions.discard((client.id, channel.id))
 
