@@ -296,10 +296,10 @@ def test_speech_log_and_captions_follow_the_events(teach):
     assert [(ns, e["texts"][0]["text"].split(": ", 1)[-1]) for ns, e in shown] == [(ns, t) for ns, _, t in spoken]
     for ns, e in shown:
         assert e["texts"][0]["billboard"]
-        assert e["frame_id"] == ("robot" if e["id"] == "caption/robot" else "person0")
+        assert e["frame_id"] == ("robot" if e["id"].startswith("caption/robot/") else "person0")
         assert any(g_id == e["id"] and g_ns > ns for g_ns, g_id in gone)  # each caption is taken down later
     say = next(e for e in traj.events if e["kind"] == "say")
-    ends = [g_ns for g_ns, g_id in gone if g_id == "caption/robot"]
+    ends = [g_ns for g_ns, g_id in gone if g_id.startswith("caption/robot/")]
     assert _ns(say["t"] + say["duration"]) in ends
     events = [msg for _, _, msg in teach.messages["/events"]]
     assert events == sorted(traj.events, key=lambda e: e["t"])

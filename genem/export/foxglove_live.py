@@ -14,8 +14,8 @@ named here. Channels (message times are simulated time from the start, in nanose
   with its geoms as cubes, spheres (and ellipsoids), cylinders (a capsule is a cylinder and two spheres), and
   ``walls`` in ``world``; sent when playback starts, to each new subscriber and every few seconds. The light geoms
   are entities of their own, ``light/NAME``, sent every frame in the colour the clip shows them
-- ``/captions`` foxglove.SceneUpdate: a billboard text above the speaker (``caption/robot``,
-  ``caption/PERSON``) while a line or a sound lasts, deleted at its end
+- ``/captions`` foxglove.SceneUpdate: a billboard text above the speaker (``caption/robot/N``,
+  ``caption/PERSON/N``, in the speaker's root frame) while a line or a sound lasts, deleted at its end
 - ``/speech`` foxglove.Log: each say, person_say and sound event (``name`` robot or the person's id)
 - ``/state`` json: every robot channel of the trajectory's row (base pose, joints, light colour) and ``t``
 - ``/people`` json: each person's x, y, yaw, walking, waving, speaking
@@ -433,9 +433,11 @@ class _Publisher:
             self._log("/speech", m.Log(timestamp=self._stamp(ns), level=m.LogLevel.Info, message=text,
                                        name=speaker), ns)
 
-    def send_caption(self, cap: Caption, start: bool) -> None:
+    def send_caption(self, k: int, cap: Caption, start: bool) -> None:
+        """Show caption number ``k`` (``start``) or take it down; each has an id of its own, so a sound's end does
+        not take down a line said meanwhile."""
         m = self.m
-        eid = f"caption/{cap.speaker}"
+        eid = f"caption/{cap.speaker}/{k}"
         frame = self.scene.roots.get(cap.speaker, WORLD_FRAME)
         ns = _ns(cap.start if start else cap.end)
         if not start:
@@ -453,16 +455,17 @@ class _Publisher:
             ns, eid, frame, {"texts": [text]}, lifetime=m.Duration.from_secs(max(0.0, cap.end - cap.start)))]), ns)
 
     def _timeline(self) -> list[tuple[float, int, Callable[[], None]]]:
-        """Everything to send, by simulated time: frames first, then the events and captions of that time."""
+        """Everything to send, by simulated time; at one time the frame first, then the captions that end, the
+        events, the captions that begin."""
         items: list[tuple[float, int, int, Callable[[], None]]] = []
         for i, t in enumerate(self.scene.t):
             items.append((t, 0, i, lambda i=i: self._frame(i)))
-        for j, e in enumerate(sorted(self.traj.events, key=lambda e: float(e["t"]))):
-            items.append((float(e["t"]), 1, j, lambda e=e: self.send_event(e)))
         for j, cap in enumerate(self.caps):
-            items.append((cap.start, 2, j, lambda c=cap: self.send_caption(c, True)))
             end = min(cap.end, self.scene.t[-1])
-            items.append((end, 3, j, lambda c=cap: self.send_caption(c, False)))
+            items.append((end, 1, j, lambda j=j, c=cap: self.send_caption(j, c, False)))
+            items.append((cap.start, 3, j, lambda j=j, c=cap: self.send_caption(j, c, True)))
+        for j, e in enumerate(sorted(self.traj.events, key=lambda e: float(e["t"]))):
+            items.append((float(e["t"]), 2, j, lambda e=e: self.send_event(e)))
         items.sort(key=lambda x: x[:3])
         return [(t, k, fn) for t, k, _, fn in items]
 
@@ -484,14 +487,12 @@ class _Publisher:
             now = time.monotonic()
             if due > now:
                 time.sleep(due - now)
-            elif kind == 0:
-                late.append((now - due) * 1000)
-            if kind == 0 and time.monotonic() - last_static > REFRESH_S:
-                self.send_static(_ns(t))
-                last_static = time.monotonic()
+            if kind == 0:
+                late.append(max(0.0, time.monotonic() - due) * 1000)
+                if time.monotonic() - last_static > REFRESH_S:
+                    self.send_static(_ns(t))
+                    last_static = time.monotonic()
             fn()
-            if kind == 0 and due > now:
-                late.append((time.monotonic() - due) * 1000)
         self.stats.wall_s = time.monotonic() - start
         if late:
             late.sort()
