@@ -160,6 +160,11 @@ class _Live:
         except LiveError as e:
             err_console.print(f"[bold red]error:[/] {_t(e)}", highlight=False, soft_wrap=True)
         except KeyboardInterrupt:
+            if not self.server.holding:  # before the run had played: interrupted (the files are written)
+                self.server.close()
+                err_console.print("[bold yellow]interrupted:[/] live view stopped before the run had played",
+                                  highlight=False)
+                raise typer.Exit(130) from None
             say("live view: stopped")
         finally:
             self.server.close()

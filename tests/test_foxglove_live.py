@@ -366,3 +366,36 @@ def test_no_viewer_within_the_wait_says_so_and_keeps_the_run(tmp_path):
     assert result.exit_code == 0, result.output
     assert "no viewer subscribed" in result.output and "--live-wait" in result.output
     assert (out / "trajectory.json").is_file()
+
+
+# --- Ctrl-C ---------------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("extra, when, code, says", [
+    ([], "waiting up to", 130, "interrupted"),  # no viewer yet: the run did not play
+    (["--live-wait", "0", "--live-speed", "20"], "showing the final frame", 0, "live view: stopped"),  # the end
+])
+def test_ctrl_c(tmp_path, extra, when, code, says):
+    """Ctrl-C while it waits for a viewer is an interruption (130); once the final frame is up, the normal end."""
+    import signal
+
+    env = {**os.environ, "PYTHONPATH": f"{ROOT}{os.pathsep}{os.environ.get('PYTHONPATH', '')}"}
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "genem.cli", "run", "--oracle", "nod", "--robot", "mobile", "--out",
+         str(tmp_path / "out"), "--live", "--live-port", "0", *extra], cwd=str(tmp_path), env=env,
+        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))  # a background shell may ignore SIGINT
+    try:
+        seen = []
+        for line in proc.stderr:  # the line that says it has reached that point, then Ctrl-C
+            seen.append(line)
+            if when in line:
+                proc.send_signal(signal.SIGINT)
+                break
+        rest = proc.communicate(timeout=30)[1]
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == code, "".join(seen) + rest
+    assert says in rest and (tmp_path / "out" / "trajectory.json").is_file()

@@ -225,6 +225,7 @@ class LiveServer:
             raise LiveError(f"the live view could not listen on {HOST}:{port}: {why}") from e
         self.port = int(self._server.port)
         self._closed = False
+        self.holding = False  # playback is over and the final frame is up (Ctrl-C then is the normal end)
         # Every channel exists before anyone can know the address: a client that subscribes to a channel
         # advertised while it connects can be told "Unknown channel ID" (seen with foxglove-sdk 0.30).
         self._channels = self._open_channels()
@@ -305,6 +306,7 @@ class LiveServer:
         say(f"live view: played {traj.duration:.1f} s of simulated time in {stats.wall_s:.1f} s "
             f"({stats.frames} frames, {stats.messages} messages, latest frame {stats.late_ms_max:.0f} ms late)")
         if hold:
+            self.holding = True
             say(f"live view: showing the final frame at {self.url}; Ctrl-C to stop")
             pub.hold()
         return stats
