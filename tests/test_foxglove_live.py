@@ -282,6 +282,40 @@ def test_scene_has_every_body_in_its_frame_and_the_light_in_its_colour(teach):
     assert lit and off  # the teach oracle shows green after being off
 
 
+def _rot(q: dict):
+    import numpy as np
+
+    x, y, z, w = q["x"], q["y"], q["z"], q["w"]
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def test_a_viewer_composing_frames_and_primitives_puts_the_eyes_where_the_head_looks(teach):
+    """What Foxglove draws: the head frame's transform applied to the eye spheres' poses. By mobile.xml the head's
+    origin is 1.17 m above the base, pan turns about z and tilt about y, and the eyes are 0.12 m in front, 0.06 m to
+    each side and 0.02 m down."""
+    import numpy as np
+
+    traj = teach.traj
+    static = next(msg for _, _, msg in teach.messages["/scene"] if any(e["id"] == "body/head" for e in msg["entities"]))
+    head = next(e for e in static["entities"] if e["id"] == "body/head")
+    eyes = [sp for sp in head["spheres"] if sp["size"]["x"] == pytest.approx(0.056)]
+    assert len(eyes) == 2
+    for i in range(0, len(traj.t), 25):
+        tf = {t["child_frame_id"]: t for t in teach.messages["/tf"][i][2]["transforms"]}["head"]
+        yaw, pan, tilt = (traj.channels[c][i] for c in ("base_yaw", "head_pan", "head_tilt"))
+        rz = lambda a: np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])  # noqa
+        ry = np.array([[math.cos(tilt), 0, math.sin(tilt)], [0, 1, 0], [-math.sin(tilt), 0, math.cos(tilt)]])
+        want_r = rz(yaw + pan) @ ry
+        origin = np.array([traj.channels["base_x"][i], traj.channels["base_y"][i], 1.17])
+        for eye in eyes:
+            local = np.array([eye["pose"]["position"][k] for k in "xyz"])
+            got = _rot(tf["rotation"]) @ local + np.array([tf["translation"][k] for k in "xyz"])
+            assert got == pytest.approx(want_r @ local + origin, abs=2e-3)
+        assert sorted(round(e["pose"]["position"]["y"], 3) for e in eyes) == [-0.06, 0.06]
+
+
 def test_speech_log_and_captions_follow_the_events(teach):
     traj = teach.traj
     spoken = [(_ns(e["t"]), "robot" if e["kind"] != "person_say" else e["person"],
