@@ -186,8 +186,8 @@ def _start_live(ctx: typer.Context, live: bool, port: int, wait_s: float, speed:
     except LiveError as e:
         fail(str(e))
     ctx.call_on_close(server.close)
-    err_console.print(f"live view: {server.url} (Foxglove: Open connection > Foxglove WebSocket > {server.url})",
-                      highlight=False, soft_wrap=True)
+    err_console.print(f"live view: {server.url} (Foxglove: Open connection > Foxglove WebSocket > {server.url}; "
+                      f"or in a browser: {server.app_url()})", highlight=False, soft_wrap=True)
     return _Live(server, wait_s, speed, hold=not exit_)
 
 
