@@ -43,6 +43,9 @@ MAX_WAIT_S = 3600.0
 MAX_SPEED = 100.0
 SETTLE_S = 0.5  # after the first subscription, the time the Foxglove app takes to subscribe its other panels
 REFRESH_S = 2.0  # the static scene is sent again this often (a viewer that cleared its scene gets it back)
+# messages queued per viewer before the server drops the oldest (the SDK's default is small: a viewer busy for
+# a moment, e.g. on a loaded machine while it subscribes, lost frames at the start of a run)
+BACKLOG = 16384
 HOLD_REFRESH_S = 1.0  # while the final frame is held, it is sent again this often
 PERSON_LINE_S = 2.5
 MIN_SOUND_S = 1.0
@@ -216,7 +219,7 @@ class LiveServer:
         try:
             self._server = foxglove.start_server(
                 name=name, host=HOST, port=port, capabilities=[foxglove.Capability.Time],
-                server_listener=self._listener, context=self._context)
+                server_listener=self._listener, context=self._context, message_backlog_size=BACKLOG)
         except RuntimeError as e:
             why = str(e)
             if "in use" in why.lower():
