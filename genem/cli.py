@@ -281,6 +281,13 @@ def oracles(as_json: bool = typer.Option(False, "--json", help="Print JSON.")) -
     out_console.print(table)
 
 
+TARGET_OPTION = typer.Option(None, "--target", help="Then play the checked behaviour on a robot: reachy-mini "
+                             "(on localhost), reachy-mini:HOST or reachy-mini:HOST:PORT (robot reachy_mini; "
+                             "needs pip install 'genem[reachy]').")
+CONNECT_TIMEOUT_OPTION = typer.Option(5.0, "--connect-timeout", help="Seconds to wait for the --target robot "
+                                      "to answer.")
+
+
 def _read_program(path: Path) -> str:
     if not path.exists():
         fail(f"program file not found: {path}")
@@ -319,11 +326,15 @@ def run(
     as_json: bool = typer.Option(False, "--json", help="Print a JSON summary instead of tables."),
     force: bool = FORCE_OPTION,
     library: Optional[Path] = LIBRARY_OPTION,
+    target: Optional[str] = TARGET_OPTION,
+    connect_timeout: float = CONNECT_TIMEOUT_OPTION,
 ) -> None:
     """Check a behaviour program, run it in the simulator and write trajectory, trace and clips. The program may
-    call the robot's motifs and the library's learned skills.
+    call the robot's motifs and the library's learned skills. With --target reachy-mini[:HOST[:PORT]] a run that
+    passed the safety layer is then played on a Reachy Mini (robot reachy_mini; needs genem[reachy]).
 
-    Exit 0 on success, 1 if the program stopped with an error while running, 2 on bad input or a rejected program.
+    Exit 0 on success, 1 if the program stopped with an error while running (or the robot was not sent it,
+    or playing was interrupted: 130 on Ctrl-C), 2 on bad input, a rejected program or no robot answering.
     """
     from genem.execution import Limits, ParameterRejected, ProgramRejected, run_program
     from genem.execution.artifacts import parse_formats, write_rejection, write_run
@@ -345,6 +356,7 @@ def run(
     robot = robot or "mobile"
     if robot not in ROBOTS:
         fail(f"unknown robot {robot!r}; choose one of: {', '.join(ROBOTS)}")
+    spec = _check_target(target, robot, connect_timeout)
     try:
         formats = parse_formats(render)
     except ValueError as e:
@@ -393,8 +405,63 @@ def run(
         raise typer.Exit(EXIT_BAD_INPUT)
     files = write_run(result, out, formats, replace=force)
     _report(result, files, as_json)
+    if spec is not None:
+        _play(result, spec, connect_timeout, as_json)
     if not result.ok:
         raise typer.Exit(EXIT_FAILED_RUN)
+
+
+def _check_target(target: Optional[str], robot: str, connect_timeout: float):
+    """Check --target before anything runs or is written: the value, the robot it fits, the SDK."""
+    import math
+
+    if target is None:
+        return None
+    from genem.robots.reachy_mini import target as reachy
+
+    try:
+        spec = reachy.parse_target(target)
+    except ValueError as e:
+        fail(str(e))
+    if robot != reachy.ROBOT_NAME:
+        fail(f"--target {reachy.TARGET_NAME} plays {reachy.ROBOT_NAME} behaviours, not {robot!r}: "
+             f"give --robot {reachy.ROBOT_NAME}")
+    if not (math.isfinite(connect_timeout) and 0 < connect_timeout <= 60):
+        fail(f"--connect-timeout must be a number of seconds in (0, 60], not {connect_timeout}")
+    import importlib.util
+
+    if importlib.util.find_spec("reachy_mini") is None:
+        fail(f"--target {reachy.TARGET_NAME} needs the Reachy Mini SDK: {reachy.INSTALL_HINT}")
+    return spec
+
+
+def _play(result, spec, connect_timeout: float, as_json: bool) -> None:
+    """Play a checked run on the --target robot, or say why not; exits non-zero unless it played to the end."""
+    from genem.robots import load_robot
+    from genem.robots.reachy_mini import target as reachy
+
+    problems = reachy.dry_run_problems(result)
+    if problems:
+        err_console.print(f"[bold red]not sent to the robot:[/] {_t('; '.join(problems))} (see trace.json)",
+                          highlight=False, soft_wrap=True)
+        raise typer.Exit(EXIT_FAILED_RUN)
+    say = err_console if as_json else out_console  # with --json stdout is the summary alone
+    say.print(f"playing on Reachy Mini at {_t(spec)} ({result.trajectory.duration:.1f} s)...", highlight=False)
+    try:
+        report = reachy.play_on_target(result.trajectory, load_robot(result.robot), spec, timeout=connect_timeout,
+                                       caption=lambda t, text: say.print(f"[{t:6.2f}s] {_t(text)}",
+                                                                         highlight=False))
+    except KeyboardInterrupt:
+        err_console.print("[bold yellow]interrupted:[/] the robot was sent to its rest pose", highlight=False)
+        raise typer.Exit(130)
+    except reachy.TargetError as e:
+        fail(str(e))
+    for x in report.enforcements[:10]:
+        say.print(f"[yellow]limit on the way out[/] {_t(x)}", highlight=False)
+    if len(report.enforcements) > 10:
+        say.print(f"[yellow]limit on the way out[/] ... {len(report.enforcements) - 10} more", highlight=False)
+    say.print(f"[green]played[/]: {report.sent} samples in {report.wall_s:.2f} s (simulated "
+              f"{report.sim_duration_s:.2f} s), robot at rest", highlight=False)
 
 
 @app.command()
@@ -425,6 +492,8 @@ def generate(
     seed: int = typer.Option(0, "--seed", help="0 decodes greedily (repeatable); another seed samples."),
     force: bool = FORCE_OPTION,
     strict: bool = STRICT_OPTION,
+    target: Optional[str] = TARGET_OPTION,
+    connect_timeout: float = CONNECT_TIMEOUT_OPTION,
 ) -> None:
     """Generate an expressive behaviour from language, run it in the simulator and save everything.
 
@@ -451,6 +520,7 @@ def generate(
     if not (1 <= samples <= MAX_SAMPLES and 0 <= max_repairs <= MAX_REPAIRS):
         fail(f"--samples must be from 1 to {MAX_SAMPLES} and --max-repairs from 0 to {MAX_REPAIRS}")
     _check_seed(seed)
+    spec = _check_target(target, robot, connect_timeout)
     try:
         formats = parse_formats(render)
     except ValueError as e:
@@ -487,6 +557,8 @@ def generate(
     if not behaviour.ran:
         err_console.print(f"[bold red]error:[/] {_t(behaviour.error)}", highlight=False, soft_wrap=True)
         raise typer.Exit(EXIT_BAD_INPUT if rnd.error_kind == "input" else EXIT_FAILED_RUN)
+    if spec is not None and behaviour.result is not None:
+        _play(behaviour.result, spec, connect_timeout, as_json)
     _say_missing(behaviour, strict)
 
 

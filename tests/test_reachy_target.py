@@ -139,6 +139,73 @@ def test_move_duration_keeps_the_minimum_jerk_peak_within_the_limit():
     assert T.move_duration(desc, rest, rest) == T.MIN_MOVE_S
 
 
+# --- the command line, before anything runs --------------------------------------------------------------------
+
+
+def _genem(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "genem.cli", *args], capture_output=True, text=True, timeout=120,
+                          cwd=ROOT)
+
+
+@pytest.fixture
+def nod(tmp_path):
+    path = tmp_path / "nod.py"
+    path.write_text("def nod():\n    tilt_head(angle=0.3)\n")
+    return path
+
+
+@pytest.mark.parametrize("value,message", [
+    ("pepper", "--target must be reachy-mini, reachy-mini:HOST or reachy-mini:HOST:PORT, not 'pepper'"),
+    ("reachy-mini:host:99999", "PORT is a number from 1 to 65535"),
+    ("reachy-mini", "--target reachy-mini plays reachy_mini behaviours, not 'mobile': give --robot reachy_mini")])
+def test_cli_refuses_a_bad_target_and_writes_nothing(nod, tmp_path, value, message):
+    out = tmp_path / "out"
+    r = _genem("run", str(nod), "--robot", "mobile", "--out", str(out), "--target", value)
+    assert r.returncode == 2, r.stderr
+    assert message in " ".join(r.stderr.split()) and r.stderr.count("\n") == 1, r.stderr
+    assert not out.exists()
+
+
+def test_cli_says_how_to_install_the_sdk(monkeypatch, capsys):
+    import importlib.util
+
+    import typer
+
+    from genem import cli
+
+    real = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None if name == "reachy_mini" else real(name, *a))
+    with pytest.raises(typer.Exit) as e:
+        cli._check_target("reachy-mini:127.0.0.1", "reachy_mini", 5.0)
+    assert e.value.exit_code == 2
+    assert "pip install 'genem[reachy]'" in " ".join(capsys.readouterr().err.split())
+
+
+def test_cli_sends_nothing_when_the_dry_run_did_not_pass(monkeypatch, capsys):
+    """A run the safety layer stepped in on is refused before any connection is tried."""
+    import typer
+
+    from genem import cli
+
+    def no_connection(*a, **k):
+        raise AssertionError("the robot was contacted")
+
+    monkeypatch.setattr(T, "play_on_target", no_connection)
+    monkeypatch.setattr(T, "connect", no_connection)
+
+    class Result:  # the fields of a RunResult that _play reads
+        error = None
+        robot = "reachy_mini"
+        interventions = [{"kind": "joint_limit", "t": 0.4}]
+        trajectory = make_trajectory(1.0)
+
+    with pytest.raises(typer.Exit) as e:
+        cli._play(Result(), T.TargetSpec(), 1.0, False)
+    assert e.value.exit_code == 1
+    err = " ".join(capsys.readouterr().err.split())
+    assert "not sent to the robot: the safety layer stepped in during the dry run (joint_limit x1)" in err
+
+
 # --- against the real daemon -----------------------------------------------------------------------------------
 
 
@@ -240,7 +307,7 @@ def test_sigint_sends_the_robot_to_rest(daemon_run):
 
 @pytest.mark.skipif("reachy_mini" not in __import__("genem.robots", fromlist=["ROBOTS"]).ROBOTS,
                     reason="needs the reachy_mini robot (genem/robots/reachy_mini config and robot.py, issue 13 "
-                           "part 3), which is merged separately: un-skip then")
+                           "part 3), which is merged separately: this test runs by itself once it is in genem.robots.ROBOTS")
 def test_cli_run_on_the_daemon(tmp_path):
     """`genem run --robot reachy_mini --target reachy-mini:127.0.0.1:PORT` end to end, in the namespace."""
     if reason := _sdk_missing() or _can_unshare():
