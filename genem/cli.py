@@ -446,7 +446,8 @@ def _play(result, spec, connect_timeout: float, as_json: bool) -> None:
                           highlight=False, soft_wrap=True)
         raise typer.Exit(EXIT_FAILED_RUN)
     say = err_console if as_json else out_console  # with --json stdout is the summary alone
-    say.print(f"playing on Reachy Mini at {_t(spec)} ({result.trajectory.duration:.1f} s)...", highlight=False)
+    say.print(f"connecting to Reachy Mini at {_t(spec)} to play {result.trajectory.duration:.1f} s...",
+              highlight=False)
     try:
         report = reachy.play_on_target(result.trajectory, load_robot(result.robot), spec, timeout=connect_timeout,
                                        caption=lambda t, text: say.print(f"[{t:6.2f}s] {_t(text)}",

@@ -26,6 +26,7 @@ import pytest
 from genem.robots.description import Joint, RobotDescription
 from genem.robots.reachy_mini import target as T
 from genem.sim.trajectory import Trajectory
+from tests.conftest import behaviour
 
 ROOT = Path(__file__).resolve().parent.parent
 RATE = 30
@@ -312,17 +313,27 @@ def test_cli_run_on_the_daemon(tmp_path):
     """`genem run --robot reachy_mini --target reachy-mini:127.0.0.1:PORT` end to end, in the namespace."""
     if reason := _sdk_missing() or _can_unshare():
         pytest.skip(reason)
-    program = tmp_path / "hello.py"
-    program.write_text("def hello():\n    say('Hello')\n")
+    program = tmp_path / "greet.py"
+    program.write_text(behaviour("say('Hello')\ntilt_head(angle=0.3)\ntilt_head(angle=0.0)\npan_head(angle=0.5)\n"
+                                 "turn_body(angle=-0.6)\nwiggle_antennas(times=2)\nlook_forward()\n",
+                                 name="greet"))
     out = tmp_path / "ns.json"
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]))
     r = subprocess.run(["unshare", "-n", sys.executable, __file__, "--ns-cli", str(out), str(program),
                         str(tmp_path / "run")], capture_output=True, text=True, timeout=400, env=env, cwd=ROOT)
+    assert out.exists(), f"namespace run wrote nothing (rc {r.returncode}):\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}"
     data = json.loads(out.read_text())
+    print(json.dumps({k: v for k, v in data.items() if k not in ("stdout", "stderr")}, indent=1))
     assert data["returncode"] == 0, data
-    assert 'says: "Hello"' in data["stdout"], data
-    assert data["no_daemon"]["returncode"] != 0 and "no Reachy Mini answered" in data["no_daemon"]["stderr"], data
-    assert (tmp_path / "run" / "trajectory.json").is_file(), r.stdout
+    assert 'says: "Hello"' in data["stdout"] and "robot at rest" in data["stdout"], data
+    assert (tmp_path / "run" / "trajectory.json").is_file()
+    # the robot did the behaviour: its read-back state matches the trajectory at one time offset
+    assert data["fit"]["polls"] > 50 and data["fit"]["band_error_60ms"] < 6e-3, data["fit"]
+    assert max(abs(v) for v in data["final"].values()) < 5e-3, data["final"]
+    assert data["sigint"]["returncode"] == 130 and "sent to its rest pose" in data["sigint"]["stderr"], data["sigint"]
+    assert data["sigint"]["moving_before"] > 0.05 and max(abs(v) for v in data["sigint"]["final"].values()) < 5e-3
+    assert data["no_daemon"]["returncode"] == 2, data["no_daemon"]
+    assert "no Reachy Mini answered at 127.0.0.1:8001" in " ".join(data["no_daemon"]["stderr"].split())
 
 
 # --- the namespace side ------------------------------------------------------------------------------------------
@@ -497,22 +508,89 @@ def _ns_main(out: Path) -> None:
         out.write_text(json.dumps(data, default=str))
 
 
+def _fit(polls: list[tuple[float, dict]], traj: Trajectory) -> dict:
+    """The time offset at which the read-back states best match the trajectory, and the error there."""
+    t = np.asarray(traj.t)
+    want = np.stack([traj.channel(n) for n in T.JOINTS], axis=1)
+    w0 = polls[0][0]
+    best = {"max_error": float("inf"), "offset_s": None, "polls": 0}
+    for offset in np.arange(0.0, polls[-1][0] - w0, 0.01):
+        inside = [(w - w0 - offset, _vec(f)) for w, f in polls if 0 <= w - w0 - offset <= t[-1]]
+        if len(inside) < 0.8 * t[-1] / 0.02:  # most of the behaviour's polls (about one per 15 ms) must be in
+            continue
+        err = max(float(np.abs(np.array([np.interp(tau, t, want[:, k]) for k in range(len(T.JOINTS))]) - v).max())
+                  for tau, v in inside)
+        if err < best["max_error"]:
+            best = {"max_error": err, "offset_s": round(float(offset), 3), "polls": len(inside), "inside": inside}
+    inside = best.pop("inside", [])
+    best["per_channel"] = {name: max((abs(float(np.interp(tau, t, want[:, k])) - v[k]) for tau, v in inside),
+                                     default=None) for k, name in enumerate(T.JOINTS)}
+    best["max_speed"] = {name: float(np.abs(np.diff(want[:, k])).max() * traj.rate_hz)
+                         for k, name in enumerate(T.JOINTS)}
+    # how far each read lies outside the values the trajectory took within 60 ms of its fitted time: the error
+    # left once the timing of a 50 Hz mockup tick and of the HTTP read (tens of ms) is allowed for
+    band = 0.0
+    for tau, v in inside:
+        near = (t >= tau - 0.06) & (t <= tau + 0.06)
+        edge = np.array([[np.interp(x, t, want[:, k]) for k in range(len(T.JOINTS))] for x in (tau - 0.06, tau + 0.06)])
+        window = np.vstack([want[near], edge])
+        band = max(band, float(np.maximum(window.min(axis=0) - v, v - window.max(axis=0)).max()))
+    best["band_error_60ms"] = band
+    return best
+
+
 def _ns_cli(out: Path, program: str, run_dir: str) -> None:
-    """Inside ``unshare -n``: the CLI end to end, and the CLI against a port with no daemon."""
+    """Inside ``unshare -n``: the CLI end to end with the state read back, and the CLI with no daemon."""
     port = 8000
     proc, _, _ = _start_daemon(port, out.with_suffix(".daemon.log"))
     data: dict = {}
     try:
         cmd = [sys.executable, "-m", "genem.cli", "run", program, "--robot", "reachy_mini", "--out", run_dir,
                "--target", f"reachy-mini:127.0.0.1:{port}"]
+        poller = _Poller(port)
+        poller.start()
+        start = time.monotonic()
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+        data["cli_wall_s"] = time.monotonic() - start
+        poller.stop.set()
+        poller.join()
         data.update(returncode=r.returncode, stdout=r.stdout, stderr=r.stderr)
+        data["final"] = T.frame_from_state(_get(port, "/api/state/full"))
+        traj_file = Path(run_dir) / "trajectory.json"
+        if traj_file.is_file():
+            traj = Trajectory.load(traj_file)
+            data["sim_duration_s"] = traj.duration
+            data["fit"] = _fit(poller.samples, traj)
+        # Ctrl-C in mid-play: a long nodding behaviour, SIGINT two seconds into it
+        long_program = Path(program).with_name("long_nod.py")
+        long_program.write_text(behaviour("for i in range(20):\n    tilt_head(angle=0.4)\n    tilt_head(angle=-0.2)\n",
+                                          name="long_nod"))
+        child = subprocess.Popen([*cmd[:4], str(long_program), *cmd[5:], "--force"], stdout=subprocess.PIPE,
+                                 stderr=subprocess.PIPE, text=True)
+        assert child.stdout is not None
+        for line in child.stdout:
+            if "connecting to Reachy Mini" in line:
+                break
+        time.sleep(2.0)
+        before = T.frame_from_state(_get(port, "/api/state/full"))
+        child.send_signal(signal.SIGINT)
+        stdout, stderr = child.communicate(timeout=60)
+        data["sigint"] = {"returncode": child.returncode, "stdout": stdout[-2000:], "stderr": stderr[-2000:],
+                          "moving_before": float(np.abs(_vec(before)).max()),
+                          "final": T.frame_from_state(_get(port, "/api/state/full"))}
         r = subprocess.run(cmd[:-1] + [f"reachy-mini:127.0.0.1:{port + 1}", "--force", "--connect-timeout", "1"],
                            capture_output=True, text=True, timeout=120)
         data["no_daemon"] = {"returncode": r.returncode, "stdout": r.stdout, "stderr": r.stderr}
+    except Exception:  # noqa: BLE001 - reported to the test, which fails with it
+        import traceback
+
+        data["error"] = traceback.format_exc()
     finally:
         proc.send_signal(signal.SIGINT)
-        proc.wait(timeout=15)
+        try:
+            proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            proc.kill()
         out.write_text(json.dumps(data, default=str))
 
 
