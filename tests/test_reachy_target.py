@@ -127,6 +127,8 @@ def test_dry_run_problems():
         error = None
         interventions: list = []
     assert T.dry_run_problems(R()) == []
+    R.interventions = [{"kind": "person_approached"}]  # the scenario's person walked up: not the program's doing
+    assert T.dry_run_problems(R()) == []
     R.interventions = [{"kind": "joint_limit"}, {"kind": "joint_limit"}, {"kind": "velocity_limit"}]
     assert T.dry_run_problems(R()) == ["the safety layer stepped in during the dry run (joint_limit x2, "
                                        "velocity_limit x1)"]
@@ -306,6 +308,13 @@ def test_sigint_sends_the_robot_to_rest(daemon_run):
     assert max(abs(v) for v in s["final"].values()) < 2e-3, s["final"]
 
 
+def test_losing_the_robot_mid_play_is_one_line(daemon_run):
+    lost = daemon_run["lost"]
+    assert lost["returncode"] == 2 and "lost the robot at 127.0.0.1:8000 while playing" in lost["stdout"], lost
+    assert "Traceback" not in lost["stderr"], lost
+    assert lost["exit_after_s"] < 15, lost
+
+
 @pytest.mark.skipif("reachy_mini" not in __import__("genem.robots", fromlist=["ROBOTS"]).ROBOTS,
                     reason="needs the reachy_mini robot (genem/robots/reachy_mini config and robot.py, issue 13 "
                            "part 3), which is merged separately: this test runs by itself once it is in genem.robots.ROBOTS")
@@ -464,6 +473,9 @@ try:
 except KeyboardInterrupt:
     print("interrupted: sent to rest", flush=True)
     sys.exit(130)
+except T.TargetError as e:
+    print(e, flush=True)
+    sys.exit(2)
 """
 
 
@@ -483,6 +495,20 @@ def _sigint(port: int, desc: RobotDescription) -> dict:
             "moving_before": float(np.abs(_vec(before)).max()), "final": final}
 
 
+def _lost(port: int, desc: RobotDescription, daemon: subprocess.Popen) -> dict:
+    """The daemon dies in mid-play: the player stops with one line instead of hanging or a traceback."""
+    child = subprocess.Popen([sys.executable, "-c", _SIGINT_CHILD, json.dumps(make_trajectory(10.0).to_dict()),
+                              desc.model_dump_json(), str(port)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             text=True)
+    assert child.stdout is not None
+    child.stdout.readline()
+    daemon.kill()
+    start = time.monotonic()
+    stdout, stderr = child.communicate(timeout=60)
+    return {"returncode": child.returncode, "stdout": stdout[-2000:], "stderr": stderr[-2000:],
+            "exit_after_s": time.monotonic() - start}
+
+
 def _ns_main(out: Path) -> None:
     """Inside ``unshare -n``: start the daemon, run every check against it, write the results."""
     port, log = 8000, out.with_suffix(".daemon.log")
@@ -494,12 +520,13 @@ def _ns_main(out: Path) -> None:
         data["good"] = _good(port, desc)
         data["bad"] = _bad(port, desc)
         data["sigint"] = _sigint(port, desc)
+        data["lost"] = _lost(port, desc, proc)  # last: it kills the daemon
     except Exception as e:  # noqa: BLE001 - reported to the test, which fails with it
         import traceback
 
         data["error"] = traceback.format_exc()
     finally:
-        if proc is not None:
+        if proc is not None and proc.poll() is None:
             proc.send_signal(signal.SIGINT)
             try:
                 proc.wait(timeout=15)

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 import signal
+import sys
 import time
 from dataclasses import dataclass, field
 from typing import Any, Callable, Iterator
@@ -94,6 +95,11 @@ def parse_target(text: str) -> TargetSpec:
     return TargetSpec(host, port)
 
 
+# interventions that react to the scenario's people, not to what the program asked: a person walking up to the
+# robot in the simulator says nothing about whether the program is safe to send
+WORLD_INTERVENTIONS = frozenset({"person_approached"})
+
+
 def dry_run_problems(result: Any) -> list[str]:
     """Why a simulated run may not go to the robot: an error, or any step where the safety layer had to step in.
 
@@ -104,6 +110,8 @@ def dry_run_problems(result: Any) -> list[str]:
         problems.append(f"the program stopped with an error in the simulator: {result.error}")
     kinds: dict[str, int] = {}
     for x in getattr(result, "interventions", []) or []:
+        if x.get("kind") in WORLD_INTERVENTIONS:
+            continue
         kinds[x.get("kind", "?")] = kinds.get(x.get("kind", "?"), 0) + 1
     if kinds:
         problems.append("the safety layer stepped in during the dry run (" +
@@ -409,16 +417,35 @@ def _rest_quietly(mini: Any, desc: RobotDescription, report: PlayReport) -> None
         go_to_rest(mini, desc)
         report.rested = True
     except Exception as e:  # noqa: BLE001 - the robot may be gone: say so, keep the original exception
-        print(f"warning: could not send the robot to rest: {type(e).__name__}: {e}", flush=True)
+        print(f"warning: could not send the robot to rest: {type(e).__name__}: {e}", file=sys.stderr, flush=True)
     finally:
         if old is not None:
             signal.signal(signal.SIGINT, old)
+
+
+def _lost_connection() -> tuple[type[BaseException], ...]:
+    """What the SDK raises when the daemon goes away: its own ConnectionError/TimeoutError, or the websockets
+    library's ConnectionClosed, which it lets through from a send."""
+    kinds: list[type[BaseException]] = [ConnectionError, TimeoutError, OSError]
+    try:
+        from websockets.exceptions import ConnectionClosed
+
+        kinds.append(ConnectionClosed)
+    except ImportError:
+        pass
+    return tuple(kinds)
 
 
 def play_on_target(traj: Trajectory, desc: RobotDescription, spec: TargetSpec, *,
                    timeout: float = CONNECT_TIMEOUT_S, **kwargs: Any) -> PlayReport:
     """Connect, play and disconnect (the SDK's context manager gives the daemon its media back)."""
     plan(traj, desc)  # refuse a bad trajectory before anything is contacted
-    mini = connect(spec, timeout)
+    try:
+        mini = connect(spec, timeout)
+    except KeyboardInterrupt:
+        raise TargetError("interrupted while connecting: nothing was sent to the robot") from None
     with mini:
-        return play(mini, traj, desc, **kwargs)
+        try:
+            return play(mini, traj, desc, **kwargs)
+        except _lost_connection() as e:  # play has tried to send it to rest already
+            raise TargetError(f"lost the robot at {spec} while playing: {type(e).__name__}: {e}") from None
