@@ -343,12 +343,20 @@ class _Interrupt:
             signal.signal(sig, old)
 
 
+def _move_from(mini: Any, desc: RobotDescription, goal: dict[str, float],
+               present: dict[str, float] | None = None) -> float:
+    """The duration of a safe move to ``goal`` from where the robot is; where that is not known, as long as the
+    longest move any joint could have to make (from one end of its range to the other)."""
+    present = present or _present_frame(mini)
+    if present is None:
+        return move_duration(desc, {n: desc.joint(n).min for n in JOINTS}, {n: desc.joint(n).max for n in JOINTS})
+    return move_duration(desc, present, goal)
+
+
 def go_to_rest(mini: Any, desc: RobotDescription, present: dict[str, float] | None = None) -> float:
     """Move to the rest pose within every joint's speed limit; returns the move's duration."""
     rest = rest_pose(desc)
-    present = present or _present_frame(mini)
-    duration = move_duration(desc, present, rest) if present else move_duration(
-        desc, {n: desc.joint(n).min for n in JOINTS}, {n: desc.joint(n).max for n in JOINTS})
+    duration = _move_from(mini, desc, rest, present)
     head, antennas, body_yaw = sdk_command(rest)
     mini.goto_target(head=head, antennas=antennas, body_yaw=body_yaw, duration=duration)
     return duration
@@ -373,8 +381,7 @@ def play(mini: Any, traj: Trajectory, desc: RobotDescription, *,
         try:
             first = p.frame(0)
             head, antennas, body_yaw = sdk_command(first)
-            mini.goto_target(head=head, antennas=antennas, body_yaw=body_yaw,
-                             duration=move_duration(desc, _present_frame(mini) or rest_pose(desc), first))
+            mini.goto_target(head=head, antennas=antennas, body_yaw=body_yaw, duration=_move_from(mini, desc, first))
             start = clock()
             t0 = float(p.t[0])
             for i in range(len(p.t)):
