@@ -490,3 +490,24 @@ def test_a_light_step_of_its_own_keeps_other_steps_off_the_light_and_a_call_wait
     assert plan[0][1].name != "wake_up" and plan[1][1].name == "glow"  # wake_up would light up first
     source = _program("mobile", "Your colleague walks off. Call out 'See you tomorrow!', but stay where you are.")
     assert source.index("wait_until_leaving()") < source.index("say_words(")
+
+
+def test_a_time_clause_on_their_words_waits_for_them():
+    composer, allowed = _composer("quadruped")
+    plan = composer.plan("Keep still and watch them while they explain, and only when they ask whether you got it, "
+                         "nod yes.", allowed)
+    names = [m.name for _, m, _ in plan]
+    assert names.index("wait_for_question") < names.index("nod")
+    composer, allowed = _composer("mobile")
+    assert [m.name for _, m, _ in composer.plan("When they ask, repeat it back.", allowed)] == ["repeat_back"]
+    assert "wait_for_question" not in [m.name for _, m, _ in composer.plan(
+        "Wait for them to move aside instead of asking them.", allowed)]
+
+
+def test_the_light_in_a_colour_and_a_sideways_step():
+    composer, allowed = _composer("quadruped")
+    assert [m.name for _, m, _ in composer.plan("Turn your light green, then make it yellow.", allowed)] == [
+        "set_leds", "set_leds"]
+    source = _program("quadruped", "Step half a metre sideways to your left.")
+    assert "translate_left: float = 0.5" in source and "translate_forward: float = 0.0" in source
+    assert "translate_left: float = -0.5" in _program("quadruped", "Step half a metre to the right.")

@@ -31,7 +31,7 @@ ORDINAL = re.compile(r"^(?:and\s+)?(?:first(?:ly)?|second(?:ly)?|third(?:ly)?|ne
                      r"at\s+the\s+end|in\s+the\s+end)\b[\s,]*", re.IGNORECASE)
 # "do that three times in all": the steps so far, repeated
 REPEAT_ALL = re.compile(r"^(?:and\s+)?(?:do|repeat)\s+(?:that|this|it|all\s+(?:of\s+)?(?:that|this)|the\s+(?:whole\s+)?"
-                        r"(?:thing|sequence|lot))\s+(?P<n>\w+)(?:\s+times)?(?:\s+in\s+all|\s+altogether|\s+in\s+total)?",
+                        r"(?:thing|sequence|lot))\s+(?P<n>\d+|once|twice|thrice|one|two|three|four|five|six|seven|eight|nine|ten)\b(?:\s+(?:more\s+)?times)?(?:\s+in\s+all|\s+altogether|\s+in\s+total)?",
                         re.IGNORECASE)
 # a clause that forbids rather than asks ("don't follow them when they go"): the grounding reads it, it is no step
 NEGATED = re.compile(r"^(?:and\s+|but\s+)?(?:do\s+not|don't|never|no\s+(?!more\b|longer\b))\b(?!\s+forget\b)", re.IGNORECASE)
@@ -64,6 +64,10 @@ LEAVING = re.compile(r"\b(?:as|when|once|after|while)\s+(?:they|he|she|the\s+\w+
 LEAVING_NOW = re.compile(r"\b(?:walks?|heads?|goes|go|is\s+(?:walking|heading|going)|are\s+(?:walking|heading|going)|"
                          r"starts?\s+(?:walking|to\s+walk))\s+(?:off|away|home|out)\b|\b(?:is|are)\s+leaving\b",
                          re.IGNORECASE)
+# a time clause that waits on the person's words ("only when they ask whether you got it", "once she has finished")
+WHEN_THEY = re.compile(r"^(?:and\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+as|until)\s+(?:they|he|she|the\s+\w+)\s+"
+                       r"(?:(?:have|has|had)\s+)?(?:(?P<ask>ask(?:s|ed)?)|finish(?:es|ed)?|(?:are|is)\s+(?:done|finished)|"
+                       r"done|stop(?:s|ped)?\s+(?:talking|speaking|explaining))\b", re.IGNORECASE)
 # a clause that says the robot passes someone ("as you go past"): it gets past them first
 PASSING = re.compile(r"\b(?:as|when|while|once)\s+you\s+(?:go|get|walk|drive|move|squeeze|head|pass)(?:\s+(?:past|by|"
                      r"through))?(?:\s+(?:them|him|her))?\b")

@@ -17,7 +17,7 @@ from functools import cache
 
 from genem.pipeline.clauses import (CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, NEGATED,
                                     LEAVING_NOW, ORDINAL, PASSING, PAUSE, PHRASAL, REPEAT_ALL, RESPOND, SAME_TIME, TALKING,
-                                    WAVES_AT_YOU, clauses, imperative, unquoted)
+                                    WAVES_AT_YOU, WHEN_THEY, clauses, imperative, unquoted)
 from genem.pipeline.grounding import REPORTED, Grounding, bind, ground, without_manner
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import COLORS, SOUNDS
@@ -136,6 +136,9 @@ class Composer:
                   if r > 0 else 0.0 for r, m in zip(raw, self.motifs)]
         if not re.search(r"\b(?:wait|waits|waiting|until|till|await|once|for\s+(?:them|him|her|someone))\b", clause.lower()):
             allowed = {a for a in allowed if not a.startswith(("wait_", "await_"))}  # waiting is picked by its words
+        if not re.search(r"\b(?:until|till|for)\s+(?:they|he|she|them|him|her|the\s+\w+|a|their|his)\s+(?:to\s+)?"
+                         r"(?:ask|asks|question)", clause.lower()):
+            allowed = allowed - {"wait_for_question"}  # "wait ... instead of asking them" is no wait for a question
         speaking = [i for i, m in enumerate(self.motifs) if m.name in allowed and any(p.name == "text" for p in m.params)]
         if g.speech and speaking:  # words to say need a step that says them
             allowed = {self.motifs[i].name for i in speaking}
@@ -156,8 +159,14 @@ class Composer:
         parts = [(part, acting) for clause, acting in clauses(instruction)
                  for part in (self._and_verb.split(clause) if self._and_verb else [clause])]
         # an instruction that names nobody ("go another 50 cm") is not done to a person: no motif for one
-        pickable = allowed if PERSON.search(unquoted(instruction)) else {a for a in allowed if "person" not in a}
+        pickable = allowed if PERSON.search(unquoted(instruction)) else {a for a in allowed if not self._for_someone(a)}
         for clause, acting in parts:
+            on_words = WHEN_THEY.match(clause.strip())
+            waiter = ("wait_for_question" if on_words and on_words.group("ask") else "let_them_finish") if on_words else ""
+            if waiter and waiter in allowed and (acting or parts.index((clause, acting)) + 1 < len(parts)):
+                # "only when they ask whether you got it, nod": wait for their question, then the step
+                steps.append((clause, self._motif(waiter), Grounding()))
+                continue
             if not acting:
                 continue
             clause = ORDINAL.sub("", clause.strip()).strip()  # "second, make it yellow": the order is the plan's
@@ -214,7 +223,7 @@ class Composer:
                     # "green, then yellow, then red, about a second each": every step of the run takes the time
                     for j in range(len(steps) - 1, -1, -1):
                         c, m, gj = steps[j]
-                        if m.group not in ("light",) and not (j == len(steps) - 1):
+                        if not self._light_only(m) and not (j == len(steps) - 1):
                             break
                         steps[j] = (c, m, gj.model_copy(update={"durations_s": each.durations_s}))
                     continue
@@ -260,6 +269,10 @@ class Composer:
                     g = ground(clause, self.robot)
             if same:
                 g = g.model_copy(update=same)
+            if light is not None and g.colours and LIGHT_TO.fullmatch(low):
+                # "turn your light green", "make it yellow": the light itself, in that colour
+                steps.append((clause, light, g))
+                continue
             motif = self.pick(clause, pickable, g)
             if motif is not None:
                 if g.colours and light is not None and "light" not in g.prohibited and motif.name != light.name \
@@ -267,6 +280,11 @@ class Composer:
                     # "turn right with your light red": the light comes on in that colour as the step starts
                     steps.append((clause, light, Grounding(colours=g.colours[:1], light_pattern=g.light_pattern)))
                 steps.append((clause, motif, g))
+        # a step that listens for itself (repeat_back) needs no wait for the question before it
+        steps = [st for j, st in enumerate(steps) if not (st[1].name == "wait_for_question" and j + 1 < len(steps)
+                                                           and self._listens(steps[j + 1][1]))]
+        if steps and all(m.name in ("wait_for_question", "let_them_finish") for _, m, _ in steps):
+            steps = []  # only waiting: what to do after is the situation's
         steps = self._light_to_light_steps(steps, pickable) if steps else self.react(instruction, allowed)
         if steps and ground(instruction, self.robot).unheard and "blink_light" in allowed and not any(
                 self._light_only(m) for _, m, _ in steps):
@@ -326,6 +344,20 @@ class Composer:
         return next((s for s in self.robot.skills if s.group == "light" and s.name in allowed
                      and any(p.name == "color" for p in s.params) and not s.blocking), None)
 
+    def _for_someone(self, name: str) -> bool:
+        """The motif moves the robot to or with a person (approach_person, follow_person): named so, or it turns or
+        drives to them and its summary says it is for someone."""
+        m = next((m for m in self.motifs if m.name == name), None)
+        first = (m.doc or "").strip().splitlines()[0].lower() if m is not None and m.doc else ""
+        sensing = {"face_person", "navigate_to_person"}  # it moves the base to or with them
+        return "person" in name or (bool(self.uses.get(name, set()) & sensing) and bool(
+            re.search(r"\b(?:person|person's|someone|someone's|people|them|their)\b", first)))
+
+    def _listens(self, step: Skill) -> bool:
+        """The step waits on the person's words itself (it listens, or its docstring says it takes a question)."""
+        return "listen" in self.uses.get(step.name, set()) or bool(
+            re.search(r"\b(?:listens?|questions?)\b", (step.doc or "").lower()))
+
     def _uses_light(self, step: Skill) -> bool:
         groups = {s.name: s.group for s in self.robot.skills}
         return step.group == "light" or any(groups.get(u) == "light" for u in self.uses.get(step.name, set()))
@@ -380,7 +412,9 @@ class Composer:
                 if p.type == "person" or (motif.group != "motif" and not p.required
                                           and p.name not in ("color", "sound", "text", "pattern", "duration")
                                           and not (g.pace and p.name in PACED)
-                                          and not (_sided(p) and {"left", "right"} & set(g.directions))):
+                                          and not (_sided(p) and {"left", "right"} & set(g.directions))
+                                          and not (g.distances_m and p.unit == "m" and p.name in ("forward", "left"))
+                                          and not (g.counts and p.name == "times")):
                     continue  # a skill's optional details stay at their defaults
                 key = _fresh(f"{motif.name}_{p.name}", defaults)
                 keys[p.name] = key
@@ -494,6 +528,8 @@ def _count_from_duration(motif: Skill, g: Grounding, keys: dict[str, str], fixed
 PERSON = re.compile(r"\b(?:them|him|her|person|someone|somebody|everyone|visitor|child|they|man|woman|guest|people|"
                     r"me|you're\s+being|anyone|anybody|kids?|customer|friend|stranger|user|lady|gentleman|boy|girl)\b",
                     re.IGNORECASE)
+LIGHT_TO = re.compile(rf"(?:and\s+)?(?:turn|make|set|switch|change|light)\s+(?:it|them|(?:the|your)\s+(?:lights?|leds?|"
+                      rf"light\s+strip|lamp))(?:\s+(?:to|into))?\s+(?:a\s+)?(?:{'|'.join(COLORS)})(?:\s+(?:again|now|next))?")
 _COLOUR_ONLY = re.compile(rf"(?:and\s+)?(?:in\s+|to\s+)?(?:{'|'.join(COLORS)})(?:\s+(?:again|too|next|now))?")
 SAME = re.compile(r"\b(?:(?:the\s+)?same\s+(?:amount|distance|angle|way|number|length|again)|as\s+(?:far|much)\s+again|"
                   r"as\s+far|as\s+much)\b", re.IGNORECASE)
@@ -614,6 +650,10 @@ def _param_kinds(m: Skill) -> set[str]:
             kinds.add("sound")
         elif n == "side":
             kinds.add("side")
+        elif p.unit == "m":  # translate(forward=..., left=...): a distance, and "left" a side too
+            kinds.add("distance")
+            if n == "left":
+                kinds.add("side")
     names = {p.name for p in m.params}
     if "times" in names and names & set(_CYCLE_TIMES):  # a repeated motif repeats for a stated time
         kinds.add("duration")

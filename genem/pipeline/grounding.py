@@ -503,6 +503,14 @@ def bind(g: Grounding, tree, defaults: dict, choices: dict[str, list[str]],
                 and len(g.durations_s) == 1 and (set(args) & _SECONDS_ARGS or _SECONDS_NAMES.search(p)
                                                  or names & {"seconds"}):
             fixed[p] = float(g.durations_s[0])
+        elif isinstance(default, float) and names & {"left", "forward"} and len(g.distances_m) == 1 and (
+                ("left" in names and sides) or ("forward" in names and {"forward", "backward"} & set(g.directions))):
+            # translate(forward=..., left=...): the stated distance along the stated direction, the other one 0
+            d = float(g.distances_m[0])
+            if "left" in names:
+                fixed[p] = -d if sides == ["right"] else d
+            else:
+                fixed[p] = -d if "backward" in g.directions else d
         elif isinstance(default, float) and (set((c, a.lstrip("-")) for c, a in args) & _DIST_ARGS
                                              or names & {"metres", "distance"} or _DIST_NAMES.search(p)) \
                 and len(g.distances_m) == 1:

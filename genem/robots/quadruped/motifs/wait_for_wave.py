@@ -1,5 +1,5 @@
 def wait_for_wave(timeout: float = 10.0):
-    """Wait for a wave: watch the person, facing them, until they wave at you (a greeting is answered after it is made).
+    """Wait for a wave: watch the person, turned to them, until they wave at you (a greeting is answered once made).
 
     timeout: 0.0..30.0 s
     """
@@ -9,7 +9,7 @@ def wait_for_wave(timeout: float = 10.0):
         if seen >= 0 and (p is None or not p.waving or i - seen >= 5):
             return  # seen them wave for a moment (or to the end): now answer it
         if p is not None:
-            face_person(person=p)
+            set_body_pose(yaw=max(-0.5, min(0.5, p.bearing)), speed_scale=0.8)
             if p.waving and seen < 0:
                 seen = i
         wait(seconds=0.2)
