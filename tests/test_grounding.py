@@ -511,3 +511,23 @@ def test_the_light_in_a_colour_and_a_sideways_step():
     source = _program("quadruped", "Step half a metre sideways to your left.")
     assert "translate_left: float = 0.5" in source and "translate_forward: float = 0.0" in source
     assert "translate_left: float = -0.5" in _program("quadruped", "Step half a metre to the right.")
+
+
+def test_looking_moves_the_gaze_and_the_light_clauses_change_the_light():
+    composer, allowed = _composer("mobile")
+
+    def names(text, c=composer, a=allowed):
+        return [m.name for _, m, _ in c.plan(text, a)]
+
+    assert names("Look up, then down, then left, then right.") == ["look_up", "look_down", "glance", "glance"]
+    assert names("Droop your head and dim your light.") == ["droop", "set_light"]
+    assert names("Switch your light on.") == ["glow"] and names("Turn off your lights.") == ["lights_off"]
+    assert names("Turn around, then drive back to where you were.") == ["turn", "return_to_start"]
+    assert names("Show the person the way to the exit on your left.") == ["point_to"]
+
+
+def test_a_drive_for_a_time_goes_speed_times_time():
+    source = _program("mobile", "Move forward slowly for three seconds.")
+    dist = float(re.search(r"move_forward_distance: float = ([\d.]+)", source).group(1))
+    speed = float(re.search(r"move_forward_speed: float = ([\d.]+)", source).group(1))
+    assert speed < 0.5 and abs(dist - 3 * speed) < 0.01

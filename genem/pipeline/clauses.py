@@ -55,7 +55,7 @@ IMPERATIVE_VERBS = frozenset("""lead guide escort follow come go show give offer
 wave nod wait stop move drive walk spin blink flash play beep glow face approach greet welcome thank apologise apologize
 bow shake sit stand lie raise lower point hold stay leave signal warn alert celebrate dance sigh pose watch listen
 pretend act express smile back reverse roll head return rotate glance tilt peek check thank congratulate wish
-cheer comfort reassure invite let answer reply respond acknowledge""".split())
+cheer comfort reassure invite let answer reply respond acknowledge dim brighten switch change set""".split())
 # a clause that waits for the person to leave ("as they leave", "once she walks off")
 LEAVING = re.compile(r"\b(?:as|when|once|after|while)\s+(?:they|he|she|the\s+\w+)\s+(?:(?:is|are)\s+|(?:has|have)\s+)?"
                      r"(?:leav(?:e|es|ing)|left|go(?:es)?|going|gone|walk(?:s|ing|ed)?\s+(?:away|off)|head(?:s|ing)?\s+off|"
@@ -88,7 +88,13 @@ TALKING = re.compile(r"\b(?:talk(?:s|ing)?|chat(?:s|ting)?|tell(?:s|ing)\s+you|s
                      r"calls?\s+(?:you|out\s+to\s+you|to\s+you)|ask(?:s|ing)\s+you|says?\s+to\s+you|"
                      r"explain(?:s|ing)|teach(?:es|ing)\s+you|telling)\b", re.IGNORECASE)
 # phrasal verbs whose particle would name the wrong motif
-PHRASAL = [(r"\bback\s+up\b", "reverse drive backward"), (r"\bback\s+off\b", "back away"),
+PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|(?:the\s+|your\s+)?(?:start|starting\s+"
+            r"(?:point|spot|place)|spot\s+you\s+started))\b", "return to start"),
+           (r"\b(?:switch|turn|put)\s+(?:(?:your|the)\s+(?:lights?|leds?|lamp)\s+on|on\s+(?:your|the)\s+(?:lights?|leds?|lamp))\b",
+            "glow light"),
+           (r"\b(?:switch|turn|put)\s+(?:(?:your|the)\s+(?:lights?|leds?|lamp)\s+off|off\s+(?:your|the)\s+(?:lights?|leds?|lamp))\b",
+            "lights off"),
+           (r"\bback\s+up\b", "reverse drive backward"), (r"\bback\s+off\b", "back away"),
            (r"\b(?:get|getting|gets)\s+up\b", "wake up stand up"),
            (r"\blet\s+(?:them|him|her|the\s+\w+)\s+(?:cross|pass|go\s+by|go\s+past|through)\b", "let them pass"),
            (r"\blook\s+over\s+(?:to\s+)?", "glance "), (r"\blet\s+(?:them|him|her|everyone|people|the\s+\w+)\s+know\b", "tell get attention"),

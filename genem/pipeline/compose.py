@@ -139,6 +139,15 @@ class Composer:
         if not re.search(r"\b(?:until|till|for)\s+(?:they|he|she|them|him|her|the\s+\w+|a|their|his)\s+(?:to\s+)?"
                          r"(?:ask|asks|question)", clause.lower()):
             allowed = allowed - {"wait_for_question"}  # "wait ... instead of asking them" is no wait for a question
+        if re.match(r"(?:\w+ly\s+)?(?:look|looks|glance|peek|gaze|stare|peer)\b", clause.strip().lower()):
+            # "look right": the gaze moves (head, or a body that looks with itself), not only the base
+            gazing = {m.name for m in self.motifs if self._moves_gaze(m)}
+            allowed = (allowed & gazing) or allowed
+        if re.match(r"(?:\w+ly\s+)?(?:dim|brighten|switch|turn|make|set|change|put)\s+(?:on\s+|off\s+|up\s+|down\s+)?"
+                    r"(?:your|the|its|my)?\s*(?:lights?|leds?|lamp|light\s+strip)\b", clause.strip().lower()):
+            # "dim your light": the light is what the step changes
+            lit = {m.name for m in self.motifs if self._light_only(m)}
+            allowed = (allowed & lit) or allowed
         speaking = [i for i, m in enumerate(self.motifs) if m.name in allowed and any(p.name == "text" for p in m.params)]
         if g.speech and speaking:  # words to say need a step that says them
             allowed = {self.motifs[i].name for i in speaking}
@@ -344,6 +353,11 @@ class Composer:
         return next((s for s in self.robot.skills if s.group == "light" and s.name in allowed
                      and any(p.name == "color" for p in s.params) and not s.blocking), None)
 
+    def _moves_gaze(self, m: Skill) -> bool:
+        groups = {s.name: s.group for s in self.robot.skills}
+        looking = "head" if "head" in groups.values() else "body"
+        return m.group == looking or any(groups.get(u) == looking for u in self.uses.get(m.name, set()))
+
     def _for_someone(self, name: str) -> bool:
         """The motif moves the robot to or with a person (approach_person, follow_person): named so, or it turns or
         drives to them and its summary says it is for someone."""
@@ -436,6 +450,7 @@ class Composer:
             fixed = {k: v for k, v in fixed.items() if _in_range(params.get(k), v)}  # no value the motif refuses
             fixed.update(_paced(motif, g, keys, fixed, step_defaults))
             fixed.update(_amounts(motif, g, keys, fixed, step_defaults))
+            fixed.update(_distance_from_time(motif, g, keys, fixed, step_defaults))
             fixed.update(_count_from_duration(motif, g, keys, fixed, {**step_defaults, **fixed}))
             fixed = {k: v for k, v in fixed.items() if _in_range(params.get(k), v)}
             pinned.update(fixed)
@@ -572,6 +587,22 @@ def _paced(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defaul
             continue
         out[key] = round(min(hi, max(lo, value)), 3)
     return out
+
+
+def _distance_from_time(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defaults: dict) -> dict:
+    """"Move forward slowly for three seconds": a drive with a time and no distance goes speed x time."""
+    dist = next((p for p in motif.params if p.name in ("metres", "distance") and p.type == "float"), None)
+    speed = next((p for p in motif.params if p.name == "speed"), None)
+    if dist is None or speed is None or g.distances_m or len(g.durations_s) != 1 or keys.get(dist.name) in fixed:
+        return {}
+    if dist.name not in keys or motif.group != "motif" and not dist.required:
+        return {}
+    v = fixed.get(keys.get("speed", ""), defaults.get(keys.get("speed", ""), speed.default))
+    value = float(v) * g.durations_s[0] * (-1.0 if "backward" in g.directions and dist.min is not None
+                                            and dist.min < 0 else 1.0)
+    lo = dist.min if dist.min is not None else value
+    hi = dist.max if dist.max is not None else value
+    return {keys[dist.name]: round(min(hi, max(lo, value)), 3)}
 
 
 def _fresh(key: str, taken: dict) -> str:

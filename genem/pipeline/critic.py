@@ -62,8 +62,8 @@ def value_checks(result: RunResult, grounding) -> list[tuple[str, bool]]:
     out += [(f"{d:g} m", any(abs(abs(v) - d) <= 0.05 for v in numbers)) for d in grounding.distances_m]
     out += [(f"{a:g} degrees", any(abs(abs(v) - a) <= 1.0 or abs(abs(v) - math.radians(a)) <= 0.02
                                    for v in numbers)) for a in grounding.angles_deg]
-    # a duration is passed as a value, or is how long a motif went on ("blink red for four seconds": 5 blinks)
-    spans = [c["t_end"] - c["t_start"] for c in calls if c.get("learned") and "t_end" in c]
+    # a duration is passed as a value, or is how long a call went on ("blink red for four seconds": 5 blinks)
+    spans = [c["t_end"] - c["t_start"] for c in calls if "t_end" in c]
     out += [(f"{t:g} s", any(abs(v - t) <= 0.05 for v in numbers)
              or any(abs(d - t) <= max(0.3, 0.15 * t) for d in spans)) for t in grounding.durations_s]
     if grounding.prohibited:
