@@ -531,3 +531,18 @@ def test_a_drive_for_a_time_goes_speed_times_time():
     dist = float(re.search(r"move_forward_distance: float = ([\d.]+)", source).group(1))
     speed = float(re.search(r"move_forward_speed: float = ([\d.]+)", source).group(1))
     assert speed < 0.5 and abs(dist - 3 * speed) < 0.01
+
+
+@pytest.mark.parametrize("text, said", [
+    ("Your battery is low. Let the person know.", ["My battery is low."]),
+    ("A visitor looks lost. Go over and offer to help.", ["Can I help you?"]),
+    ("A man walks off and leaves his scarf behind. Let him know.", ["Excuse me, you left your scarf!"]),
+])
+def test_what_to_tell_from_the_sentence_before_and_everyday_offers(text, said):
+    assert ground(text, MOBILE).speech == said
+
+
+def test_going_over_is_approaching():
+    composer, allowed = _composer("mobile")
+    names = [m.name for _, m, _ in composer.plan("A visitor looks lost. Go over and offer to help.", allowed)]
+    assert names[0] == "approach_person" and len(names) == 2

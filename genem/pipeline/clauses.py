@@ -94,6 +94,7 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
             "glow light"),
            (r"\b(?:switch|turn|put)\s+(?:(?:your|the)\s+(?:lights?|leds?|lamp)\s+off|off\s+(?:your|the)\s+(?:lights?|leds?|lamp))\b",
             "lights off"),
+           (r"\b(?:go|come|walk|drive|head|move|roll)\s+over(?:\s+there)?\b(?!\s+to\b)", "approach the person"),
            (r"\bback\s+up\b", "reverse drive backward"), (r"\bback\s+off\b", "back away"),
            (r"\b(?:get|getting|gets)\s+up\b", "wake up stand up"),
            (r"\blet\s+(?:them|him|her|the\s+\w+)\s+(?:cross|pass|go\s+by|go\s+past|through)\b", "let them pass"),

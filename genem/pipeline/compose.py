@@ -261,7 +261,8 @@ class Composer:
                 motif = self._motif("hold_still")
                 steps.append((clause, motif, g))
                 continue
-            if not g.speech and said and re.match(r"(?:let\s+(?:them|him|her)\s+know|tell\s+(?:them|him|her))$", low):
+            if not g.speech and said and re.match(r"(?:let\s+(?:them|him|her|everyone|the\s+\w+)\s+know|"
+                                                  r"tell\s+(?:them|him|her|everyone|the\s+\w+))$", low):
                 g = g.model_copy(update={"speech": said})  # "... left their umbrella. Let them know": what they left
             if RESPOND.match(low):  # "Someone waves at you. Respond without a sound.": what the norm calls for
                 reaction = self.react(instruction, allowed)

@@ -181,12 +181,22 @@ def _speech(text: str) -> list[str]:
                 out.append(words(m) if callable(words) else words)
                 break
     if not out:  # "... left their umbrella next to you. Let them know": what they should know is what they left
-        told = re.search(r"\b(?:let\s+(?:them|him|her)\s+know|tell\s+(?:them|him|her)|alert\s+(?:them|him|her)|"
+        told = re.search(r"\b(?:let\s+(?:them|him|her|everyone|the\s+\w+)\s+know|tell\s+(?:them|him|her|everyone|the\s+\w+)"
+                         r"(?=\s*(?:[.,;!?]|$|and\b|then\b))|alert\s+(?:them|him|her)|"
                          r"call\s+after\s+(?:them|him|her))\b", low)
-        thing = re.search(r"\b(left|forgot|forgotten|dropped)\s+(?:their|his|her)\s+([a-z]+)", low)
+        thing = re.search(r"\b(left|leaves|forgot|forgets|forgotten|dropped|drops)\s+(?:their|his|her)\s+([a-z]+)", low)
         if told and thing:
-            verb = {"forgotten": "forgot"}.get(thing.group(1), thing.group(1))
+            verb = {"forgotten": "forgot", "leaves": "left", "forgets": "forgot", "drops": "dropped"}.get(
+                thing.group(1), thing.group(1))
             out.append(f"Excuse me, you {verb} your {thing.group(2)}!")
+        elif told:  # "Your battery is low. Let the person know": what the sentence before says of the robot
+            before = [x.strip() for x in re.split(r"[.;!?]", text[:told.start()]) if x.strip()]
+            if before and re.match(r"(?:your|you\s+are|you're|you\s+have|you've|you\s+will|you'll|you\s+can(?:not|'t)?)\b",
+                                   before[-1], re.IGNORECASE):
+                out.append(_as_said(before[-1]))
+    if not out:  # "offer to help", "offer them your help": the everyday words for it
+        if re.search(r"\boffer\s+(?:to\s+help|(?:them|him|her)\s+(?:your\s+|some\s+)?help|(?:your\s+)?help|assistance)\b", low):
+            out.append("Can I help you?")
     if not out:  # "then say excuse me", "say that you are ready": short unquoted words after "say"
         m = UNQUOTED_SAY.search(low)
         if m and not PARTICIPLE.search(_same_sentence(low, m.start())):
