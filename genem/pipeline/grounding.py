@@ -182,7 +182,7 @@ def _speech(text: str) -> list[str]:
                 break
     if not out:  # "... left their umbrella next to you. Let them know": what they should know is what they left
         told = re.search(r"\b(?:let\s+(?:them|him|her|everyone|the\s+\w+)\s+know|tell\s+(?:them|him|her|everyone|the\s+\w+)"
-                         r"(?=\s*(?:[.,;!?]|$|and\b|then\b))|alert\s+(?:them|him|her)|"
+                         r"(?=\s*(?:[.,;!?]|$|and\b|then\b|before\b|when\b|as\b|once\b|now\b|quickly\b|right\b|immediately\b))|alert\s+(?:them|him|her)|"
                          r"call\s+after\s+(?:them|him|her))\b", low)
         thing = re.search(r"\b(left|leaves|forgot|forgets|forgotten|dropped|drops)\s+(?:their|his|her)\s+([a-z]+)", low)
         if told and thing:
