@@ -229,3 +229,19 @@ def test_failed_feedback_rounds_do_not_use_up_the_limit():
         assert not b.ran
     good = session.feedback(b, "Nod three times")
     assert "at most" not in (good.error or "")
+
+
+def test_a_round_whose_feedback_agent_gives_nothing_usable_still_carries_out_the_stated_values():
+    """With no model answer at all (the null backend), the feedback as written is the change: its stated colour
+    and count are bound into the program's parameters."""
+    from genem.llm.null import NullBackend
+
+    s = Session("mobile", NullBackend(), strategy="both")
+    b = s.generate("Blink red twice, then nod.", scenario="empty")
+    assert b.ok and "'red'" in b.code
+    b2 = s.feedback(b, "Use blue instead, and blink three times.")
+    assert b2.ok, b2.error
+    assert "blink_light_color: str = 'blue'" in b2.code and "blink_light_times: int = 3" in b2.code
+    blinks = [c for c in b2.result.trace if c["skill"] == "set_light" and c["args"].get("color") == "blue"]
+    assert len(blinks) == 3
+    assert b2.record.last.plan["redo"] == "code"

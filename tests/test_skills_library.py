@@ -29,7 +29,7 @@ def lib(tmp_path):
 def test_save_list_show_versions(lib):
     s = lib.save("nod_head", NOD, "mobile", instruction="Nod your head.")
     assert (s.name, s.version, s.params) == ("nod_head", 1, {"depth": 0.3, "times": 2})
-    assert "def nod_head(" in s.source and s.robots == ["mobile"]
+    assert "def nod_head(" in s.source and "mobile" in s.robots and "quadruped" not in s.robots  # any robot with tilt_head
     again = lib.save("nod_head", NOD.replace("0.3", "0.4"), "mobile")
     assert again.version == 2 and lib.versions("nod_head") == [1, 2]
     assert lib.get("nod_head").params["depth"] == 0.4 and lib.get("nod_head", 1).params["depth"] == 0.3

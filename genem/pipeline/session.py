@@ -272,9 +272,18 @@ class Session:
     def _feedback_round(self, rnd: Round, prev: Round, record: BehaviourRecord, text: str) -> RunResult | None:
         r_exp = (prev.r or {}).get("r_exp", "")
         begin_stage("feedback")
-        plan, rnd.stages["feedback"] = feedback_agent.run(self.llm, record.instruction, r_exp, text, robot=self.robot.name,
-                                                          constrained=self.constrained, seed=self._seed,
-                                                          exclude=tuple(self.exclude))
+        try:
+            plan, rnd.stages["feedback"] = feedback_agent.run(self.llm, record.instruction, r_exp, text,
+                                                              robot=self.robot.name, constrained=self.constrained,
+                                                              seed=self._seed, exclude=tuple(self.exclude))
+        except StageFailed as e:
+            if _backend_failed(e):
+                raise
+            # no usable answer: the change is the feedback as written, made in the code (its stated values and
+            # prohibitions are grounded below, as for any round)
+            rnd.stages["feedback"] = e.record
+            plan = feedback_agent.FeedbackPlan(f_cot="(the feedback agent gave no usable answer: the change is the "
+                                                     "feedback as written)", f_hat=text, redo="code")
         rnd.plan = plan.model_dump()
         change = plan.f_hat
         r = RobotProcedure(**prev.r) if prev.r else None
