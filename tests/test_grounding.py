@@ -186,7 +186,7 @@ def test_reported_speech_is_said_from_the_listeners_point_of_view(text, said):
     assert ground(text, MOBILE).speech == [said]
 
 
-@pytest.mark.parametrize("text", ["Tell a joke.", "Ask for help.", "Ask them what they would like."])
+@pytest.mark.parametrize("text", ["Tell a joke.", "Ask for help.", "Ask them a question."])
 def test_no_words_are_made_up_where_none_are_reported(text):
     assert ground(text, MOBILE).speech == []
 
@@ -546,3 +546,15 @@ def test_going_over_is_approaching():
     composer, allowed = _composer("mobile")
     names = [m.name for _, m, _ in composer.plan("A visitor looks lost. Go over and offer to help.", allowed)]
     assert names[0] == "approach_person" and len(names) == 2
+
+
+@pytest.mark.parametrize("text, said", [
+    ("Go to them, then ask how you can help.", "How can I help?"),
+    ("Ask them what they need.", "What do you need?"),
+    ("Ask her where she is going.", "Where are you going?"),
+    ("Ask the visitor what their name is.", "What is your name?"),
+    ("Ask them politely what they would like to drink.", "What would you like to drink?"),
+    ("Ask what time it is.", "What time is it?"),
+])
+def test_reported_wh_questions_are_asked_directly(text, said):
+    assert ground(text, MOBILE).speech == [said]

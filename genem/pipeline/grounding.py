@@ -194,6 +194,11 @@ def _speech(text: str) -> list[str]:
             if before and re.match(r"(?:your|you\s+are|you're|you\s+have|you've|you\s+will|you'll|you\s+can(?:not|'t)?)\b",
                                    before[-1], re.IGNORECASE):
                 out.append(_as_said(before[-1]))
+    if not out:  # "ask them how you can help" -> "How can I help?", "ask what they need" -> "What do you need?"
+        m = re.search(r"\bask\s+(?:(?:them|him|her|everyone|the\s+\w+)\s+)?(?:\w+ly\s+)?(?P<wh>how|what|where|when|why|who|which)\s+"
+                      r"(?P<rest>[^.;!?,\"]+)", without_manner(text), re.IGNORECASE)
+        if m and not PARTICIPLE.search(_same_sentence(low, m.start())):
+            out.append(_wh_question(m.group("wh"), m.group("rest")))
     if not out:  # "offer to help", "offer them your help": the everyday words for it
         if re.search(r"\boffer\s+(?:to\s+help|(?:them|him|her)\s+(?:your\s+|some\s+)?help|(?:your\s+)?help|assistance)\b", low):
             out.append("Can I help you?")
@@ -261,6 +266,36 @@ UNQUOTED_SAY = re.compile(
     r"\bsay\s+(?!(?:something|anything|nothing|it|so|this|a\s+word|a\s+few|some|what|how|why|who)\b)"
     rf"(?P<that>that\s+)?(?P<words>[a-z0-9' ,]+?)(?:\s+to\s+{_LISTENER})?(?:\s+\w+ly)?"
     r"(?=\s*[.;!?]|,?\s+(?:and|then|while|before|but|as|when|once|after)\b|\s*$)")
+
+
+def _wh_question(wh: str, rest: str) -> str:
+    """"how" + "you can help" -> "How can I help?": the listener's point of view, the verb before its subject."""
+    said = rest.strip()
+    said = re.sub(r"^(?:he|she)\s+is\b", "they are", said)
+    said = re.sub(r"^(?:he|she)\s+has\b", "they have", said)
+    said = re.sub(r"^(?:he|she)\s+(can|could|will|would|should|may|might|was|had)\b", r"they \1", said)
+    said = re.sub(r"^(?:he|she)\s+(\w+?)s\b", r"they \1", said)  # "she needs" -> "they need": then swapped to "you"
+    for i, (p, _) in enumerate(_VIEWPOINT):
+        said = re.sub(p, f"\x00{i}\x00", said, flags=re.IGNORECASE)
+    said = re.sub("\x00(\d+)\x00", lambda m: _VIEWPOINT[int(m.group(1))][1], said)
+    said = re.sub(r"^(?:he|she)\b", "you", said)
+    said = re.sub(r"\b(?:his|her)\b", "your", said)
+    said = re.sub(r"^me\b", "I", said)
+    head = wh.capitalize()
+    aux = re.match(r"(I|you|we)\s+(can|could|will|would|should|may|might|am|are|is|have|has|was|were|need\s+to)\b(.*)$",
+                   said)
+    if aux:
+        return f"{head} {aux.group(2)} {aux.group(1)}{aux.group(3)}?"
+    pronoun = re.match(r"(\w+)\s+(it|this|that|they|you)\s+(is|are|was|were)$", said)
+    if pronoun:  # "time it is" -> "What time is it?"
+        return f"{head} {pronoun.group(1)} {pronoun.group(3)} {pronoun.group(2)}?"
+    copula = re.match(r"(.+?)\s+(is|are|was|were)$", said)
+    if copula:  # "your name is" -> "What is your name?"
+        return f"{head} {copula.group(2)} {copula.group(1)}?"
+    verb = re.match(r"(I|you|we)\s+(\w+)(.*)$", said)
+    if verb:
+        return f"{head} do {verb.group(1)} {verb.group(2)}{verb.group(3)}?"
+    return f"{head} {said}?"
 
 
 def without_manner(text: str) -> str:
