@@ -232,12 +232,16 @@ _VIEWPOINT = [(r"\byou\s+are\b", "I am"), (r"\byou're\b", "I'm"), (r"\byou'll\b"
               (r"\bthey\b", "you"), (r"\bthem\b", "you")]
 
 
+def _to_listener(text: str) -> str:
+    """The words from the listener's point of view ("their taxi is here" -> "your taxi is here")."""
+    for i, (p, _) in enumerate(_VIEWPOINT):  # placeholders first, so a swapped word is not swapped back
+        text = re.sub(p, f"\x00{i}\x00", text, flags=re.IGNORECASE)
+    return re.sub("\x00(\\d+)\x00", lambda m: _VIEWPOINT[int(m.group(1))][1], text)
+
+
 def _as_said(words: str, asking: bool = False, reminding: bool = False) -> str:
     """Reported words as the robot would say them: from the listener's point of view, a request as a question."""
-    said = words.strip()
-    for i, (p, _) in enumerate(_VIEWPOINT):  # placeholders first, so a swapped word is not swapped back
-        said = re.sub(p, f"\x00{i}\x00", said, flags=re.IGNORECASE)
-    said = re.sub("\x00(\\d+)\x00", lambda m: _VIEWPOINT[int(m.group(1))][1], said)
+    said = _to_listener(words.strip())
     if re.match(r"to\s", said):  # "remind them to take an umbrella", "tell them to wait here"
         said = ("please remember " + said) if reminding else said[3:] if asking else ("please " + said[3:])
         said = re.sub(r"\b(?:his|her)\b", "your", said)
@@ -275,9 +279,7 @@ def _wh_question(wh: str, rest: str) -> str:
     said = re.sub(r"^(?:he|she)\s+has\b", "they have", said)
     said = re.sub(r"^(?:he|she)\s+(can|could|will|would|should|may|might|was|had)\b", r"they \1", said)
     said = re.sub(r"^(?:he|she)\s+(\w+?)s\b", r"they \1", said)  # "she needs" -> "they need": then swapped to "you"
-    for i, (p, _) in enumerate(_VIEWPOINT):
-        said = re.sub(p, f"\x00{i}\x00", said, flags=re.IGNORECASE)
-    said = re.sub("\x00(\d+)\x00", lambda m: _VIEWPOINT[int(m.group(1))][1], said)
+    said = _to_listener(said)
     said = re.sub(r"^(?:he|she)\b", "you", said)
     said = re.sub(r"\b(?:his|her)\b", "your", said)
     said = re.sub(r"^me\b", "I", said)
