@@ -182,7 +182,7 @@ def test_the_model_is_posed_from_the_channels(clip):
 
     from genem.sim.render.mjcf import ROBOTS as MODELLED, scene_model
     from genem.sim.render.scene import sample
-    from genem.studio.scene import frames, geometry
+    from genem.sim.render.bodies import frames, geometry
 
     assert ROBOT in MODELLED
     result, _ = clip
