@@ -294,9 +294,9 @@ def test_bad_trajectory_is_limited_on_the_way_out(daemon_run):
     limit = math.radians(40)
     assert bad["max_head_pitch"] <= limit + 2e-3, bad
     assert bad["max_head_pitch"] > 0.4  # it went up towards the limit (the daemon's IK may stop it short)
-    # the antenna's readback never moves faster than its limit, 6 rad/s (over 100-150 ms spans, the mockup's
-    # 20-40 ms tick lag allows 8.4); unlimited, its 1.7 rad jump would read 11 rad/s or more
-    assert bad["max_antenna_left_speed"] < 8.5, bad
+    # the antenna's 1.7 rad jump is slowed to its 6 rad/s limit: 80% of it takes >= 0.22 s (unlimited it would
+    # be over within a tick or two, 20-40 ms, however the polls jitter)
+    assert bad["antenna_left_move"] > 1.0 and bad["antenna_left_ramp_s"] >= 0.15, bad
     assert any("velocity_limit antenna_left" in e for e in bad["report"]["enforcements"])
 
 
@@ -454,11 +454,14 @@ def _bad(port: int, desc: RobotDescription) -> dict:
     k = T.JOINTS.index("antenna_left")
     w = np.array([s[0] for s in poller.samples])
     a = np.array([_vec(s[1])[k] for s in poller.samples])
-    # speed over spans of at least 100 ms (over shorter ones one 50 Hz tick's step reads as a burst)
-    speeds = [abs(a[j] - a[i]) / (w[j] - w[i]) for i in range(len(w)) for j in range(i + 1, len(w))
-              if 0.1 <= w[j] - w[i] <= 0.15]
+    # how long the antenna's big move took, from 10% to 90% of its largest excursion: the poll times jitter by a
+    # tick or two under load, so a time over the whole move says more than a speed over a short span
+    moved = np.abs(a - a[0])
+    big = float(moved.max())
+    t10 = float(w[np.argmax(moved > 0.1 * big)])
+    t90 = float(w[np.argmax(moved > 0.9 * big)])
     return {"report": report.to_dict(), "max_head_pitch": max(s[1]["head_pitch"] for s in poller.samples),
-            "max_antenna_left_speed": float(max(speeds))}
+            "antenna_left_move": big, "antenna_left_ramp_s": t90 - t10}
 
 
 _SIGINT_CHILD = """
