@@ -196,7 +196,7 @@ def test_no_words_are_made_up_where_none_are_reported(text):
     ("Keep your head still and flash orange twice.", ["head"], ["body"]),
     ("Turn left without moving your head.", ["head"], ["body"]),
     ("Say hello, but do not move.", ["base"], ["base"]),
-    ("Stay where you are and blink red.", ["base"], ["base"]),
+    ("Stay where you are and blink red.", ["travel"], ["travel"]),  # going anywhere; turning on the spot is staying
     ("Stay where you are and turn to face them.", [], []),
 ])
 def test_the_part_a_prohibition_names_is_the_one_ruled_out(text, mobile, quadruped):
@@ -558,3 +558,13 @@ def test_going_over_is_approaching():
 ])
 def test_reported_wh_questions_are_asked_directly(text, said):
     assert ground(text, MOBILE).speech == [said]
+
+
+def test_staying_where_you_are_rules_out_going_not_turning_on_the_spot():
+    from genem.robots import load_robot
+
+    quad = load_robot("quadruped")
+    g = ground("Wave back, but stay where you are.", quad)
+    assert g.prohibited == ["travel"]
+    assert {"walk", "translate", "navigate_to"} <= g.refused(quad) and not {"rotate", "face_person"} & g.refused(quad)
+    assert ground("Stay where you are and do not move.", MOBILE).prohibited == ["base"]

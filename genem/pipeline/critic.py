@@ -69,9 +69,13 @@ def value_checks(result: RunResult, grounding) -> list[tuple[str, bool]]:
     if grounding.prohibited:
         from genem.robots import load_robot
 
-        group = {sk.name: sk.group for sk in load_robot(result.robot).skills}
+        from genem.pipeline.grounding import TRAVEL, turns_in_place
+
+        skills = {sk.name: sk for sk in load_robot(result.robot).skills}
+        group = {n: sk.group for n, sk in skills.items()}
         for g in grounding.prohibited:
-            used = sorted({n for n in names if group.get(n) == g})
+            used = sorted({n for n in names if group.get(n) == g or (
+                g == TRAVEL and group.get(n) == "base" and not turns_in_place(skills[n]))})
             out.append((f"no {g} (used {', '.join(used)})" if used else f"no {g}", not used))
     return out
 

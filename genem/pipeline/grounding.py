@@ -74,6 +74,14 @@ STILL = re.compile(r"\b(?:stand|stay|keep|remain|hold|standing|staying|keeping|r
                    r"(perfectly|completely|totally)?\s*still\b")
 
 
+TRAVEL = "travel"  # a prohibition narrower than a skill group: going anywhere, not turning on the spot
+
+
+def turns_in_place(skill) -> bool:
+    """A base skill that only turns the robot where it stands (rotate, face_person): its docstring says so."""
+    return "in place" in (skill.doc or "")
+
+
 class Grounding(BaseModel):
     """What an instruction states outright (see the module docstring)."""
 
@@ -106,8 +114,10 @@ class Grounding(BaseModel):
         return loose[0] if len(loose) == 1 and len(self.counts) == 1 else None
 
     def refused(self, robot: RobotDescription) -> set[str]:
-        """The robot's skills in the prohibited groups."""
-        return {s.name for s in robot.skills if s.group in self.prohibited}
+        """The robot's skills in the prohibited groups (``travel``: the base skills that go somewhere, not those
+        that turn it in place)."""
+        return {s.name for s in robot.skills if s.group in self.prohibited
+                or (TRAVEL in self.prohibited and s.group == "base" and not turns_in_place(s))}
 
     def summary(self) -> str:
         parts = []
@@ -423,7 +433,9 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
         groups = {s.group for s in robot.skills}
         if "head" in g.prohibited and "head" not in groups:  # a robot that looks with its body
             g.prohibited = sorted(set(g.prohibited) - {"head"} | {"body"})
-        g.prohibited = [p for p in g.prohibited if p in groups]
+        g.prohibited = [p for p in g.prohibited if p in groups or (p == TRAVEL and "base" in groups)]
+        if "base" in g.prohibited and TRAVEL in g.prohibited:
+            g.prohibited.remove(TRAVEL)  # all of the base is ruled out already
     return g
 
 
@@ -460,7 +472,7 @@ def _prohibited(t: str) -> set[str]:
             if m.group(1):
                 out.update(["head", "body"])
     if STAY_PUT.search(t) and not re.search(r"\b(?:turn|turns|turning|face|facing|rotate|spin|swivel)\b", t):
-        out.add("base")
+        out.add(TRAVEL)  # "stay where you are": no going anywhere; turning on the spot to face someone is staying
     if re.search(r"\blights?\s+off\b", t) and re.search(r"\bkeep(?:ing)?\b[^.]*\blights?\s+off\b", t):
         out.add("light")
     return out

@@ -479,7 +479,8 @@ class Session:
             cand.assembled, cand.composed = assembled, kind == "composed"
             cand.critique = critique(result, wanted, grounding, clause_skills)
             rnd.candidates.append(cand)
-            if best is None or cand.critique.score > best[0]:
+            # on a tie the composed candidate wins: it is built from the instruction's own clauses, not a copy
+            if best is None or cand.critique.score > best[0] or (cand.critique.score == best[0] and cand.composed):
                 best = (cand.critique.score, i, result)
         assert best is not None
         rnd.chosen = best[1]
