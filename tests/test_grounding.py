@@ -568,3 +568,13 @@ def test_staying_where_you_are_rules_out_going_not_turning_on_the_spot():
     assert g.prohibited == ["travel"]
     assert {"walk", "translate", "navigate_to"} <= g.refused(quad) and not {"rotate", "face_person"} & g.refused(quad)
     assert ground("Stay where you are and do not move.", MOBILE).prohibited == ["base"]
+
+
+def test_alternating_colours_all_at_once_and_as_you_drive():
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("Flash red and blue alternately four times.", allowed)
+    assert [g.colours for _, _, g in plan] == [["red"], ["blue"], ["red"], ["blue"]]
+    assert ground("Nod, beep, and blink green, all at once.", MOBILE).counts == []  # "at once" is no count
+    names = [m.name for _, m, _ in composer.plan("Beep twice as you drive forward one metre.", allowed)]
+    assert "get_past" not in names and "drive_forward" in names and "beep" in names
+    assert composer.plan("Thank them as you go past.", allowed)[0][1].name == "get_past"

@@ -69,8 +69,8 @@ WHEN_THEY = re.compile(r"^(?:and\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+
                        r"(?:(?:have|has|had)\s+)?(?:(?P<ask>ask(?:s|ed)?)|finish(?:es|ed)?|(?:are|is)\s+(?:done|finished)|"
                        r"done|stop(?:s|ped)?\s+(?:talking|speaking|explaining))\b", re.IGNORECASE)
 # a clause that says the robot passes someone ("as you go past"): it gets past them first
-PASSING = re.compile(r"\b(?:as|when|while|once)\s+you\s+(?:go|get|walk|drive|move|squeeze|head|pass)(?:\s+(?:past|by|"
-                     r"through))?(?:\s+(?:them|him|her))?\b")
+PASSING = re.compile(r"\b(?:as|when|while|once)\s+you\s+(?:(?:go|get|walk|drive|move|squeeze|head)\s+(?:past|by|through)|"
+                     r"pass(?:\s+by)?)(?:\s+(?:them|him|her))?\b")
 # a clause that only says that the next one happens at the same time as the one before
 SAME_TIME = re.compile(r"(?:and\s+)?(?:at\s+the\s+same\s+time|simultaneously|meanwhile|all\s+the\s+while)(?:\s+as\s+well)?")
 # a clause whose subject is someone else ("they get too far away")
@@ -128,6 +128,9 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
     text = re.sub(r"(^|[.;!?]\s+)[^.;!?:]+:\s+(?=(?!QUOTED)[A-Za-z])",
                   lambda m: m.group(1) if imperative(text[m.end():]) and _short_heading(m.group(0)) else m.group(0),
                   text)
+    # "beep twice as you drive forward": "as you" + a motion (not "as you go past") is "while"
+    text = re.sub(r"\s+as\s+you\s+(?=(?:drive|walk|move|turn|spin|roll|go|head|back|nod|look|step)\b(?!\s+(?:past|by|through)\b))",
+                  " while you ", text, flags=re.IGNORECASE)
     # "You need to get past": an obligation is an order
     text = re.sub(r"(^|[.;!?:]\s+)you\s+(?:need|have|must|should|ought|are\s+(?:asked|supposed))\s+(?:to\s+)?",
                   lambda m: m.group(1), text, flags=re.IGNORECASE)

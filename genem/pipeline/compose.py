@@ -289,6 +289,14 @@ class Composer:
                         and not any(p.name == "color" for p in motif.params):
                     # "turn right with your light red": the light comes on in that colour as the step starts
                     steps.append((clause, light, Grounding(colours=g.colours[:1], light_pattern=g.light_pattern)))
+                if re.search(r"\balternat", low) and len(g.colours) >= 2 and {"color", "times"} <= {
+                        p.name for p in motif.params}:
+                    # "flash red and blue alternately four times": one flash of each colour in turn
+                    n = min(g.counts[0][1] if g.counts else 2 * len(g.colours), 12)
+                    steps += [(clause, motif, g.model_copy(update={
+                        "colours": [g.colours[j % len(g.colours)]], "counts": [(g.counts[0][0] if g.counts else "", 1)]}))
+                        for j in range(n)]
+                    continue
                 steps.append((clause, motif, g))
         # a step that listens for itself (repeat_back) needs no wait for the question before it
         steps = [st for j, st in enumerate(steps) if not (st[1].name == "wait_for_question" and j + 1 < len(steps)

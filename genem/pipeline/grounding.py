@@ -337,7 +337,8 @@ def _prepare_numbers(text: str) -> str:
     t = re.sub(r"\b(\w+)-(metres?|meters?|centimetres?|centimeters?|cm|degrees?|seconds?|minutes?)\b", r"\1 \2", t)
     t = re.sub(r"\btwice\b", "2 times", t)
     t = re.sub(r"\bthrice\b", "3 times", t)
-    t = re.sub(r"\bonce\b(?!\s+(?:they|the|you|he|she|it|a|an|everyone|someone|people|we|i)\b)", "1 times", t)
+    t = re.sub(r"(?<!\bat\s)\bonce\b(?!\s+(?:they|the|you|he|she|it|a|an|everyone|someone|people|we|i)\b)",
+               "1 times", t)  # not "all at once"
     t = re.sub(r"\b(?:a\s+)?quarter(?:\s+of\s+a)?\s+turn\b", "0.25 turn", t)
     t = re.sub(r"\bhalf\s+(?:a\s+)?turn\b", "0.5 turn", t)
     t = re.sub(r"\b(?:a\s+)?full\s+(?:turn|circle)\b|\ball\s+the\s+way\s+(?:a)?round\b", "1 turn", t)
