@@ -578,3 +578,14 @@ def test_alternating_colours_all_at_once_and_as_you_drive():
     names = [m.name for _, m, _ in composer.plan("Beep twice as you drive forward one metre.", allowed)]
     assert "get_past" not in names and "drive_forward" in names and "beep" in names
     assert composer.plan("Thank them as you go past.", allowed)[0][1].name == "get_past"
+
+
+def test_phrasal_ups_a_quiet_wait_and_a_reminder():
+    composer, allowed = _composer("mobile")
+    assert composer.plan("Someone walks in looking sad. Cheer them up.", allowed)[0][1].name == "comfort"
+    assert ground("Cheer them up.", MOBILE).directions == [] and ground("Look up.", MOBILE).directions == ["up"]
+    g = ground("The person is on the phone. Wait quietly until they hang up, then remind them about the meeting.",
+               MOBILE)
+    assert g.prohibited == [] and g.speech == ["Just a reminder about the meeting."]
+    plan = composer.plan("The person is on the phone. Wait quietly until they hang up, then remind them.", allowed)
+    assert plan[0][1].name == "let_them_finish"

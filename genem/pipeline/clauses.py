@@ -85,7 +85,8 @@ PAUSE = re.compile(r"(?:and\s+)?(?:stop|halt|pause|freeze|wait|hold\s+on|stop\s+
                    r"a\s+few|a\s+couple\s+of)\s+seconds?))?(?:\s+there)?")
 # the instruction says someone is talking to the robot
 TALKING = re.compile(r"\b(?:talk(?:s|ing)?|chat(?:s|ting)?|tell(?:s|ing)\s+you|speak(?:s|ing)\s+to\s+you|"
-                     r"calls?\s+(?:you|out\s+to\s+you|to\s+you)|ask(?:s|ing)\s+you|says?\s+to\s+you|"
+                     r"calls?\s+(?:you|out\s+to\s+you|to\s+you)|ask(?:s|ing)\s+you|says?\s+to\s+you|on\s+the\s+phone|"
+                     r"phone\s+call|"
                      r"explain(?:s|ing)|teach(?:es|ing)\s+you|telling)\b", re.IGNORECASE)
 # phrasal verbs whose particle would name the wrong motif
 PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|(?:the\s+|your\s+)?(?:start|starting\s+"
@@ -95,6 +96,8 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\b(?:switch|turn|put)\s+(?:(?:your|the)\s+(?:lights?|leds?|lamp)\s+off|off\s+(?:your|the)\s+(?:lights?|leds?|lamp))\b",
             "lights off"),
            (r"\b(?:go|come|walk|drive|head|move|roll)\s+over(?:\s+there)?\b(?!\s+to\b)", "approach the person"),
+           (r"\bcheer\s+(?:them|him|her|everyone|\w+)\s+up\b", "comfort encourage"),
+           (r"\bhang(?:s)?\s+up\b", "finish talking"),
            (r"\bback\s+up\b", "reverse drive backward"), (r"\bback\s+off\b", "back away"),
            (r"\b(?:get|getting|gets)\s+up\b", "wake up stand up"),
            (r"\blet\s+(?:them|him|her|the\s+\w+)\s+(?:cross|pass|go\s+by|go\s+past|through|go(?!\s+(?:of|first)\b))\b",

@@ -35,6 +35,10 @@ DIRECTIONS = {"left": "left", "right": "right", "up": "up", "upwards": "up", "do
               "backwards": "backward", "back": "backward", "around": "around", "towards": "towards",
               "toward": "towards", "away": "away", "clockwise": "right", "counterclockwise": "left",
               "anticlockwise": "left"}
+# "up" after these is part of a phrasal verb ("light up", "cheer them up", "hang up"), not a direction
+UP_PARTICLE = {"light", "lights", "glow", "shine", "lit", "settle", "them", "him", "her", "it", "everyone", "hang",
+               "hangs", "pick", "give", "show", "shows", "hurry", "speak", "line", "catch", "wake", "wakes", "get",
+               "gets", "open", "opens", "set", "fill", "sum", "make", "cheer", "tidy", "clean"}
 # words that name a capability group after a negation ("without moving your head", "no lights")
 GROUP_OF = {"speak": ["speech"], "speaking": ["speech"], "talk": ["speech"], "talking": ["speech"],
             "say": ["speech"], "saying": ["speech"], "words": ["speech"], "word": ["speech"], "voice": ["speech"],
@@ -183,7 +187,9 @@ def _speech(text: str) -> list[str]:
             about = (m.group("about") or "").strip().lower() == "about"
             if len(words.split()) >= (1 if about else 2):
                 said = _as_said(words, asking=asking, reminding=(m.group("verb") or "").lower() == "remind")
-                out.append(f"Let me tell you about {said[0].lower()}{said[1:]}" if about else said)
+                verb = (m.group("verb") or "").lower()
+                out.append((f"Just a reminder about {said[0].lower()}{said[1:]}" if verb == "remind" else
+                            f"Let me tell you about {said[0].lower()}{said[1:]}") if about else said)
     if not out:  # speech acts named, not quoted: "wish them a happy birthday", "say goodbye", "apologise"
         for pattern, words in SPEECH_ACTS:
             m = re.search(pattern, low)
@@ -396,7 +402,7 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                     and re.fullmatch(r"[a-z]+", nxt) and nxt not in UNITS:  # "two short beeps"
                 g.counts.append((ACTIONS[words[i + 2].rstrip("s")], int(n)))
         elif w in DIRECTIONS and DIRECTIONS[w] not in g.directions and not (
-                w == "up" and i and words[i - 1] in ("light", "lights", "glow", "shine", "lit", "settle")):
+                w == "up" and i and words[i - 1] in UP_PARTICLE):
             if w == "back" and nxt not in ("up", "to", "away", ",", ".", "") and nxt not in UNITS:
                 continue  # "come back to", "back up": handled as words, not a direction of travel
             if w == "back" and i and words[i - 1] in ("wave", "waves", "nod", "nods", "smile", "smiles", "wink", "call",
@@ -441,11 +447,12 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
 
 
 def _prohibited(t: str) -> set[str]:
-    # "stay completely still and quiet for five seconds, then say 'ready'": a stillness with a time of its own is a
-    # pause in the behaviour, not a rule for all of it
+    # "stay completely still and quiet for five seconds, then say 'ready'", "wait quietly until they hang up, then
+    # remind them": a stillness with a time or an end of its own is a pause in the behaviour, not a rule for all of it
     t = " , ".join(seg for seg in re.split(r"[,;]|\bthen\b", t) if not (
-        re.search(r"\b(?:still|quiet|silent|silence|motionless)\b", seg)
-        and re.search(r"\bfor\s+(?:\d+(?:\.\d+)?\s+(?:seconds?|minutes?)|a\s+(?:moment|while|bit|second|minute))\b", seg)))
+        re.search(r"\b(?:still|quiet|quietly|silent|silently|silence|motionless)\b", seg)
+        and re.search(r"\bfor\s+(?:\d+(?:\.\d+)?\s+(?:seconds?|minutes?)|a\s+(?:moment|while|bit|second|minute))\b|"
+                      r"\b(?:until|till)\b", seg)))
     out: set[str] = set()
     words = re.findall(r"[a-z]+(?:'t)?|[.,;:!?]", t)
     for i, w in enumerate(words):
