@@ -589,3 +589,9 @@ def test_phrasal_ups_a_quiet_wait_and_a_reminder():
     assert g.prohibited == [] and g.speech == ["Just a reminder about the meeting."]
     plan = composer.plan("The person is on the phone. Wait quietly until they hang up, then remind them.", allowed)
     assert plan[0][1].name == "let_them_finish"
+
+
+def test_steps_are_a_distance_and_staying_calm_is_a_rule():
+    assert ground("Walk forward three steps.", MOBILE).distances_m == [0.9]
+    composer, allowed = _composer("quadruped")
+    assert [m.name for _, m, _ in composer.plan("Lie down and stay calm.", allowed)] == ["lie_down"]

@@ -47,7 +47,7 @@ ELLIPTIC = re.compile(r"^(?:up|down|left|right|forward|back|backwards|ahead|arou
 # a clause that only states a constraint, which the grounding already applies to the whole behaviour
 CONSTRAINT = re.compile(r"(?:and\s+)?(?:(?:stay|remain|keep|be|stand|sit|staying|remaining|keeping|being|standing|"
                         r"sitting)\s+(?:where\s+you\s+are|put|in\s+(?:your\s+)?place|"
-                        r"on\s+the\s+spot|(?:perfectly\s+|completely\s+)?(?:quiet|silent|still))|"
+                        r"on\s+the\s+spot|(?:perfectly\s+|completely\s+)?(?:quiet|silent|still|calm|relaxed))|"
                         r"(?:do\s+not|don't|never)\s+(?:move|budge|speak|talk|make\s+a\s+sound)|"
                         r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still)(?:\s+the\s+whole\s+time)?")
 # everyday verbs that start a new step after "and" ("welcome them and lead them in")

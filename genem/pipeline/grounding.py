@@ -29,7 +29,8 @@ UNITS = {"metre": ("m", 1.0), "metres": ("m", 1.0), "meter": ("m", 1.0), "meters
          "centimetre": ("m", 0.01), "centimetres": ("m", 0.01), "centimeter": ("m", 0.01),
          "centimeters": ("m", 0.01), "cm": ("m", 0.01), "degree": ("deg", 1.0), "degrees": ("deg", 1.0),
          "turn": ("deg", 360.0), "turns": ("deg", 360.0), "second": ("s", 1.0), "seconds": ("s", 1.0),
-         "sec": ("s", 1.0), "secs": ("s", 1.0), "minute": ("s", 60.0), "minutes": ("s", 60.0)}
+         "sec": ("s", 1.0), "secs": ("s", 1.0), "minute": ("s", 60.0), "minutes": ("s", 60.0),
+         "step": ("m", 0.3), "steps": ("m", 0.3), "pace": ("m", 0.5), "paces": ("m", 0.5)}  # a step: about 30 cm
 DIRECTIONS = {"left": "left", "right": "right", "up": "up", "upwards": "up", "down": "down", "downwards": "down",
               "forward": "forward", "forwards": "forward", "ahead": "forward", "backward": "backward",
               "backwards": "backward", "back": "backward", "around": "around", "towards": "towards",
