@@ -98,6 +98,7 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\b(?:go|come|walk|drive|head|move|roll)\s+over(?:\s+there)?\b(?!\s+to\b)", "approach the person"),
            (r"\bcheer\s+(?:them|him|her|everyone|\w+)\s+up\b", "comfort encourage"),
            (r"\bhang(?:s)?\s+up\b", "finish talking"),
+           (r"\bnod\s+along\b", "listen and nod"),
            (r"\bback\s+up\b", "reverse drive backward"), (r"\bback\s+off\b", "back away"),
            (r"\b(?:get|getting|gets)\s+up\b", "wake up stand up"),
            (r"\blet\s+(?:them|him|her|the\s+\w+)\s+(?:cross|pass|go\s+by|go\s+past|through|go(?!\s+(?:of|first)\b))\b",
