@@ -595,3 +595,9 @@ def test_steps_are_a_distance_and_staying_calm_is_a_rule():
     assert ground("Walk forward three steps.", MOBILE).distances_m == [0.9]
     composer, allowed = _composer("quadruped")
     assert [m.name for _, m, _ in composer.plan("Lie down and stay calm.", allowed)] == ["lie_down"]
+
+
+def test_nodding_along_and_answering_their_question():
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("Someone is explaining something. Nod along, and answer when they ask you a question.", allowed)
+    assert [m.name for _, m, _ in plan] == ["listen_and_nod", "wait_for_question", "nod"]

@@ -264,6 +264,12 @@ class Composer:
             if not g.speech and said and re.match(r"(?:let\s+(?:them|him|her|everyone|the\s+\w+)\s+know|"
                                                   r"tell\s+(?:them|him|her|everyone|the\s+\w+))$", low):
                 g = g.model_copy(update={"speech": said})  # "... left their umbrella. Let them know": what they left
+            if RESPOND.match(low) and re.search(r"\b(?:when|once|after|if)\s+(?:they|he|she|the\s+\w+)\s+asks?\b", low) \
+                    and {"wait_for_question", "nod"} <= allowed:
+                # "answer when they ask you a question": wait for the question, then answer it (a nod says yes to
+                # any of them, words or not)
+                steps += [(clause, self._motif("wait_for_question"), Grounding()), (clause, self._motif("nod"), g)]
+                continue
             if RESPOND.match(low):  # "Someone waves at you. Respond without a sound.": what the norm calls for
                 reaction = self.react(instruction, allowed)
                 if reaction:
