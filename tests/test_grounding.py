@@ -601,3 +601,9 @@ def test_nodding_along_and_answering_their_question():
     composer, allowed = _composer("mobile")
     plan = composer.plan("Someone is explaining something. Nod along, and answer when they ask you a question.", allowed)
     assert [m.name for _, m, _ in plan] == ["listen_and_nod", "wait_for_question", "nod"]
+
+
+def test_a_bare_word_after_then_takes_the_verb_before():
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("Act surprised, then happy.", allowed)
+    assert [c for c, _, _ in plan] == ["Act surprised", "Act happy"]

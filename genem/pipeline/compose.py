@@ -243,7 +243,8 @@ class Composer:
                         merged = merged.model_copy(update={"speech": last_g.speech})
                     steps[-1] = (f"{last_clause}, {clause}", last_motif, merged)
                 continue
-            if (ELLIPTIC.match(low) or _COLOUR_ONLY.fullmatch(low)) and verb:  # "glow green, then yellow"
+            bare = len(low.split()) == 1 and low not in self._verbs  # "act surprised, then happy"
+            if (ELLIPTIC.match(low) or _COLOUR_ONLY.fullmatch(low) or bare) and verb:  # "glow green, then yellow"
                 clause = f"{verb} {clause}"
                 g = ground(clause, self.robot)
             elif clause.split() and not ELLIPTIC.match(low):
