@@ -607,3 +607,12 @@ def test_a_bare_word_after_then_takes_the_verb_before():
     composer, allowed = _composer("mobile")
     plan = composer.plan("Act surprised, then happy.", allowed)
     assert [c for c, _, _ in plan] == ["Act surprised", "Act happy"]
+
+
+@pytest.mark.parametrize("text, field, value", [
+    ("Turn 45° to the right.", "angles_deg", [45.0]),
+    ("Blink 3x in red.", "counts", [("blink", 3)]),
+    ("Back up twenty centimetres.", "directions", ["backward"]),
+])
+def test_signs_and_shorthands(text, field, value):
+    assert getattr(ground(text, MOBILE), field) == value

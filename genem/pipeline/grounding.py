@@ -37,7 +37,7 @@ DIRECTIONS = {"left": "left", "right": "right", "up": "up", "upwards": "up", "do
               "toward": "towards", "away": "away", "clockwise": "right", "counterclockwise": "left",
               "anticlockwise": "left"}
 # "up" after these is part of a phrasal verb ("light up", "cheer them up", "hang up"), not a direction
-UP_PARTICLE = {"light", "lights", "glow", "shine", "lit", "settle", "them", "him", "her", "it", "everyone", "hang",
+UP_PARTICLE = {"back", "light", "lights", "glow", "shine", "lit", "settle", "them", "him", "her", "it", "everyone", "hang",
                "hangs", "pick", "give", "show", "shows", "hurry", "speak", "line", "catch", "wake", "wakes", "get",
                "gets", "open", "opens", "set", "fill", "sum", "make", "cheer", "tidy", "clean"}
 # words that name a capability group after a negation ("without moving your head", "no lights")
@@ -342,6 +342,8 @@ def _prepare_numbers(text: str) -> str:
     """Rewrite what text2num misses, then let it turn number words into digits."""
     t = text.lower().replace("\u2019", "'")
     t = re.sub(r"\b(\w+)-(metres?|meters?|centimetres?|centimeters?|cm|degrees?|seconds?|minutes?)\b", r"\1 \2", t)
+    t = re.sub(r"(\d+(?:\.\d+)?)\s*(?:\u00b0|deg\b)", r"\1 degrees", t)  # "45°", "45 deg"
+    t = re.sub(r"\b(\d+)\s*[x\u00d7](?=\s|[.,;!?]|$)", r"\1 times", t)  # "3x", "4 ×"
     t = re.sub(r"\btwice\b", "2 times", t)
     t = re.sub(r"\bthrice\b", "3 times", t)
     t = re.sub(r"(?<!\bat\s)\bonce\b(?!\s+(?:they|the|you|he|she|it|a|an|everyone|someone|people|we|i)\b)",
