@@ -1,5 +1,5 @@
 def startle():
-    """Startle: react to a sudden surprise or fright (antennas shoot out, the head jerks back and up, then settles)."""
+    """Startle: jump at a sudden surprise or fright, surprised or scared (antennas shoot out, the head jerks back)."""
     set_antennas(left=0.9, right=0.9, duration=0.1)
     set_head_pose(pitch=-0.35, z=0.025, duration=0.15)
     wait(seconds=0.6)
