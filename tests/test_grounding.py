@@ -616,3 +616,8 @@ def test_a_bare_word_after_then_takes_the_verb_before():
 ])
 def test_signs_and_shorthands(text, field, value):
     assert getattr(ground(text, MOBILE), field) == value
+
+
+def test_driving_until_a_distance_from_someone_is_going_up_to_them():
+    source = _program("mobile", "Drive forward until you are one metre from the person.")
+    assert "approach_person_distance: float = 1.0" in source and "drive_forward" not in source

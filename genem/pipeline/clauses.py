@@ -68,6 +68,9 @@ LEAVING_NOW = re.compile(r"\b(?:walks?|heads?|goes|go|is\s+(?:walking|heading|go
 WHEN_THEY = re.compile(r"^(?:and\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+as|until)\s+(?:they|he|she|the\s+\w+)\s+"
                        r"(?:(?:have|has|had)\s+)?(?:(?P<ask>ask(?:s|ed)?)|finish(?:es|ed)?|(?:are|is)\s+(?:done|finished)|"
                        r"done|stop(?:s|ped)?\s+(?:talking|speaking|explaining))\b", re.IGNORECASE)
+# "drive forward until you are one metre from the person": going up to them, to that distance
+UNTIL_NEAR = re.compile(r"\b(?:until|till)\s+you(?:'re|\s+are)\s+(?:about\s+|only\s+)?\S+\s+\S+\s+(?:away\s+)?from\s+"
+                        r"(?:them|him|her|the\s+\w+)", re.IGNORECASE)
 # a clause that says the robot passes someone ("as you go past"): it gets past them first
 PASSING = re.compile(r"\b(?:as|when|while|once)\s+you\s+(?:(?:go|get|walk|drive|move|squeeze|head)\s+(?:past|by|through)|"
                      r"pass(?:\s+by)?)(?:\s+(?:them|him|her))?\b")
@@ -99,6 +102,7 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\bcheer\s+(?:them|him|her|everyone|\w+)\s+up\b", "comfort encourage"),
            (r"\bhang(?:s)?\s+up\b", "finish talking"),
            (r"\bnod\s+along\b", "listen and nod"),
+
            (r"\bback\s+up\b", "reverse drive backward"), (r"\bback\s+off\b", "back away"),
            (r"\b(?:get|getting|gets)\s+up\b", "wake up stand up"),
            (r"\blet\s+(?:them|him|her|the\s+\w+)\s+(?:cross|pass|go\s+by|go\s+past|through|go(?!\s+(?:of|first)\b))\b",

@@ -17,7 +17,7 @@ from functools import cache
 
 from genem.pipeline.clauses import (CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, NEGATED,
                                     LEAVING_NOW, ORDINAL, PASSING, PAUSE, PHRASAL, REPEAT_ALL, RESPOND, SAME_TIME, TALKING,
-                                    WAVES_AT_YOU, WHEN_THEY, clauses, imperative, unquoted)
+                                    UNTIL_NEAR, WAVES_AT_YOU, WHEN_THEY, clauses, imperative, unquoted)
 from genem.pipeline.grounding import REPORTED, Grounding, bind, ground, without_manner
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import COLORS, SOUNDS
@@ -291,6 +291,8 @@ class Composer:
                 steps.append((clause, light, g))
                 continue
             motif = self.pick(clause, pickable, g)
+            if UNTIL_NEAR.search(low) and "approach_person" in pickable:
+                motif = self._motif("approach_person")  # up to them, stopping at the stated distance
             if motif is not None:
                 if g.colours and light is not None and "light" not in g.prohibited and motif.name != light.name \
                         and not any(p.name == "color" for p in motif.params):
