@@ -621,3 +621,14 @@ def test_signs_and_shorthands(text, field, value):
 def test_driving_until_a_distance_from_someone_is_going_up_to_them():
     source = _program("mobile", "Drive forward until you are one metre from the person.")
     assert "approach_person_distance: float = 1.0" in source and "drive_forward" not in source
+
+
+@pytest.mark.parametrize("text, names", [
+    ("Before you turn around, beep twice.", ["beep", "turn"]),
+    ("After nodding, glow blue.", ["nod", "glow"]),
+    ("Glow red. After three seconds, turn it off.", ["glow", "hold_still", "lights_off"]),
+    ("After they leave, turn off your lights.", ["wait_until_leaving", "lights_off"]),
+])
+def test_opening_time_clauses_put_the_steps_in_order(text, names):
+    composer, allowed = _composer("mobile")
+    assert [m.name for _, m, _ in composer.plan(text, allowed)] == names

@@ -163,12 +163,35 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
         mine = re.match(r"(?:once|after|as\s+soon\s+as)\s+you(?:'ve|\s+have)?\s+", parts[0], re.IGNORECASE)
         if opening and mine and len(parts) > 1:  # "Once you have turned left, beep": the robot's own first step
             parts[0], opening = parts[0][mine.end():], False
+        gerund = re.match(r"(?:after|once)\s+(?P<verb>[a-z]+ing)\b", parts[0], re.IGNORECASE)
+        if opening and gerund and len(parts) > 1:  # "After nodding, glow blue": the nod first
+            parts[0] = _from_gerund(gerund.group("verb")) + parts[0][gerund.end():]
+            opening = False
+        later = re.match(r"before\s+you\s+", parts[0], re.IGNORECASE)
+        if opening and later and len(parts) > 1:  # "Before you turn around, beep twice": the beeps first
+            parts = parts[1:] + [parts[0][later.end():]]
+            opening = False
+        wait = re.match(r"(?:after|in)\s+(?P<time>(?:\d+(?:\.\d+)?|a|one|two|three|four|five|six|ten|a\s+few|a\s+couple\s+of)"
+                        r"\s+(?:more\s+)?(?:seconds?|minutes?))$", parts[0], re.IGNORECASE)
+        if opening and wait and len(parts) > 1:  # "After three seconds, turn it off": a wait, then the step
+            parts[0], opening = f"wait {wait.group('time')}", False
         acting = imperative(parts[1]) if opening and len(parts) > 1 else imperative(parts[0])
         # "let them know before they get too far away": a later part with a subject of its own describes
         out += [(re.sub(r"QUOTED(\d+)X", lambda m: protected[int(m.group(1))], p),
                  acting and not (opening and i == 0) and not (i > 0 and OTHER_SUBJECT.match(p.lower())))
                 for i, p in enumerate(parts)]
     return out
+
+
+def _from_gerund(word: str) -> str:
+    """'nodding' -> 'nod', 'waving' -> 'wave', 'turning' -> 'turn' (near enough for ranking motifs)."""
+    stem = word[:-3]
+    if len(stem) > 2 and stem[-1] == stem[-2] and stem[-1] not in "lsz":
+        return stem[:-1]
+    if stem.endswith(("v", "c", "z")) or (len(stem) > 2 and stem[-1] not in "aeiouwy" and stem[-2] in "aeiou"
+                                           and stem[-3] not in "aeiou" and stem[-1] in "kt"):
+        return stem + "e"
+    return stem
 
 
 def _short_heading(text: str) -> bool:

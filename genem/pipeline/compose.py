@@ -172,6 +172,9 @@ class Composer:
         for clause, acting in parts:
             on_words = WHEN_THEY.match(clause.strip())
             waiter = ("wait_for_question" if on_words and on_words.group("ask") else "let_them_finish") if on_words else ""
+            leaving = LEAVING.match(clause.strip().lower())
+            if leaving and leaving.end() >= len(clause.strip().rstrip(" ,.")) - 1:
+                waiter = "wait_until_leaving"  # "After they leave, turn off your lights": once they have set off
             if waiter and waiter in allowed and (acting or parts.index((clause, acting)) + 1 < len(parts)):
                 # "only when they ask whether you got it, nod": wait for their question, then the step
                 steps.append((clause, self._motif(waiter), Grounding()))
