@@ -632,3 +632,13 @@ def test_driving_until_a_distance_from_someone_is_going_up_to_them():
 def test_opening_time_clauses_put_the_steps_in_order(text, names):
     composer, allowed = _composer("mobile")
     assert [m.name for _, m, _ in composer.plan(text, allowed)] == names
+
+
+def test_quadruped_body_words():
+    composer, allowed = _composer("quadruped")
+
+    def names(text):
+        return [m.name for _, m, _ in composer.plan(text, allowed)]
+
+    assert names("Lower your body and crawl forward half a metre.") == ["crouch", "drive_forward"]
+    assert names("Raise your right paw and wave it twice.") == ["raise_front_leg", "wave_front_leg"]

@@ -55,7 +55,8 @@ IMPERATIVE_VERBS = frozenset("""lead guide escort follow come go show give offer
 wave nod wait stop move drive walk spin blink flash play beep glow face approach greet welcome thank apologise apologize
 bow shake sit stand lie raise lower point hold stay leave signal warn alert celebrate dance sigh pose watch listen
 pretend act express smile back reverse roll head return rotate glance tilt peek check thank congratulate wish
-cheer comfort reassure invite let answer reply respond acknowledge dim brighten switch change set""".split())
+cheer comfort reassure invite let answer reply respond acknowledge dim brighten switch change set crawl creep sneak
+tiptoe hop jump bounce wag lean crouch duck stretch wiggle""".split())
 # a clause that waits for the person to leave ("as they leave", "once she walks off")
 LEAVING = re.compile(r"\b(?:as|when|once|after|while)\s+(?:they|he|she|the\s+\w+)\s+(?:(?:is|are)\s+|(?:has|have)\s+)?"
                      r"(?:leav(?:e|es|ing)|left|go(?:es)?|going|gone|walk(?:s|ing|ed)?\s+(?:away|off)|head(?:s|ing)?\s+off|"
@@ -102,6 +103,7 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\bcheer\s+(?:them|him|her|everyone|\w+)\s+up\b", "comfort encourage"),
            (r"\bhang(?:s)?\s+up\b", "finish talking"),
            (r"\bnod\s+along\b", "listen and nod"),
+           (r"\b(?:lower|drop)\s+(?:your\s+)?body\b", "crouch low"),
 
            (r"\bback\s+up\b", "reverse drive backward"), (r"\bback\s+off\b", "back away"),
            (r"\b(?:get|getting|gets)\s+up\b", "wake up stand up"),

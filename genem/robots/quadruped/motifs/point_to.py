@@ -1,5 +1,5 @@
 def point_to(side: str = "left", degrees: float = 60.0, seconds: float = 1.5):
-    """Point the way: turn towards a direction and lift the paw on that side, to show where to go, then back.
+    """Point the way: turn to face a direction and point there with a front leg, to show where to go, then turn back.
 
     side: side
     degrees: 15..120 deg
