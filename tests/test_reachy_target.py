@@ -489,8 +489,12 @@ def _sigint(port: int, desc: RobotDescription) -> dict:
                              text=True)
     assert child.stdout is not None
     line = child.stdout.readline()  # the 16th sample is out: half a second into the behaviour
-    time.sleep(1.0)
-    before = T.frame_from_state(_get(port, "/api/state/full"))
+    deadline = time.monotonic() + 20.0  # until it is clearly away from rest (slower to start on a loaded machine)
+    while True:
+        before = T.frame_from_state(_get(port, "/api/state/full"))
+        if np.abs(_vec(before)).max() > 0.1 or time.monotonic() > deadline:
+            break
+        time.sleep(0.05)
     child.send_signal(signal.SIGINT)
     stdout, stderr = child.communicate(timeout=30)
     final = T.frame_from_state(_get(port, "/api/state/full"))
@@ -601,8 +605,12 @@ def _ns_cli(out: Path, program: str, run_dir: str) -> None:
         for line in child.stdout:
             if "connecting to Reachy Mini" in line:
                 break
-        time.sleep(2.0)
-        before = T.frame_from_state(_get(port, "/api/state/full"))
+        deadline = time.monotonic() + 30.0  # until it is nodding, away from rest (slower to start on a loaded machine)
+        while True:
+            before = T.frame_from_state(_get(port, "/api/state/full"))
+            if np.abs(_vec(before)).max() > 0.1 or time.monotonic() > deadline:
+                break
+            time.sleep(0.05)
         child.send_signal(signal.SIGINT)
         stdout, stderr = child.communicate(timeout=60)
         data["sigint"] = {"returncode": child.returncode, "stdout": stdout[-2000:], "stderr": stderr[-2000:],
