@@ -73,7 +73,10 @@ class Composer:
         own = [s for s in robot.skills if s.group != "perception"
                and not any(p.type == "person" and p.required for p in s.params)]
         self.motifs = [*motifs, *own]
-        group_of = {s.name: s.group for s in robot.skills}
+        self.by_name: dict[str, Skill] = {}
+        for m in self.motifs:  # a learned or built-in motif before a robot skill of the same name
+            self.by_name.setdefault(m.name, m)
+        self.group_of = group_of = {s.name: s.group for s in robot.skills}
         words = robot.group_words or {}
 
         def text(m: Skill) -> str:
@@ -163,19 +166,20 @@ class Composer:
         steps: list[tuple[str, Skill, Grounding]] = []
         verb = ""
         light = self._light_skill(allowed)
-        said = ground(instruction, self.robot).speech
+        whole = ground(instruction, self.robot)
+        said = whole.speech
         alongside = False
         parts = [(part, acting) for clause, acting in clauses(instruction)
                  for part in (self._and_verb.split(clause) if self._and_verb else [clause])]
         # an instruction that names nobody ("go another 50 cm") is not done to a person: no motif for one
         pickable = allowed if PERSON.search(unquoted(instruction)) else {a for a in allowed if not self._for_someone(a)}
-        for clause, acting in parts:
+        for k, (clause, acting) in enumerate(parts):
             on_words = WHEN_THEY.match(clause.strip())
             waiter = ("wait_for_question" if on_words and on_words.group("ask") else "let_them_finish") if on_words else ""
             leaving = LEAVING.match(clause.strip().lower())
             if leaving and leaving.end() >= len(clause.strip().rstrip(" ,.")) - 1:
                 waiter = "wait_until_leaving"  # "After they leave, turn off your lights": once they have set off
-            if waiter and waiter in allowed and (acting or parts.index((clause, acting)) + 1 < len(parts)):
+            if waiter and waiter in allowed and (acting or k + 1 < len(parts)):
                 # "only when they ask whether you got it, nod": wait for their question, then the step
                 steps.append((clause, self._motif(waiter), Grounding()))
                 continue
@@ -316,7 +320,7 @@ class Composer:
         if steps and all(m.name in ("wait_for_question", "let_them_finish") for _, m, _ in steps):
             steps = []  # only waiting: what to do after is the situation's
         steps = self._light_to_light_steps(steps, pickable) if steps else self.react(instruction, allowed)
-        if steps and ground(instruction, self.robot).unheard and "blink_light" in allowed and not any(
+        if steps and whole.unheard and "blink_light" in allowed and not any(
                 self._light_only(m) for _, m, _ in steps):
             # they cannot hear: whatever else the robot does, it first gives a signal they can see
             steps.insert(0, ("a signal they can see", self._motif("blink_light"), Grounding()))
@@ -367,22 +371,24 @@ class Composer:
         steps.append((clause, motif, g))
 
     def _motif(self, name: str) -> Skill:
-        return next(m for m in self.motifs if m.name == name)
+        return self.by_name[name]
 
     def _light_skill(self, allowed: set[str]) -> Skill | None:
         """The robot's own skill that lights its light in a colour (it does not wait)."""
         return next((s for s in self.robot.skills if s.group == "light" and s.name in allowed
                      and any(p.name == "color" for p in s.params) and not s.blocking), None)
 
+    def _uses_group(self, m: Skill, group: str) -> bool:
+        """The step is a skill of ``group`` or a motif that calls one."""
+        return m.group == group or any(self.group_of.get(u) == group for u in self.uses.get(m.name, set()))
+
     def _moves_gaze(self, m: Skill) -> bool:
-        groups = {s.name: s.group for s in self.robot.skills}
-        looking = "head" if "head" in groups.values() else "body"
-        return m.group == looking or any(groups.get(u) == looking for u in self.uses.get(m.name, set()))
+        return self._uses_group(m, "head" if "head" in self.group_of.values() else "body")
 
     def _for_someone(self, name: str) -> bool:
         """The motif moves the robot to or with a person (approach_person, follow_person): named so, or it turns or
         drives to them and its summary says it is for someone."""
-        m = next((m for m in self.motifs if m.name == name), None)
+        m = self.by_name.get(name)
         first = (m.doc or "").strip().splitlines()[0].lower() if m is not None and m.doc else ""
         sensing = {"face_person", "navigate_to_person"}  # it moves the base to or with them
         return "person" in name or (bool(self.uses.get(name, set()) & sensing) and bool(
@@ -394,8 +400,7 @@ class Composer:
             re.search(r"\b(?:listens?|questions?)\b", (step.doc or "").lower()))
 
     def _uses_light(self, step: Skill) -> bool:
-        groups = {s.name: s.group for s in self.robot.skills}
-        return step.group == "light" or any(groups.get(u) == "light" for u in self.uses.get(step.name, set()))
+        return self._uses_group(step, "light")
 
     def _light_to_light_steps(self, steps: list, pickable: set[str]) -> list:
         """"Get up, then glow a dim white": where the plan has light steps of its own, a step that says nothing of
@@ -412,11 +417,10 @@ class Composer:
 
     def _light_only(self, step: Skill) -> bool:
         """The step only changes the light (a light skill, or a motif that calls nothing else)."""
-        groups = {s.name: s.group for s in self.robot.skills}
         if step.group == "light":
             return True
         used = self.uses.get(step.name, set()) - {"wait"}
-        return bool(used) and all(groups.get(u) == "light" for u in used)
+        return bool(used) and all(self.group_of.get(u) == "light" for u in used)
 
     @staticmethod
     def _addresses_someone(steps, instruction: str = "") -> bool:
