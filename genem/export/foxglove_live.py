@@ -41,7 +41,8 @@ DEFAULT_PORT = 8766  # 8765 is `genem studio`'s default port (and Foxglove's own
 DEFAULT_WAIT_S = 120.0
 MAX_WAIT_S = 3600.0
 MAX_SPEED = 100.0
-SETTLE_S = 0.5  # after the first subscription, the time the Foxglove app takes to subscribe its other panels
+SETTLE_S = 0.5  # a viewer is done subscribing once this long has passed without a new subscription
+SETTLE_MAX_S = 5.0  # ... or this long after its first one
 REFRESH_S = 2.0  # the static scene is sent again this often (a viewer that cleared its scene gets it back)
 # messages queued per viewer before the server drops the oldest (the SDK's default is small: a viewer busy for
 # a moment, e.g. on a loaded machine while it subscribes, lost frames at the start of a run)
@@ -286,7 +287,13 @@ class LiveServer:
             return True
         if not self._listener.wait_for_subscription(timeout_s):
             return False
-        time.sleep(SETTLE_S)
+        # the viewer subscribes its channels one by one (slower on a loaded machine): start once no new
+        # subscription has come for SETTLE_S, so that no channel misses the first frames
+        deadline = time.monotonic() + SETTLE_MAX_S
+        while time.monotonic() < deadline:
+            self._listener.new_subscription.clear()
+            if not self._listener.new_subscription.wait(SETTLE_S):
+                break
         return True
 
     def play(self, traj: Trajectory, *, wait_s: float = DEFAULT_WAIT_S, speed: float = 1.0, hold: bool = False,
