@@ -24,15 +24,20 @@ def _norm(text: str) -> str:
     return " ".join(re.findall(r"[a-z0-9']+", text.lower()))
 
 
+ALL_DEV_PARTS = ("e_", "f_")  # parts E and F: written later, all dev
+
+
 def test_a_held_out_test_half_of_at_least_forty_cases():
-    """Parts A-D alternate dev and test; part E (``e_*``) is all dev, written later to improve the pipeline on,
-    so the test halves of A-D stay the held-out measure."""
+    """Parts A-D alternate dev and test; parts E (``e_*``) and F (``f_*``) are all dev, written later to improve
+    the pipeline on, so the test halves of A-D stay the held-out measure."""
     assert len(CASES) >= 40
     dev, test = generalize_cases("dev"), generalize_cases("test")
     assert len(test) >= 40
-    alternating = [c for c in CASES if not c.name.startswith("e_")]
+    alternating = [c for c in CASES if not c.name.startswith(ALL_DEV_PARTS)]
     assert abs(sum(c.split == "dev" for c in alternating) - sum(c.split == "test" for c in alternating)) <= 2
-    assert all(c.split == "dev" for c in CASES if c.name.startswith("e_"))
+    for prefix in ALL_DEV_PARTS:
+        part = [c for c in CASES if c.name.startswith(prefix)]
+        assert part and all(c.split == "dev" for c in part), prefix
     for robot in ("mobile", "quadruped"):
         assert len(generalize_cases(robot=robot)) >= 20
     assert {c.kind for c in dev} == {c.kind for c in test} == {"command", "social"}

@@ -1,0 +1,7 @@
+def f_yellow_then_purple_blinks_off():
+    """Purple blinks first, then yellow (wrong: the order is swapped)."""
+    set_leds(color="purple", pattern="blink", duration=2.0)
+    wait(seconds=2.0)
+    set_leds(color="yellow")
+    wait(seconds=2.0)
+    leds_off()
