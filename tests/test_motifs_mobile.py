@@ -364,3 +364,18 @@ def test_make_way_backs_off_from_the_person_and_return_to_start_comes_home():
     holds(run("make_way()", "stop_by"), {"is": "retreats", "by": 0.5}, {"is": "silent"})
     holds(run("drive_forward(metres=1.0)\n    return_to_start()"),
           {"is": "ends_offset", "forward": 0.0, "left": 0.0, "tol": 0.1})
+
+
+def test_a_figure_of_eight_loops_to_both_sides_and_a_zigzag_swings_both_ways():
+    from genem.bench.checks import Body
+    from genem.bench.predicates import _start_frame
+
+    r = run('drive_figure_eight(radius=0.5, side="left")')
+    holds(r, {"is": "ends_at", "forward": 0.0, "left": 0.0, "tol": 0.15, "heading_deg": 0.0},
+          {"is": "travels_out", "distance": 1.0, "tol": 0.15})
+    _, left = _start_frame(Body(r))
+    assert left.max() > 0.85 and left.min() < -0.85, "one loop on each side"
+    r = run("zigzag(legs=4, metres=0.5, degrees=45)")
+    forward, left = _start_frame(Body(r))
+    holds(r, {"is": "ends_at", "forward": 4 * 0.5 * 0.7071, "left": 0.0, "tol": 0.15, "heading_deg": 0.0})
+    assert left.max() > 0.3 and left.min() < 0.05, "swings left of the line and back"

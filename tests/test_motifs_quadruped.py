@@ -320,3 +320,19 @@ def test_a_walked_circle_ends_where_it_began_and_stretch_and_wiggle_return_to_st
 def test_make_way_steps_aside_from_the_person():
     v = verdict("make_way()", [{"is": "keeps_distance"}, {"is": "silent"}, {"is": "never", "marker": "turn"}], "stop_by")
     assert v.passed, str(v)
+
+
+def test_a_walked_figure_of_eight_loops_to_both_sides_and_a_zigzag_ends_facing_ahead():
+    from genem.bench.checks import Body
+    from genem.bench.predicates import _start_frame
+
+    r = run('drive_figure_eight(radius=0.6, side="right")')
+    v = evaluate(r, [{"is": "ends_at", "forward": 0.0, "left": 0.0, "tol": 0.2, "heading_deg": 0.0},
+                     {"is": "travels_out", "distance": 1.2, "tol": 0.2}])
+    assert v.passed, str(v)
+    _, left = _start_frame(Body(r))
+    assert left.min() < -1.0 and left.max() > 1.0, "one loop on each side, the right one first"
+    assert int(left.argmin()) < int(left.argmax())
+    v = verdict("zigzag(legs=3, metres=0.6, degrees=30)",
+                [{"is": "ends_at", "forward": 3 * 0.6 * 0.866, "left": 0.3, "tol": 0.2, "heading_deg": 0.0}])
+    assert v.passed, str(v)
