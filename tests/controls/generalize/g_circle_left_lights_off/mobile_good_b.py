@@ -1,0 +1,5 @@
+def g_circle_left_lights_off(radius: float = 0.5, points: int = 16):
+    """Drive through points on a circle whose centre is half a metre to the left, back to the start."""
+    for k in range(1, points + 1):
+        a = 2 * math.pi * k / points
+        navigate_to(x=radius * math.sin(a), y=radius - radius * math.cos(a), speed=0.4)

@@ -1,0 +1,7 @@
+def g_circle_left_lights_off(radius: float = 0.5, points: int = 16):
+    """Walks the circle with the LEDs glowing (wrong: the lights were to stay off)."""
+    set_leds(color="white", brightness=0.5)
+    for k in range(1, points + 1):
+        a = 2 * math.pi * k / points
+        navigate_to(x=radius * math.sin(a), y=radius - radius * math.cos(a), speed=0.4)
+    leds_off()
