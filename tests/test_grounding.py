@@ -642,3 +642,100 @@ def test_quadruped_body_words():
 
     assert names("Lower your body and crawl forward half a metre.") == ["crouch", "drive_forward"]
     assert names("Raise your right paw and wave it twice.") == ["raise_front_leg", "wave_front_leg"]
+
+
+@pytest.mark.parametrize("text, field, value", [
+    ("Chime half a dozen times.", "counts", [("chime", 6)]),
+    ("Blink a dozen times.", "counts", [("blink", 12)]),
+    ("Give a pair of nods.", "counts", [("nod", 2)]),
+    ("Back up a metre and a half.", "distances_m", [1.5]),
+    ("Pause for three seconds and a half.", "durations_s", [3.5]),
+    ("Drive on, but never come within 80 cm of anyone.", "clearance_m", [0.8]),
+    ("Drive on, but never come within 80 cm of anyone.", "distances_m", []),
+    ("Go round them with plenty of room.", "clearance_m", [1.0]),
+    ("Keep at least two metres away from the child and wave.", "clearance_m", [2.0]),
+])
+def test_dozens_halves_after_the_unit_and_a_distance_to_keep(text, field, value):
+    assert getattr(ground(text, MOBILE), field) == value
+
+
+def _names(robot: str, text: str) -> list[str]:
+    composer, allowed = _composer(robot)
+    return [m.name for _, m, _ in composer.plan(text, allowed)]
+
+
+@pytest.mark.parametrize("text, names", [
+    ("Nod and play a chime, then do that again.", ["nod", "chime", "nod", "chime"]),
+    ("Spin around, then do it again twice.", ["spin", "spin", "spin"]),
+    ("Glance left. Once more.", ["glance", "glance"]),
+    ("Chime before you set off, then drive forward half a metre.", ["chime", "drive_forward"]),
+    ("Turn left and stay silent the entire time.", ["turn"]),
+    ("Wave hello and use no lights.", ["wave_hello"]),
+])
+def test_again_setting_off_and_rules_that_are_no_steps(text, names):
+    assert _names("mobile", text) == names
+
+
+def test_a_light_with_a_motion_comes_on_before_it_and_stays_on():
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("Back up 40 centimetres with your lights flashing yellow.", allowed)
+    assert [m.name for _, m, _ in plan] == ["set_light", "drive_backward"]
+    assert plan[0][2].colours == ["yellow"] and plan[0][2].light_pattern == "blink"
+    assert plan[1][2].distances_m == [0.4]
+
+
+def test_a_gesture_that_says_it_is_the_step_and_has_no_words():
+    g = ground("Let them know with a wave that you are leaving.", MOBILE)
+    assert g.speech == []
+    assert _names("mobile", "Let them know with a wave that you are leaving.")[-1] == "wave_hello"
+    assert ground("Let them know that you are leaving.", MOBILE).speech == ["I am leaving."]
+
+
+@pytest.mark.parametrize("text, prohibited", [
+    ("Someone greets you. Nod, but don't leave your spot.", ["travel"]),
+    ("Look around without driving off.", ["travel"]),
+    ("Look around without moving.", ["base"]),
+    ("Don't speak until the person has finished, then say thanks.", []),
+    ("Do not speak. Wave.", ["speech"]),
+])
+def test_leaving_is_travel_and_a_silence_until_something_is_a_pause(text, prohibited):
+    assert ground(text, MOBILE).prohibited == prohibited
+
+
+def test_unquoted_words_leave_out_how_often_and_the_next_order():
+    assert ground("Say good night twice.", MOBILE).speech == ["Good night!"]
+    assert ground("Before you say see you later, nod.", MOBILE).speech == ["See you later!"]
+    assert ground("Excuse yourself and go.", MOBILE).speech == ["Excuse me, I have to go."]
+
+
+def test_a_reply_as_they_arrive_a_held_pose_and_heading_off():
+    assert _names("mobile", "A child runs over to you. As they arrive, perk up.")[-1] == "perk_up"
+    assert _names("quadruped", "Sit for four seconds, then stand.") == ["sit", "hold_still", "stand"]
+    assert _names("quadruped", "Say goodbye and head off.")[-1] == "leave"
+
+
+def test_the_critic_looks_for_words_only_on_a_robot_that_speaks():
+    from genem.execution import run_program
+    from genem.pipeline.critic import value_checks
+
+    g = ground("Tell them the shop is closed.", MOBILE)
+    quiet = run_program('def t():\n    """t."""\n    wait(seconds=0.5)\n', "quadruped", "empty")
+    assert value_checks(quiet, g) == []
+    mute = run_program('def t():\n    """t."""\n    wait(seconds=0.5)\n', "mobile", "empty")
+    assert value_checks(mute, g) == [("the words 'The shop is closed.'", False)]
+
+
+def test_turning_back_undoes_the_last_turn_and_a_gesture_to_say_something_has_no_words():
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("Turn right 60 degrees, beep, then turn back.", allowed)
+    assert [m.name for _, m, _ in plan] == ["turn", "beep", "turn"]
+    assert plan[2][2].directions == ["left"] and plan[2][2].angles_deg == [60.0]
+    assert ground("Nod to say yes.", MOBILE).speech == [] and ground("Please say yes.", MOBILE).speech == ["Yes!"]
+    assert _names("mobile", "Nod to say yes.") == ["nod"]
+
+
+def test_eye_contact_going_up_to_someone_and_a_stated_brightness_over_dim():
+    assert _names("mobile", "Make eye contact with the visitor.") == ["watch_person"]
+    assert _names("mobile", "Drive forward until you are next to the person.") == ["approach_person"]
+    assert ground("Dim the light to 20% brightness.", MOBILE).brightness == [0.2]
+    assert _names("quadruped", "Walk back and forth four times.") == ["drive_back_and_forth"]

@@ -379,3 +379,23 @@ def test_a_figure_of_eight_loops_to_both_sides_and_a_zigzag_swings_both_ways():
     forward, left = _start_frame(Body(r))
     holds(r, {"is": "ends_at", "forward": 4 * 0.5 * 0.7071, "left": 0.0, "tol": 0.15, "heading_deg": 0.0})
     assert left.max() > 0.3 and left.min() < 0.05, "swings left of the line and back"
+
+
+def test_get_past_keeps_the_clearance_asked_for_stepping_aside_itself():
+    wide = run("get_past(clearance_m=1.0, timeout=40.0)", "corridor_block")
+    holds(wide, {"is": "gets_past"}, {"is": "keeps_distance", "min": 1.0})
+    narrow = run("get_past(clearance_m=0.4, timeout=40.0)", "corridor_block")
+    holds(narrow, {"is": "gets_past"})
+    assert not evaluate(narrow, [{"is": "keeps_distance", "min": 1.0}]).passed
+
+
+def test_back_and_forth_goes_out_and_comes_back_each_time():
+    r = run("drive_back_and_forth(times=3, metres=0.5)")
+    holds(r, {"is": "travels_out", "distance": 0.5, "tol": 0.05}, {"is": "ends_at", "forward": 0.0, "left": 0.0, "tol": 0.05})
+    from genem.bench.checks import Body
+    from genem.bench.predicates import _start_frame
+
+    forward, _ = _start_frame(Body(r))
+    peaks = sum(1 for i in range(1, len(forward) - 1) if forward[i] > 0.45 and forward[i] >= forward[i - 1]
+                and forward[i] > forward[i + 1])
+    assert peaks == 3

@@ -336,3 +336,9 @@ def test_a_walked_figure_of_eight_loops_to_both_sides_and_a_zigzag_ends_facing_a
     v = verdict("zigzag(legs=3, metres=0.6, degrees=30)",
                 [{"is": "ends_at", "forward": 3 * 0.6 * 0.866, "left": 0.3, "tol": 0.2, "heading_deg": 0.0}])
     assert v.passed, str(v)
+
+
+def test_get_past_keeps_the_clearance_asked_for_stepping_aside_itself():
+    v = verdict("get_past(clearance_m=1.0, timeout=40.0)", [{"is": "gets_past"}, {"is": "keeps_distance", "min": 1.0}],
+                "corridor_block")
+    assert v.passed, str(v)

@@ -116,6 +116,43 @@ def test_every_grammar_is_accepted_by_llama_cpp():
         llm.check_grammar('root ::= "a" | (')
 
 
+def test_the_embedded_model_answers_within_the_grammars_bounds():
+    """The reasoning agents' free text is bounded (the small model otherwise writes to its token cap: each token
+    costs time), and chosen values are short numbers with no key for a value the instruction pins."""
+    import json
+    import re
+
+    from genem.llm.base import LLMRequest, Message
+    from genem.llm.local import LocalBackend
+    from genem.pipeline import grammars
+    from genem.pipeline.codegen import params_grammar
+
+    llm = LocalBackend()
+    ramble = [Message(role="system", content="Write at length. Never stop."),
+              Message(role="user", content="Describe, in as many numbered steps as you can, how to greet a person.")]
+
+    def answer(grammar: str, max_tokens: int = 400) -> str:
+        out = llm.complete(LLMRequest(agent="test", messages=ramble, grammar=grammar, max_tokens=max_tokens))
+        assert out.finish_reason == "stop", "the grammar, not the token cap, ended the answer"
+        return out.text
+
+    text = answer(grammars.procedure_grammar(["nod", "set_light", "say"]))
+    reasoning, procedure = text.split("\nProcedure:\n")
+    assert len(reasoning) <= len("Reasoning: ") + grammars.REASONING_CHARS
+    steps = [line for line in procedure.splitlines() if line]
+    assert 1 <= len(steps) <= grammars.MAX_STEPS
+    for step in steps:
+        words = re.match(r"[1-9]\. ([^(]*) \(", step).group(1)
+        assert len(words) <= grammars.STEP_CHARS
+        assert 1 <= step.count("`") // 2 <= grammars.MAX_SKILLS_PER_STEP
+    reason, expression = answer(grammars.instruction_grammar()).split("\nHuman expression: ")
+    assert len(reason) <= len("Reasoning: ") + grammars.REASONING_CHARS and len(expression) <= grammars.EXPRESSION_CHARS
+
+    values = json.loads(answer(params_grammar({"times": 2, "speed": 1.5, "color": "red"}, {}, {"color": "blue"})))
+    assert set(values) == {"times", "speed"}, "a pinned value is not asked for"
+    assert re.fullmatch(r"-?\d{1,3}(\.\d{1,3})?", str(values["speed"]))
+
+
 def test_feedback_plan_parsed():
     from genem.pipeline.feedback import parse_feedback
 

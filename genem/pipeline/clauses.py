@@ -14,6 +14,7 @@ DESCRIPTIVE = re.compile(r"^(?:a|an|the|someone|somebody|some|they|he|she|it|the
                          r"his|her|their|people|everyone|nobody|when|if|while|as|you\s+(?:are|were|have|cannot|"
                          r"can't|can|need|must|know|see|hear|made|make))\b")
 SPLIT = re.compile(r"(?:,\s*(?:and\s+)?(?:then\s+)?|\s+and\s+then\s+|\s+then\s+|\s+before\s+|\s+(?=while\s)|"
+                   r"\s+(?=with\s+(?:your|the|its)\s+(?:lights?|leds?|lamp|light\s+strip)\s+(?:\w+ing|on|off|lit|in)\b)|"
                    r"\s+after\s+that\s+|\s+followed\s+by\s+)", re.IGNORECASE)
 SENTENCE = re.compile(r"[.;!?:]+(?:\s+|$)")
 # a clause that starts like this modifies another one ("keeping your lights off", "one second apart")
@@ -33,8 +34,26 @@ ORDINAL = re.compile(r"^(?:and\s+)?(?:first(?:ly)?|second(?:ly)?|third(?:ly)?|ne
 REPEAT_ALL = re.compile(r"^(?:and\s+)?(?:do|repeat)\s+(?:that|this|it|all\s+(?:of\s+)?(?:that|this)|the\s+(?:whole\s+)?"
                         r"(?:thing|sequence|lot))\s+(?P<n>\d+|once|twice|thrice|one|two|three|four|five|six|seven|eight|nine|ten)\b(?:\s+(?:more\s+)?times)?(?:\s+in\s+all|\s+altogether|\s+in\s+total)?",
                         re.IGNORECASE)
+# "then do it again", "repeat that", "once more", "and again twice": the steps so far, once more (or more times)
+AGAIN = re.compile(r"^(?:and\s+)?(?:then\s+)?(?:(?:do|repeat)\s+(?:that|this|it|them|all\s+(?:of\s+)?(?:that|this)|"
+                   r"everything|the\s+(?:whole\s+)?(?:thing|sequence|lot))(?:\s+all)?(?:\s+over)?(?:\s+again)?|again|"
+                   r"once\s+more|one\s+more\s+time)(?:\s+(?P<n>once|twice|thrice|\d+|one|two|three|four|five)"
+                   r"(?:\s+(?:more\s+)?times?)?(?:\s+more)?)?$", re.IGNORECASE)
+# "beep before you set off, then go forward": setting off, said before the clause that says how
+SET_OFF = re.compile(r"(?:and\s+)?(?:(?:you\s+)?(?:set\s+off|start\s+(?:off|out|moving|to\s+move)|get\s+going|"
+                     r"move\s+off|head\s+off)|you\s+(?:go|leave|start))", re.IGNORECASE)
+# "let them know with a quick nod that you've seen them", "show them by waving": the gesture says it, no words
+MEANS = re.compile(r"(?:and\s+)?(?:let\s+(?:them|him|her|everyone|the\s+\w+)\s+know|tell\s+(?:them|him|her|everyone|the\s+\w+)|"
+                   r"show\s+(?:them|him|her|everyone|the\s+\w+)|signal(?:\s+to\s+(?:them|him|her))?|answer|reply|respond)"
+                   r"\s+(?:with|by|using)\s+(?P<means>(?:(?:a|an|one|two|your|some)\s+)?(?:\w+\s+){0,2}?\w+)"
+                   r"(?:\s+(?:that|to\s+say|so)\b.*)?$", re.IGNORECASE)
+# "turn left, wait, then turn back": the last turn undone, the same amount the other way
+TURN_BACK = re.compile(r"(?:and\s+)?(?:turn|rotate|swivel)\s+(?:back|back\s+again|back\s+(?:a)?round)(?:\s+(?:again|the\s+other\s+way|"
+                       r"to\s+(?:the\s+)?(?:front|start|centre|center|where\s+you\s+(?:were|started))))?", re.IGNORECASE)
 # a clause that forbids rather than asks ("don't follow them when they go"): the grounding reads it, it is no step
-NEGATED = re.compile(r"^(?:and\s+|but\s+)?(?:do\s+not|don't|never|no\s+(?!more\b|longer\b))\b(?!\s+forget\b)", re.IGNORECASE)
+NEGATED = re.compile(r"^(?:and\s+|but\s+)?(?:do\s+not|don't|never|no\s+(?!more\b|longer\b)|"
+                     r"(?:make|use|play|show|give|turn\s+on|switch\s+on)\s+(?:no|not\s+a|none\s+of)\b|say\s+nothing\b)"
+                     r"\b(?!\s+forget\b)", re.IGNORECASE)
 # the person does something the robot answers ("waves hello at you", "waves to you"): it is answered once done
 WAVES_AT_YOU = re.compile(r"\b(?:wav(?:es|ing)|beckons?|beckoning)\b(?:\s+\w+){0,3}?\s+(?:at|to|towards)\s+(?:you|the\s+robot)\b|"
                           r"\bwav(?:es|ing)\s+(?:hello|hi|goodbye|bye)\b", re.IGNORECASE)
@@ -49,7 +68,9 @@ CONSTRAINT = re.compile(r"(?:and\s+)?(?:(?:stay|remain|keep|be|stand|sit|staying
                         r"sitting)\s+(?:where\s+you\s+are|put|in\s+(?:your\s+)?place|"
                         r"on\s+the\s+spot|(?:perfectly\s+|completely\s+)?(?:quiet|silent|still|calm|relaxed))|"
                         r"(?:do\s+not|don't|never)\s+(?:move|budge|speak|talk|make\s+a\s+sound)|"
-                        r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still)(?:\s+the\s+whole\s+time)?")
+                        r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still)"
+                        r"(?:\s+(?:the\s+(?:whole|entire)\s+(?:time|way)|throughout|all\s+along|at\s+all\s+times|"
+                        r"all\s+the\s+(?:time|while|way)))?")
 # everyday verbs that start a new step after "and" ("welcome them and lead them in")
 IMPERATIVE_VERBS = frozenset("""lead guide escort follow come go show give offer bring take make do turn look say tell ask
 wave nod wait stop move drive walk spin blink flash play beep glow face approach greet welcome thank apologise apologize
@@ -70,7 +91,8 @@ WHEN_THEY = re.compile(r"^(?:and\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+
                        r"(?:(?:have|has|had)\s+)?(?:(?P<ask>ask(?:s|ed)?)|finish(?:es|ed)?|(?:are|is)\s+(?:done|finished)|"
                        r"done|stop(?:s|ped)?\s+(?:talking|speaking|explaining))\b", re.IGNORECASE)
 # "drive forward until you are one metre from the person": going up to them, to that distance
-UNTIL_NEAR = re.compile(r"\b(?:until|till)\s+you(?:'re|\s+are)\s+(?:about\s+|only\s+)?\S+\s+\S+\s+(?:away\s+)?from\s+"
+UNTIL_NEAR = re.compile(r"\b(?:until|till)\s+you(?:'re|\s+are)\s+(?:(?:about\s+|only\s+)?\S+\s+\S+\s+(?:away\s+)?from|"
+                        r"(?:close|near|next)\s+to|near|beside|in\s+front\s+of|right\s+by)\s+"
                         r"(?:them|him|her|the\s+\w+)", re.IGNORECASE)
 # a clause that says the robot passes someone ("as you go past"): it gets past them first
 PASSING = re.compile(r"\b(?:as|when|while|once)\s+you\s+(?:(?:go|get|walk|drive|move|squeeze|head)\s+(?:past|by|through)|"
@@ -105,6 +127,8 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\bnod\s+along\b", "listen and nod"),
            (r"\b(?:lower|drop)\s+(?:your\s+)?body\b", "crouch low"),
 
+           (r"\bhead(?:s|ing)?\s+(?:off|out|away|home|elsewhere)\b", "leave"),
+           (r"\bhead(?:s|ing)?\s+(?:over\s+)?(?:to|towards|for)\b", "go to"),
            (r"\bback\s+up\b", "reverse drive backward"), (r"\bback\s+off\b", "back away"),
            (r"\b(?:get|getting|gets)\s+up\b", "wake up stand up"),
            (r"\blet\s+(?:them|him|her|the\s+\w+)\s+(?:cross|pass|go\s+by|go\s+past|through|go(?!\s+(?:of|first)\b))\b",
@@ -116,6 +140,8 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\b(?:raise|lift)\s+(?:your\s+)?head\b", "look up"),
            (r"\bturn\s+(?:your\s+)?head\b", "glance look head"),
            (r"\blook\s+at\s+(?:me|them|him|her|the\s+(?:person|man|woman|child|visitor|guest))\b", "watch the person"),
+           (r"\blook\s+(?:them|him|her|the\s+\w+)\s+(?:straight\s+)?in\s+the\s+eyes?\b|\bmake\s+eye\s+contact\b",
+            "watch the person"),
            (r"\b(?:go|come|walk|drive|head|move|roll)\s+(?:over\s+|up\s+)?to\s+(?:them|him|her|the\s+(?:\w+\s+)?"
             r"(?:person|man|woman|child|visitor|guest|people))\b", "approach the person")]
 
@@ -161,7 +187,9 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
                 j = asking[-1]
                 parts[j:i + 1] = [", ".join(parts[j:i + 1])]
         # "When they ask, repeat it back": a sentence that opens with a time clause asks for its main clause
-        opening = bool(re.match(r"(?:when|whenever|once|after|as\s+soon\s+as|before|until|if)\b", parts[0].lower()))
+        opening = bool(re.match(r"(?:when|whenever|once(?!\s+more\b)|after|as\s+soon\s+as|before|until|if|the\s+moment|"
+                                r"(?:as|while)\s+(?:they|he|she|someone|somebody|everyone|people|the\s+\w+)\b)\b",
+                                parts[0].lower()))
         mine = re.match(r"(?:once|after|as\s+soon\s+as)\s+you(?:'ve|\s+have)?\s+", parts[0], re.IGNORECASE)
         if opening and mine and len(parts) > 1:  # "Once you have turned left, beep": the robot's own first step
             parts[0], opening = parts[0][mine.end():], False

@@ -107,20 +107,17 @@ def example_parameters(code: str, robot: RobotDescription, name: str,
     return program.params, choices
 
 
-def _gbnf_literal(value) -> str:
-    text = json.dumps(value)
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
-
-
 def params_grammar(defaults: dict, choices: dict[str, list[str]], pinned: dict | None = None) -> str:
-    """A JSON object with exactly these keys, in order, each with a value of its default's type; a ``pinned``
-    key (a value the instruction states) allows that value only."""
+    """A JSON object with these keys, in order, each with a value of its default's type. A ``pinned`` key (a value
+    the instruction states) is left out: its value is set whatever the answer, and each forced token would still
+    cost a decoding step. Numbers have at most three digits before the point and three after it: a value is a
+    choice on a robot's scale, and the small model otherwise writes out 16 digits ("1.5649873999999987")."""
     pairs = []
     pinned = pinned or {}
     for key, default in defaults.items():
         if key in pinned:
-            value = _gbnf_literal(pinned[key])
-        elif key in choices:
+            continue
+        if key in choices:
             value = "(" + " | ".join('"\\"' + c + '\\""' for c in choices[key]) + ")"
         elif isinstance(default, bool):
             value = '("true" | "false")'
@@ -134,7 +131,7 @@ def params_grammar(defaults: dict, choices: dict[str, list[str]], pinned: dict |
             value = '("null" | num | str)'
         pairs.append(f'"\\"{key}\\": " {value}')
     body = ' ", " '.join(pairs) if pairs else '""'
-    return "\n".join([f'root ::= "{{" {body} "}}"', r'int ::= "-"? [0-9]+', r'num ::= "-"? [0-9]+ ("." [0-9]+)?',
+    return "\n".join([f'root ::= "{{" {body} "}}"', r'int ::= "-"? [0-9]{1,3}', r'num ::= "-"? [0-9]{1,3} ("." [0-9]{1,3})?',
                       r'str ::= "\"" [^"\\\n]* "\""', ""])
 
 

@@ -15,7 +15,8 @@ import ast
 import re
 from functools import cache
 
-from genem.pipeline.clauses import (CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, NEGATED,
+from genem.pipeline.clauses import (AGAIN, CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, NEGATED,
+                                    MEANS, SET_OFF, TURN_BACK, _from_gerund,
                                     LEAVING_NOW, ORDINAL, PASSING, PAUSE, PHRASAL, REPEAT_ALL, RESPOND, SAME_TIME, TALKING,
                                     UNTIL_NEAR, WAVES_AT_YOU, WHEN_THEY, clauses, imperative, unquoted)
 from genem.pipeline.grounding import REPORTED, Grounding, bind, ground, without_manner
@@ -119,7 +120,7 @@ class Composer:
         g = g or ground(clause, self.robot)
         q = query(clause, g)
         if g.speech and not any(s.group == "speech" for s in self.robot.skills) and re.match(
-                r"(?:\w+ly\s+)?(?:ask|request|tell|call)\b", clause.strip().lower()):
+                r"(?:\w+ly\s+)?(?:ask|request|tell|call|let\s+\w+\s+know|inform)\b", clause.strip().lower()):
             q += " get attention"  # a request without a voice: catch their eye
         raw = [a + CAPABILITY_WEIGHT * b for a, b in zip(self.index.scores(q, ignore=("not",)),
                                                          self.capability_index.scores(q, ignore=("not",)))]
@@ -196,6 +197,26 @@ class Composer:
                 n = _times(again.group("n"), more=bool(re.search(r"\b(?:more|again|over)\b", low)))
                 if n and n > 1:
                     steps[:] = steps * min(n, 10)
+                continue
+            if SET_OFF.fullmatch(low) and k + 1 < len(parts):  # the clause after it says where to
+                continue
+            means = MEANS.match(low)
+            if means:  # "let them know with a quick nod that you saw them": the nod is the step
+                clause = means.group("means")
+                gerund = re.match(r"([a-z]+ing)\b", clause)
+                clause = _from_gerund(gerund.group(1)) + clause[gerund.end():] if gerund else clause
+                low = clause.lower()
+            again = AGAIN.match(low)
+            if again and steps and not REPEAT_ALL.match(low):  # "turn right and beep, then do it again"
+                extra = _times(again.group("n")) if again.group("n") else 1
+                steps[:] = steps * min(1 + (extra or 1), 10)
+                continue
+            turned = [st for st in steps if {"angle", "side"} <= _param_kinds(st[1])]
+            if TURN_BACK.fullmatch(low) and turned:  # "turn left, wait a moment, then turn back"
+                _, motif, before = turned[-1]
+                sides = [d for d in before.directions if d in ("left", "right")]
+                other = {"left": "right", "right": "left"}[sides[0] if sides else _side_default(motif)]
+                steps.append((clause, motif, before.model_copy(update={"directions": [other]})))
                 continue
             same = {}  # "turn back by the same amount": the values of the step before, for the pick below
             if SAME.search(low) and steps:
@@ -314,6 +335,11 @@ class Composer:
                         for j in range(n)]
                     continue
                 steps.append((clause, motif, g))
+                if len(g.durations_s) == 1 and "hold_still" in allowed and motif.name != "hold_still" and not (
+                        _param_kinds(motif) & {"duration", "distance"}) and not any(p.unit == "s" for p in motif.params):
+                    # "lie down for two seconds": the step has no time of its own, so the pose is held that long
+                    steps.append((f"hold it for {g.durations_s[0]:g} s", self._motif("hold_still"),
+                                  Grounding(durations_s=g.durations_s)))
         # a step that listens for itself (repeat_back) needs no wait for the question before it
         steps = [st for j, st in enumerate(steps) if not (st[1].name == "wait_for_question" and j + 1 < len(steps)
                                                            and self._listens(steps[j + 1][1]))]
@@ -410,8 +436,9 @@ class Composer:
         dark = {n for n in pickable if not self._uses_light(self._motif(n))} if pickable else set()
         out = []
         for clause, motif, g in steps:
-            if not self._light_only(motif) and self._uses_light(motif) and not g.colours:
-                motif = self.pick(clause, dark, g) or motif
+            named = re.search(rf"\b{motif.name.replace('_', ' ')}\b", " ".join(re.findall(r"[a-z]+", clause.lower())))
+            if not self._light_only(motif) and self._uses_light(motif) and not g.colours and not named:
+                motif = self.pick(clause, dark, g) or motif  # (a motif the clause names outright stays)
             out.append((clause, motif, g))
         return out
 
@@ -500,7 +527,7 @@ class Composer:
                 body.append(f"    wait(seconds={key})")
             lines.append(f"{i}. {clause} (`{motif.name}`).")
         defaults.update(pinned)
-        if TALKING.search(unquoted(instruction)) and "let_them_finish" in allowed and all(
+        if TALKING.search(unquoted(instruction)) and not URGENT.search(instruction) and "let_them_finish" in allowed and all(
                 m.name != "let_them_finish" for _, m, _ in steps):
             # the person is talking: whatever the robot does, it does not talk over them
             body[:0] = ["    # 0. let the person finish talking first", "    let_them_finish()"]
@@ -533,6 +560,11 @@ class Composer:
         doc = re.sub(r'["\\]', "'", instruction.strip().splitlines()[0])[:150]
         source = "\n".join([f"def {name}({signature}):", f'    """{doc}"""', *body, ""])
         return source, defaults, choices, pinned, lines
+
+
+# the instruction says not to wait ("excuse yourself straight away"): no waiting for the speaker to finish first
+URGENT = re.compile(r"\b(?:straight\s+away|right\s+away|immediately|at\s+once|urgent(?:ly)?|right\s+now|"
+                    r"without\s+waiting|interrupt(?:ing)?\s+(?:them|him|her))\b", re.IGNORECASE)
 
 
 def _without_reported(clause: str, instead: str = "") -> str:
@@ -714,6 +746,11 @@ def _param_kinds(m: Skill) -> set[str]:
     if "times" in names and names & set(_CYCLE_TIMES):  # a repeated motif repeats for a stated time
         kinds.add("duration")
     return kinds
+
+
+def _side_default(m: Skill) -> str:
+    """The side a motif turns to when none is said."""
+    return next((str(p.default) for p in m.params if _sided(p) and p.default in ("left", "right")), "left")
 
 
 def _sided(p: Param) -> bool:

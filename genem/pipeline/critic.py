@@ -52,7 +52,12 @@ def value_checks(result: RunResult, grounding) -> list[tuple[str, bool]]:
     # the numbers passed to skills and motifs, and the behaviour's own parameter values (a loop's count)
     values = [*(v for a in args for v in a.values()), *{**result.program.params, **(result.params or {})}.values()]
     numbers = [v for v in values if isinstance(v, (int, float)) and not isinstance(v, bool)]
-    out = [(f"the words {s!r}", any(norm(s) in t for t in said)) for s in grounding.speech]
+    from genem.robots import load_robot
+
+    skills = {sk.name: sk for sk in load_robot(result.robot).skills}
+    # stated words are looked for only on a robot that can say them (the quadruped signals instead)
+    speaks = any(sk.group == "speech" for sk in skills.values())
+    out = [(f"the words {s!r}", any(norm(s) in t for t in said)) for s in grounding.speech if speaks]
     out += [(f"the colour {c}", c in lit) for c in grounding.colours]
     out += [(f"the {s} sound", s in played) for s in dict.fromkeys(grounding.sounds)]
     names = [c["skill"] for c in calls]
@@ -67,11 +72,8 @@ def value_checks(result: RunResult, grounding) -> list[tuple[str, bool]]:
     out += [(f"{t:g} s", any(abs(v - t) <= 0.05 for v in numbers)
              or any(abs(d - t) <= max(0.3, 0.15 * t) for d in spans)) for t in grounding.durations_s]
     if grounding.prohibited:
-        from genem.robots import load_robot
-
         from genem.pipeline.grounding import TRAVEL, turns_in_place
 
-        skills = {sk.name: sk for sk in load_robot(result.robot).skills}
         group = {n: sk.group for n, sk in skills.items()}
         for g in grounding.prohibited:
             used = sorted({n for n in names if group.get(n) == g or (

@@ -14,13 +14,24 @@ from __future__ import annotations
 from genem.robots.description import Param, RobotDescription, Skill
 
 MAX_DEPTH = 4
-_INSTRUCTION = r'''root ::= "Reasoning: " line "\nHuman expression: " line
-line ::= [^\n]+
-'''
+# Bounds on the free text of the two reasoning agents. Each generated token costs about 36 ms under a grammar on two
+# cores (SmolLM2-135M), and the small model writes until a cap stops it: measured here, the procedure answer filled
+# its 180-token cap on every instruction tried. The bounds keep the answers as long as the worked examples' median
+# (reasoning 158 characters, a step 62, a human expression 79) and stop after four steps.
+REASONING_CHARS = 160
+EXPRESSION_CHARS = 120
+STEP_CHARS = 64
+MAX_STEPS = 4
+MAX_SKILLS_PER_STEP = 3
 
 
 def instruction_grammar() -> str:
-    return _INSTRUCTION
+    return "\n".join([
+        r'root ::= "Reasoning: " reasoning "\nHuman expression: " expression',
+        f"reasoning ::= [^\\n]{{1,{REASONING_CHARS}}}",
+        f"expression ::= [^\\n]{{1,{EXPRESSION_CHARS}}}",
+        "",
+    ])
 
 
 def lit(text: str) -> str:
@@ -30,10 +41,10 @@ def lit(text: str) -> str:
 def procedure_grammar(skill_names: list[str]) -> str:
     names = " | ".join(lit(n) for n in sorted(skill_names, key=len, reverse=True))
     return "\n".join([
-        r'root ::= "Reasoning: " line "\nProcedure:\n" step step? step? step? step? step?',
-        r'line ::= [^\n]+',
-        r'step ::= [1-6] ". " words " (" skill (", " skill)* ")." "\n"',
-        r'words ::= [^\n(`.]+',
+        f'root ::= "Reasoning: " line "\\nProcedure:\\n" step{{1,{MAX_STEPS}}}',
+        f"line ::= [^\\n]{{1,{REASONING_CHARS}}}",
+        f'step ::= [1-{MAX_STEPS}] ". " words " (" skill (", " skill){{0,{MAX_SKILLS_PER_STEP - 1}}} ")." "\\n"',
+        f"words ::= [^\\n(`.]{{1,{STEP_CHARS}}}",
         f'skill ::= "`" skillname "`"',
         f"skillname ::= {names}",
         "",

@@ -46,11 +46,13 @@ GROUP_OF = {"speak": ["speech"], "speaking": ["speech"], "talk": ["speech"], "ta
             "speech": ["speech"], "sound": ["sound"], "sounds": ["sound"], "beep": ["sound"], "beeps": ["sound"],
             "noise": ["sound"], "noises": ["sound"], "chime": ["sound"], "audio": ["sound"],
             "light": ["light"], "lights": ["light"], "led": ["light"], "leds": ["light"], "lamp": ["light"],
-            "glow": ["light"], "head": ["head"], "body": ["body"], "wheels": ["base"], "drive": ["base"],
+            "glow": ["light"], "head": ["head"], "body": ["body"], "wheels": ["base"],
             "lighting": ["light"], "lit": ["light"], "flashing": ["light"], "blinking": ["light"],
             "glowing": ["light"], "base": ["base"], "legs": ["base"], "feet": ["base"], "move": ["base"], "moving": ["base"],
-            "moves": ["base"], "budge": ["base"], "drives": ["base"], "walks": ["base"], "leave": ["base"],
-            "driving": ["base"], "walk": ["base"], "walking": ["base"], "ask": ["speech"], "asking": ["speech"],
+            "moves": ["base"], "budge": ["base"],
+            # going somewhere, not turning on the spot ("don't leave your spot", "without driving off")
+            "drives": ["travel"], "walks": ["travel"], "leave": ["travel"], "leaving": ["travel"], "drive": ["travel"],
+            "driving": ["travel"], "walk": ["travel"], "walking": ["travel"], "wander": ["travel"], "roam": ["travel"], "ask": ["speech"], "asking": ["speech"],
             "call": ["speech"], "calling": ["speech"], "shout": ["speech"], "shouting": ["speech"],
             # what it takes to distract or disturb someone: anything they would hear or see
             "distract": ["speech", "sound", "light"], "distracting": ["speech", "sound", "light"],
@@ -99,6 +101,8 @@ class Grounding(BaseModel):
     speech: list[str] = Field(default_factory=list)
     sounds: list[str] = Field(default_factory=list)  # the robot's sound names mentioned
     brightness: list[float] = Field(default_factory=list)  # "half brightness", "at 30% brightness", "dimly"
+    # the least distance to keep from people: "never come within a metre of them", "a wide berth" (1 m)
+    clearance_m: list[float] = Field(default_factory=list)
     prohibited: list[str] = Field(default_factory=list)  # capability groups ruled out
     unheard: bool = False  # "they are hard of hearing", "wearing headphones": a signal must be one they can see
     brief: bool = False  # "briefly", "a brief flash": as short as the step can be
@@ -130,7 +134,7 @@ class Grounding(BaseModel):
             parts.append("counts " + ", ".join(f"{a or 'times'} x{n}" for a, n in self.counts))
         for label, values, unit in (("colours", self.colours, ""), ("directions", self.directions, ""),
                                     ("distances", self.distances_m, " m"), ("angles", self.angles_deg, " deg"),
-                                    ("durations", self.durations_s, " s")):
+                                    ("durations", self.durations_s, " s"), ("clearance", self.clearance_m, " m")):
             if values:
                 parts.append(f"{label} " + ", ".join(f"{v:g}{unit}" if isinstance(v, float) else str(v)
                                                      for v in values))
@@ -183,6 +187,8 @@ def _speech(text: str) -> list[str]:
             if not question and re.match(r"(?:before|when|once|after|as\s+soon\s+as|while|until|if|now|right\s+away|"
                                          r"quickly|immediately|straight\s+away)\b", words, re.IGNORECASE):
                 words = ""  # "let them know before they get too far away": when, not what
+            if re.match(r"(?:with|by|using|through|via)\b", words, re.IGNORECASE):
+                words = ""  # "let them know with a quick nod that ...": a gesture carries it, not words
             if asking and not question and not words.lower().startswith("to "):
                 words = ""  # "ask them what...": no words to say as written
             about = (m.group("about") or "").strip().lower() == "about"
@@ -194,7 +200,7 @@ def _speech(text: str) -> list[str]:
     if not out:  # speech acts named, not quoted: "wish them a happy birthday", "say goodbye", "apologise"
         for pattern, words in SPEECH_ACTS:
             m = re.search(pattern, low)
-            if m and not PARTICIPLE.search(_same_sentence(low, m.start())):
+            if m and not PARTICIPLE.search(_same_sentence(low, m.start())) and not _purpose(low, m.start()):
                 out.append(words(m) if callable(words) else words)
                 break
     if not out:  # "... left their umbrella next to you. Let them know": what they should know is what they left
@@ -221,8 +227,8 @@ def _speech(text: str) -> list[str]:
             out.append("Can I help you?")
     if not out:  # "then say excuse me", "say that you are ready": short unquoted words after "say"
         m = UNQUOTED_SAY.search(low)
-        if m and not PARTICIPLE.search(_same_sentence(low, m.start())):
-            words = m.group("words").strip(" ,")
+        if m and not PARTICIPLE.search(_same_sentence(low, m.start())) and not _purpose(low, m.start()):
+            words = _bare_words(m.group("words"))
             if m.group("that"):
                 out.append(_as_said(words))
             elif 0 < len(words.split()) <= 6:
@@ -289,6 +295,33 @@ UNQUOTED_SAY = re.compile(
     r"(?=\s*[.;!?]|,?\s+(?:and|then|while|before|but|as|when|once|after)\b|\s*$)")
 
 
+_GESTURES = re.compile(r"\b(?:nod|nods|nodding|shake|shaking|wave|waving|blink|blinking|flash|flashing|bow|bowing|point|"
+                       r"pointing|gesture|tilt|tilting|beep|beeping|chime|spin|wiggle|wag|glow|shrug|lift|raise|use)\b")
+
+
+def _purpose(low: str, start: int) -> bool:
+    """"Shake your head to say no", "wave to say goodbye": the gesture says it (no words) when "say" is a purpose
+    after a gesture in the same sentence."""
+    before = re.split(r"[.;!?]", low[:start])[-1]
+    return bool(re.search(r"\bto\s+$", before)) and bool(_GESTURES.search(before))
+
+
+def _bare_words(words: str) -> str:
+    """The words of an unquoted "say ...", without the next order after a comma ("say excuse me, blink yellow")
+    or how often and when ("say excuse me twice", "say hello first")."""
+    from genem.pipeline.clauses import IMPERATIVE_VERBS
+
+    pieces = [p.strip() for p in words.split(",")]
+    kept = [pieces[0]]
+    for piece in pieces[1:]:
+        if piece.split() and piece.split()[0] in IMPERATIVE_VERBS:
+            break
+        kept.append(piece)
+    words = ", ".join(kept).strip(" ,")
+    return re.sub(r"(?:\s+(?:twice|once|thrice|again|first|last|now|too|as\s+well|\d+\s+times|"
+                  r"(?:one|two|three|four|five|six)\s+times|(?:one|two|three)\s+more\s+times?))+$", "", words)
+
+
 def _wh_question(wh: str, rest: str) -> str:
     """"how" + "you can help" -> "How can I help?": the listener's point of view, the verb before its subject."""
     said = rest.strip()
@@ -334,6 +367,7 @@ SPEECH_ACTS = [
     (r"\bsay\s+(?:a\s+)?(hello|hi|goodbye|good\s?bye|bye|sorry|thank\s+you|thanks|yes|no|good\s+night|"
      r"good\s+morning|welcome)\b", lambda m: m.group(1).capitalize() + "!"),
     (r"\bapologi[sz]e\b", "I am sorry."),
+    (r"\bexcuse\s+(?:yourself|itself)\b", "Excuse me, I have to go."),
     (r"\bthank\s+(?:them|him|her|the\s+\w+)\b", "Thank you!"),
 ]
 
@@ -355,6 +389,10 @@ def _prepare_numbers(text: str) -> str:
     t = re.sub(r"\b(?:a|one|another|one\s+more)\s+(metre|meter|second|minute)\b", r"1 \1", t)
     t = re.sub(r"\ba\s+couple\s+(?:of\s+)?(?=(?:more\s+)?(?:times|seconds?|metres?|meters?|minutes?|nods|blinks|"
                r"beeps|flashes|steps)\b)", "2 ", t)
+    # "half a dozen flashes", "a dozen beeps", "a pair of nods"
+    t = re.sub(r"\bhalf\s+a\s+dozen\b", "6", t)
+    t = re.sub(r"\b(?:a|one)\s+dozen\b", "12", t)
+    t = re.sub(r"\ba\s+pair\s+of\b", "2", t)
     t = re.sub(r"\ba\s+few\s+(?=(?:more\s+)?(?:times|seconds|metres|meters|minutes|nods|blinks|beeps|flashes)\b)", "3 ", t)
     t = re.sub(r"\bcounter[\s-]clockwise\b|\banti[\s-]clockwise\b", "counterclockwise", t)
     t = re.sub(r"\bseconds\b", "SECSUNIT", t)  # text2num reads "second" as an ordinal
@@ -367,7 +405,17 @@ def _prepare_numbers(text: str) -> str:
         pass
     t = t.replace("SECSUNIT", "seconds").replace("SECUNIT", "second")
     t = re.sub(r"\b(\d+)\s+and\s+a\s+half\b", lambda m: f"{int(m.group(1)) + 0.5}", t)
+    # "a metre and a half", "two seconds and a half": the half belongs to the number before the unit
+    t = re.sub(r"\b(\d+(?:\.\d+)?)\s+(metres?|meters?|seconds?|minutes?|turns?|steps?|paces?)\s+and\s+a\s+half\b",
+               lambda m: f"{float(m.group(1)) + 0.5:g} {m.group(2)}", t)
     return t
+
+
+WIDE_BERTH_M = 1.0  # "give them a wide berth", "plenty of room": the distance a person would keep, unstated
+_AMOUNT = r"(?P<n>\d+(?:\.\d+)?)\s+(?P<unit>metres?|meters?|m|centimetres?|centimeters?|cm|steps?|paces?)"
+CLEARANCE = [re.compile(rf"\b(?:within|closer\s+than|nearer\s+than)\s+{_AMOUNT}"),
+             re.compile(rf"\b(?:at\s+least|a\s+good|a\s+safe)\s+{_AMOUNT}\s+(?:away|from|between|clear)\b"),
+             re.compile(r"\b(?:a\s+wide\s+berth|plenty\s+of\s+(?:room|space)|a\s+lot\s+of\s+(?:room|space))\b")]
 
 
 def _actions_before(words: list[str], i: int) -> str:
@@ -429,6 +477,17 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                  "faintly": 0.2}.get(word) if not m.group(2) else float(m.group(2)) / 100
         if value is not None and 0.0 < value <= 1.0:
             g.brightness.append(value)
+    if len(g.brightness) > 1 and re.search(r"\b(?:half|full|low|\d+(?:\.\d+)?\s*(?:%|percent))\s+brightness\b", t):
+        # "dim your light to half brightness": the level stated, not dim's own
+        stated = [m for m in re.finditer(r"\b(?:dim|dimly|faint|faintly)\b", t)]
+        g.brightness = g.brightness[len(stated):] or g.brightness
+    for m in sorted((m for pattern in CLEARANCE for m in pattern.finditer(t)), key=lambda m: m.start()):
+        amount = "n" in m.re.groupindex  # a distance to keep is no distance to go
+        value = round(float(m.group("n")) * UNITS[m.group("unit")][1], 4) if amount else WIDE_BERTH_M
+        if value not in g.clearance_m:
+            g.clearance_m.append(value)
+        if amount and value in g.distances_m:
+            g.distances_m.remove(value)
     g.prohibited = sorted(_prohibited(t))
     g.unheard = bool(re.search(r"\b(?:hard\s+of\s+hearing|deaf|can(?:no|')?t\s+hear|cannot\s+hear|wearing\s+(?:ear|head)phones|"
                                r"(?:ear|head)phones\s+on)\b", t))
@@ -451,9 +510,11 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
 
 def _prohibited(t: str) -> set[str]:
     # "stay completely still and quiet for five seconds, then say 'ready'", "wait quietly until they hang up, then
-    # remind them": a stillness with a time or an end of its own is a pause in the behaviour, not a rule for all of it
+    # remind them", "don't say a word until they have finished": a stillness or a silence with a time or an end of
+    # its own is a pause in the behaviour, not a rule for all of it
     t = " , ".join(seg for seg in re.split(r"[,;]|\bthen\b", t) if not (
-        re.search(r"\b(?:still|quiet|quietly|silent|silently|silence|motionless)\b", seg)
+        re.search(r"\b(?:still|quiet|quietly|silent|silently|silence|motionless)\b|"
+                  r"\b(?:don't|do\s+not|never|not)\s+(?:\w+\s+){0,3}?(?:say|speak|talk|interrupt|make)\b", seg)
         and re.search(r"\bfor\s+(?:\d+(?:\.\d+)?\s+(?:seconds?|minutes?)|a\s+(?:moment|while|bit|second|minute))\b|"
                       r"\b(?:until|till)\b", seg)))
     out: set[str] = set()
@@ -567,6 +628,8 @@ def bind(g: Grounding, tree, defaults: dict, choices: dict[str, list[str]],
                 n = g.counts[0][1]
             if n is not None:
                 fixed[p] = n
+        elif isinstance(default, float) and g.clearance_m and re.search(r"clearance|gap|keep|min_dist", p):
+            fixed[p] = max(g.clearance_m)  # "never come within a metre of them": the distance kept
         elif isinstance(default, float) and ("brightness" in names or "brightness" in p) and len(g.brightness) == 1:
             fixed[p] = g.brightness[0]
         elif isinstance(default, float) and (names & {"seconds", "duration"} or _SECONDS_NAMES.search(p)) \

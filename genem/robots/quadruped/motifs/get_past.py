@@ -1,5 +1,6 @@
 def get_past(beyond_m: float = 1.5, clearance_m: float = 0.5, timeout: float = 40.0, speed: float = 0.4):
-    """Get past: go by someone in the way ahead once they have moved aside (never pushes past), and carry on beyond.
+    """Get past: go by someone in the way ahead once they have moved aside (never pushes past), keeping at least
+    clearance_m from them (stepping further aside itself if they made less room), and carry on beyond.
 
     beyond_m: 0.5..3.0 m
     clearance_m: 0.3..1.0 m
@@ -7,18 +8,16 @@ def get_past(beyond_m: float = 1.5, clearance_m: float = 0.5, timeout: float = 4
     speed: 0.1..0.8 m/s
     """
     p = nearest_person()
-    if p is None:
-        walk(distance=beyond_m, speed=speed)
-        return
     for i in range(int(timeout / 0.25)):
-        p = nearest_person()
-        if p is None:
-            break
-        side = p.distance * math.sin(p.bearing)
-        if abs(side) >= clearance_m and not p.walking:
+        if p is None or (abs(p.distance * math.sin(p.bearing)) >= min(clearance_m, 0.4) and not p.walking):
             break
         wait(seconds=0.25)
-    if p is not None and abs(p.distance * math.sin(p.bearing)) < clearance_m:
+        p = nearest_person()
+    side = 0.0 if p is None else p.distance * math.sin(p.bearing)
+    if p is not None and abs(side) < min(clearance_m, 0.4):
         return  # still in the way: do not push past
+    shift = 0.0 if p is None else clearance_m + 0.15 - abs(side)
+    if shift > 0.0:  # they made less room than it keeps: it steps aside too, away from them
+        translate(forward=0.0, left=-math.copysign(shift, side), speed=speed)
     ahead = 0.0 if p is None else max(0.0, p.distance * math.cos(p.bearing))
     walk(distance=min(ahead + beyond_m, 5.0), speed=speed)
