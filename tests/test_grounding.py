@@ -442,7 +442,8 @@ def test_a_colour_with_a_motion_lights_up_and_colours_in_a_row_each_show():
     source = _program("mobile", "Turn 90 degrees to the right with your light red, then turn left in green.")
     assert source.index("set_light(") < source.index("turn(") and source.count("set_light(") == 2
     source = _program("mobile", "Turn your light green, then make it yellow, then make it red.")
-    assert source.count("set_light(") == 3 and source.count("wait(seconds=") == 2  # each held before the next
+    # each held before the next, and the last one before the behaviour ends
+    assert source.count("set_light(") == 3 and source.count("wait(seconds=") == 3
     composer, allowed = _composer("mobile")
     assert [m.name for _, m, _ in composer.plan("Glow green, then yellow, then red.", allowed)] == ["glow"] * 3
 
@@ -739,3 +740,38 @@ def test_eye_contact_going_up_to_someone_and_a_stated_brightness_over_dim():
     assert _names("mobile", "Drive forward until you are next to the person.") == ["approach_person"]
     assert ground("Dim the light to 20% brightness.", MOBILE).brightness == [0.2]
     assert _names("quadruped", "Walk back and forth four times.") == ["drive_back_and_forth"]
+
+
+@pytest.mark.parametrize("robot, text, names", [
+    ("mobile", "A boy waves at you. Wave back.", ["wave_hello"]),
+    ("mobile", "Someone rushes past. Just carry on as you were.", ["hold_still"]),
+    ("mobile", "Someone strolls past. Ignore them: no lights, no sounds.", ["hold_still"]),
+    ("mobile", "Beep, and once they've walked past, glow green.", ["beep", "let_them_pass", "glow"]),
+    ("mobile", "When the visitor reaches you, bow.", ["await_person", "bow"]),
+    ("mobile", "Someone beckons from the door. Before you set off, chime, then go over and stop in front of them.",
+     ["chime", "approach_person"]),
+    ("quadruped", "Lie down, stay lying down for five seconds, then stand back up.", ["lie_down", "hold_still", "stand"]),
+    ("mobile", "Look up at the ceiling, then look left, and end up facing forward.", ["look_up", "glance", "look_forward"]),
+    ("mobile", "Have a look around: first to your right, then to your left.", ["look_around", "glance", "glance"]),
+])
+def test_situations_that_wait_rest_or_carry_on(robot, text, names):
+    assert _names(robot, text) == names
+
+
+def test_each_with_every_the_whole_way_back_and_a_circle_across():
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("Beep three times and glow blue with each beep.", allowed)
+    assert [m.name for _, m, _ in plan].count("beep") == 3 and [m.name for _, m, _ in plan].count("lights_off_now") == 3
+    plan = composer.plan("Drive forward 0.8 metres, then back up the whole way.", allowed)
+    assert [(m.name, g.distances_m) for _, m, g in plan] == [("drive_forward", [0.8]), ("drive_backward", [0.8])]
+    plan = composer.plan("Drive in a circle two metres across.", allowed)
+    assert plan[0][1].name == "drive_circle" and plan[0][2].distances_m == [1.0]
+    assert ground("Glow a faint, dim green.", MOBILE).brightness == [0.2]
+    assert ground("Glance over your right shoulder.", MOBILE).angles_deg == [90.0]
+
+
+def test_a_stillness_while_they_talk_is_no_rule_for_after():
+    g = ground("While they are talking, stay completely still; once they have finished, nod.", MOBILE)
+    assert g.prohibited == []
+    assert _names("mobile", "While they are talking, stay completely still; once they have finished, nod.")[-2:] == [
+        "let_them_finish", "nod"]

@@ -11,7 +11,7 @@ DESCRIPTIVE = re.compile(r"^(?:a|an|the|someone|somebody|some|they|he|she|it|the
                          r"(?:two|three|four|several|many|a\s+couple\s+of|both|one\s+of)\s+(?:the\s+)?(?:\w+\s+)?"
                          r"(?:people|persons|men|women|children|kids|visitors|guests|friends|students|colleagues|"
                          r"customers|them|us)|"
-                         r"his|her|their|people|everyone|nobody|when|if|while|as|you\s+(?:are|were|have|cannot|"
+                         r"his|her|their|people|everyone|nobody|when|if|while|as|you're|you've|you'd|you'll|you\s+(?:are|were|have|cannot|"
                          r"can't|can|need|must|know|see|hear|made|make))\b")
 SPLIT = re.compile(r"(?:,\s*(?:and\s+)?(?:then\s+)?|\s+and\s+then\s+|\s+then\s+|\s+before\s+|\s+(?=while\s)|"
                    r"\s+(?=with\s+(?:your|the|its)\s+(?:lights?|leds?|lamp|light\s+strip)\s+(?:\w+ing|on|off|lit|in)\b)|"
@@ -87,9 +87,33 @@ LEAVING_NOW = re.compile(r"\b(?:walks?|heads?|goes|go|is\s+(?:walking|heading|go
                          r"starts?\s+(?:walking|to\s+walk))\s+(?:off|away|home|out)\b|\b(?:is|are)\s+leaving\b",
                          re.IGNORECASE)
 # a time clause that waits on the person's words ("only when they ask whether you got it", "once she has finished")
-WHEN_THEY = re.compile(r"^(?:and\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+as|until)\s+(?:they|he|she|the\s+\w+)\s+"
-                       r"(?:(?:have|has|had)\s+)?(?:(?P<ask>ask(?:s|ed)?)|finish(?:es|ed)?|(?:are|is)\s+(?:done|finished)|"
+WHEN_THEY = re.compile(r"^(?:and\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+as|until)\s+(?:they|he|she|the\s+\w+)(?:'ve|'s)?\s+"
+                       r"(?:(?:have|has|had)\s+)?(?:completely\s+|fully\s+|really\s+|finally\s+)?(?:(?P<ask>ask(?:s|ed)?)|finish(?:es|ed)?|(?:are|is)\s+(?:done|finished)|"
                        r"done|stop(?:s|ped)?\s+(?:talking|speaking|explaining))\b", re.IGNORECASE)
+# "once they've gone past, chime": wait until they have passed; "when the person stops in front of you": until
+# they have arrived
+WHEN_PASSED = re.compile(r"^(?:and\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+as)\s+(?:they|he|she|the\s+\w+)(?:'ve|'s)?\s+"
+                         r"(?:(?:have|has|had)\s+)?(?:gone|walked|passed|got|gotten|crossed|moved)\s*(?:past|by|through)?\b",
+                         re.IGNORECASE)
+WHEN_ARRIVED = re.compile(r"^(?:and\s+)?(?:only\s+)?(?:when|once|as\s+soon\s+as)\s+(?:they|he|she|the\s+\w+(?:\s+\w+){0,4}?)\s+"
+                          r"(?:(?:have|has)\s+)?(?:stops?|stopped|arrives?|arrived|reach(?:es)?|reached|gets?\s+(?:to|close)|"
+                          r"comes?\s+(?:up|close|near)|(?:is|are)\s+(?:close|near|here|in\s+front))\b", re.IGNORECASE)
+# "just stay as you are", "ignore them", "do nothing": the step is to carry on doing nothing
+IDLE = re.compile(r"(?:and\s+)?(?:just\s+)?(?:(?:stay|remain|keep)\s+(?:just\s+)?as\s+you\s+(?:are|were)|do\s+nothing|"
+                  r"ignore\s+(?:them|him|her|it|the\s+\w+)|carry\s+on(?:\s+as\s+you\s+were)?|(?:don't|do\s+not)\s+react)",
+                  re.IGNORECASE)
+# "sit down and stay sitting for ten seconds": the pose before, held
+STAY_POSED = re.compile(r"(?:and\s+)?(?:stay|remain|keep)\s+(?:sitting|seated|lying(?:\s+down)?|down|crouched|crouching|standing|"
+                        r"there|like\s+that|in\s+that\s+(?:pose|position))\b", re.IGNORECASE)
+# the person comes up to the robot ("a courier walks up and stops in front of you"): it waits until they are there
+ARRIVING = re.compile(r"\b(?:walks?|comes?|runs?|hurries|heads?|wanders?)\s+(?:up|over)\b|\bapproach(?:es|ing)\b|"
+                      r"\bstops?\s+in\s+front\s+of\s+you\b|\bcomes?\s+(?:up\s+)?to\s+you\b", re.IGNORECASE)
+# "go over and stop in front of them": where the approach ends, no step of its own
+STOP_AT = re.compile(r"(?:and\s+)?(?:stop|halt|come\s+to\s+a\s+(?:stop|halt))\s+(?:right\s+)?(?:in\s+front\s+of|near|next\s+to|"
+                     r"close\s+to|by|beside|a\s+\w+\s+\w+\s+from)\s+(?:them|him|her|the\s+\w+)|"
+                     r"(?:and\s+)?stop\s+(?:once|when|as\s+soon\s+as)\s+(?:they|he|she)\s+(?:do|does|stop|stops)", re.IGNORECASE)
+# "flash green once with every nod": one of this with each of the step before
+WITH_EACH = re.compile(r"\b(?:with|after|on|at|for)\s+(?:every|each)\s+(?:single\s+)?(?P<what>[a-z]+?)(?:s)?\b", re.IGNORECASE)
 # "drive forward until you are one metre from the person": going up to them, to that distance
 UNTIL_NEAR = re.compile(r"\b(?:until|till)\s+you(?:'re|\s+are)\s+(?:(?:about\s+|only\s+)?\S+\s+\S+\s+(?:away\s+)?from|"
                         r"(?:close|near|next)\s+to|near|beside|in\s+front\s+of|right\s+by)\s+"
@@ -129,6 +153,18 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
 
            (r"\bhead(?:s|ing)?\s+(?:off|out|away|home|elsewhere)\b", "leave"),
            (r"\bhead(?:s|ing)?\s+(?:over\s+)?(?:to|towards|for)\b", "go to"),
+           (r"\b(?:wave|waves|nod|nods|smile|smiles|wink|winks)\s+back\b", lambda m: m.group(0).split()[0] + " hello"),
+           (r"\b(stand|sit|get|perk|look|wake|cheer|straighten|power|light|start)\s+back\s+up\b", r"\1 up"),
+           (r"\b(?:head|go|walk|drive|turn)\s+(?:round\s+and\s+(?:head|go|walk|drive)\s+)?back\s+the\s+way\s+you\s+came\b",
+            "leave turn around go away"),
+           (r"\blisten(?:s|ing)?\s*(?:carefully\s+|closely\s+|quietly\s+|attentively\s+)?(?:,\s*)?(?:while\s+|as\s+)?(?:they|he|she)\s+\w+",
+            "let them finish talking"),
+           (r"^\s*(?:and\s+)?listen(?:\s+(?:carefully|closely|quietly|attentively|politely))?\s*$", "let them finish talking"),
+           (r"\b(?:drive|walk|go|move|roll|trot|travel)\s+(?:round\s+|around\s+)?in\s+a\s+(?:full\s+|big\s+|small\s+)?circle\b",
+            "drive circle"),
+           (r"\b(?:in\s+)?a\s+figure\s+(?:of\s+)?(?:eight|8)\b", "drive figure eight"),
+           (r"\b(?:drive|walk|go|move|roll|trot|travel)\s+(?:round\s+|around\s+)?in\s+a\s+square\b", "drive square"),
+           (r"\bon\s+(?:all\s+)?(?:four|4)\s+(?:legs|feet|paws)\b", "stand"),
            (r"\bback\s+up\b", "reverse drive backward"), (r"\bback\s+off\b", "back away"),
            (r"\b(?:get|getting|gets)\s+up\b", "wake up stand up"),
            (r"\blet\s+(?:them|him|her|the\s+\w+)\s+(?:cross|pass|go\s+by|go\s+past|through|go(?!\s+(?:of|first)\b))\b",
@@ -156,13 +192,19 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
 
     text = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', keep, instruction)
     # "Count down with sounds: three beeps, then a chime": a heading that the steps after its colon spell out
-    text = re.sub(r"(^|[.;!?]\s+)[^.;!?:]+:\s+(?=(?:\d|a\b|an\b|one\b|two\b|three\b|four\b|five\b|six\b|"
-                  r"some\b|several\b|first\b))", r"\1", text, flags=re.IGNORECASE)
+    text = re.sub(r"(^|[.;!?]\s+)([^.;!?:]+):\s+(?=(?:\d|a\b|an\b|one\b|two\b|three\b|four\b|five\b|six\b|"
+                  r"some\b|several\b|first\b))",
+                  # (kept when the list after it has lost its verb: "have a look around: first to your left, ...")
+                  lambda m: m.group(1) if _short_heading(m.group(2)) and not re.match(
+                      r"first\s+(?:to|up|down|left|right|at|towards)\b", text[m.end():], re.IGNORECASE)
+                  else f"{m.group(1)}{m.group(2)}, ",
+                  text, flags=re.IGNORECASE)
     # "Say this: 'hello'": the words after the colon are what the clause before it says
     text = re.sub(r":\s+(?=QUOTED\d+X)", " ", text)
     # "Show that you are excited: wiggle and flash green": a heading whose colon is followed by orders
     text = re.sub(r"(^|[.;!?]\s+)[^.;!?:]+:\s+(?=(?!QUOTED)[A-Za-z])",
-                  lambda m: m.group(1) if imperative(text[m.end():]) and _short_heading(m.group(0)) else m.group(0),
+                  lambda m: m.group(1) if imperative(text[m.end():]) and not NEGATED.match(text[m.end():])
+                  and _short_heading(m.group(0)) else m.group(0),
                   text)
     # "beep twice as you drive forward": "as you" + a motion (not "as you go past") is "while"
     text = re.sub(r"\s+as\s+you\s+(?=(?:drive|walk|move|turn|spin|roll|go|head|back|nod|look|step)\b(?!\s+(?:past|by|through)\b))",
@@ -199,7 +241,9 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
             opening = False
         later = re.match(r"before\s+you\s+", parts[0], re.IGNORECASE)
         if opening and later and len(parts) > 1:  # "Before you turn around, beep twice": the beeps first
-            parts = parts[1:] + [parts[0][later.end():]]
+            rest = parts[0][later.end():]
+            # "Before you set off, flash blue, then go over": the going is said after
+            parts = parts[1:] + ([] if SET_OFF.fullmatch(rest.strip(" ,")) else [rest])
             opening = False
         wait = re.match(r"(?:after|in)\s+(?P<time>(?:\d+(?:\.\d+)?|a|one|two|three|four|five|six|ten|a\s+few|a\s+couple\s+of)"
                         r"\s+(?:more\s+)?(?:seconds?|minutes?))$", parts[0], re.IGNORECASE)

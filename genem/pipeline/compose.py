@@ -15,8 +15,9 @@ import ast
 import re
 from functools import cache
 
-from genem.pipeline.clauses import (AGAIN, CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, NEGATED,
-                                    MEANS, SET_OFF, TURN_BACK, _from_gerund,
+from genem.pipeline.clauses import (AGAIN, ARRIVING, STAY_POSED, CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, NEGATED,
+                                    IDLE, MEANS, SET_OFF, STOP_AT, TURN_BACK, WHEN_ARRIVED, WHEN_PASSED,
+                                    WITH_EACH, _from_gerund,
                                     LEAVING_NOW, ORDINAL, PASSING, PAUSE, PHRASAL, REPEAT_ALL, RESPOND, SAME_TIME, TALKING,
                                     UNTIL_NEAR, WAVES_AT_YOU, WHEN_THEY, clauses, imperative, unquoted)
 from genem.pipeline.grounding import REPORTED, Grounding, bind, ground, without_manner
@@ -147,6 +148,11 @@ class Composer:
             # "look right": the gaze moves (head, or a body that looks with itself), not only the base
             gazing = {m.name for m in self.motifs if self._moves_gaze(m)}
             allowed = (allowed & gazing) or allowed
+            vertical = [d for d in g.directions if d in ("up", "down")]
+            if vertical and not {"left", "right"} & set(g.directions):  # "glance down at your feet": a look down
+                allowed = {a for a in allowed if vertical[0] in a.split("_")} or allowed
+            if len({"left", "right"} & set(g.directions)) == 1 and not re.search(r"\b(?:a)?round\b", clause.lower()):
+                allowed = {a for a in allowed if "around" not in a.split("_")} or allowed  # one side, not both
         if re.match(r"(?:\w+ly\s+)?(?:dim|brighten|switch|turn|make|set|change|put)\s+(?:on\s+|off\s+|up\s+|down\s+)?"
                     r"(?:your|the|its|my)?\s*(?:lights?|leds?|lamp|light\s+strip)\b", clause.strip().lower()):
             # "dim your light": the light is what the step changes
@@ -180,6 +186,10 @@ class Composer:
             leaving = LEAVING.match(clause.strip().lower())
             if leaving and leaving.end() >= len(clause.strip().rstrip(" ,.")) - 1:
                 waiter = "wait_until_leaving"  # "After they leave, turn off your lights": once they have set off
+            if not waiter and WHEN_PASSED.match(clause.strip()):
+                waiter = "let_them_pass"  # "once they've gone past, play a chime"
+            elif not waiter and WHEN_ARRIVED.match(clause.strip()) and not steps:
+                waiter = "await_person"  # "when the person walking up to you stops, nod": once they are there
             if waiter and waiter in allowed and (acting or k + 1 < len(parts)):
                 # "only when they ask whether you got it, nod": wait for their question, then the step
                 steps.append((clause, self._motif(waiter), Grounding()))
@@ -200,6 +210,35 @@ class Composer:
                 continue
             if SET_OFF.fullmatch(low) and k + 1 < len(parts):  # the clause after it says where to
                 continue
+            if STOP_AT.fullmatch(low) and steps and steps[-1][1].name in ("approach_person", "follow_person"):
+                continue  # "go over and stop in front of them": where the approach ends
+            if STAY_POSED.match(low) and steps and "hold_still" in allowed:  # "sit down and stay sitting for 10 s"
+                held = ground(clause, self.robot)
+                steps.append((clause, self._motif("hold_still"), held))
+                continue
+            if IDLE.fullmatch(low) and "hold_still" in allowed:  # "just stay as you are": still, doing nothing
+                steps.append((clause, self._motif("hold_still"), ground(clause, self.robot)))
+                continue
+            each = WITH_EACH.search(low)
+            if each and steps and each.group("what") in steps[-1][1].name:
+                # "nod four times, and flash green once with every nod": one flash with each nod
+                prev_clause, prev, prev_g = steps.pop()
+                n = prev_g.count_for(each.group("what")) or (prev_g.counts[0][1] if prev_g.counts else 2)
+                this_g = ground(WITH_EACH.sub("", clause), self.robot)
+                this = self.pick(WITH_EACH.sub("", clause), pickable, this_g)
+                one = [("", 1)]
+                dark = "lights_off_now" if "lights_off_now" in allowed else None
+                for _ in range(min(n, 10)):
+                    steps.append((prev_clause, prev, prev_g.model_copy(update={"counts": one})))
+                    if this_g.colours and light is not None and dark:  # the light on during each one, then off
+                        self._alongside(steps, clause, this_g.model_copy(update={"counts": [], "light_pattern": "solid"}),
+                                        allowed)
+                        steps.append((clause, self._motif(dark), Grounding()))
+                        if "hold_still" in allowed:  # off long enough to be seen as off
+                            steps.append(("dark between", self._motif("hold_still"), Grounding(durations_s=[0.3])))
+                    elif this is not None:
+                        steps.append((clause, this, this_g.model_copy(update={"counts": one})))
+                continue
             means = MEANS.match(low)
             if means:  # "let them know with a quick nod that you saw them": the nod is the step
                 clause = means.group("means")
@@ -211,8 +250,14 @@ class Composer:
                 extra = _times(again.group("n")) if again.group("n") else 1
                 steps[:] = steps * min(1 + (extra or 1), 10)
                 continue
-            turned = [st for st in steps if {"angle", "side"} <= _param_kinds(st[1])]
-            if TURN_BACK.fullmatch(low) and turned:  # "turn left, wait a moment, then turn back"
+            turned = [st for st in steps if {"angle", "side"} <= _param_kinds(st[1]) and self._uses_group(st[1], "base")]
+            front = FACE_FRONT.match(low)
+            if front and not turned:  # "look over your shoulder, then face the front again": the gaze comes back
+                ahead = next((n for n in ("look_ahead", "look_forward") if n in allowed), None)
+                if ahead:
+                    steps.append((clause, self._motif(ahead), ground(clause, self.robot)))
+                    continue
+            if (TURN_BACK.fullmatch(low) or front) and turned:  # "turn left, wait a moment, then turn back"
                 _, motif, before = turned[-1]
                 sides = [d for d in before.directions if d in ("left", "right")]
                 other = {"left": "right", "right": "left"}[sides[0] if sides else _side_default(motif)]
@@ -269,6 +314,9 @@ class Composer:
                     merged = ground(f"{last_clause}, {clause}", self.robot)
                     if last_g.speech and not merged.speech:  # "'hola', and nothing else"
                         merged = merged.model_copy(update={"speech": last_g.speech})
+                    # values the step was given from outside its words (the whole way back) stay
+                    merged = merged.model_copy(update={k: getattr(last_g, k) for k in ("distances_m", "angles_deg", "directions")
+                                                       if getattr(last_g, k) and not getattr(merged, k)})
                     steps[-1] = (f"{last_clause}, {clause}", last_motif, merged)
                 continue
             bare = len(low.split()) == 1 and low not in self._verbs  # "act surprised, then happy"
@@ -276,7 +324,8 @@ class Composer:
                 clause = f"{verb} {clause}"
                 g = ground(clause, self.robot)
             elif clause.split() and not ELLIPTIC.match(low):
-                verb = clause.split()[0]
+                light_verb = re.match(r"(?:have|take|give|do)\s+(?:a|an|another|one\s+more)\s+(?:quick\s+|little\s+|good\s+)?([a-z]+)", low)
+                verb = light_verb.group(1) if light_verb else clause.split()[0]  # "have a look around": look
             quoted = re.fullmatch(r"""\s*(?:and\s+)?['"\u201c\u2018](.+)['"\u201d\u2019]\s*""", clause)
             if quoted and quoted.group(1).strip() in said:  # 'Repeat after me: "..."': the words on their own
                 g = g.model_copy(update={"speech": [quoted.group(1).strip()]})
@@ -319,6 +368,14 @@ class Composer:
                 steps.append((clause, light, g))
                 continue
             motif = self.pick(clause, pickable, g)
+            if motif is not None and g.distances_m and any(p.name == "radius" for p in motif.params) and re.search(
+                    r"\b(?:across|wide|in\s+diameter|diameter)\b", low):  # "a circle a metre across": half of it
+                g = g.model_copy(update={"distances_m": [round(g.distances_m[0] / 2, 3)]})
+            if motif is not None and motif.name == "drive_backward" and not g.distances_m and WHOLE_WAY.search(low):
+                # "go forward 1.2 metres, then back up the whole way": as far back as it went forward
+                out = sum(st[2].distances_m[0] for st in steps if st[1].name == "drive_forward" and st[2].distances_m)
+                if out > 0:
+                    g = g.model_copy(update={"distances_m": [out]})
             if UNTIL_NEAR.search(low) and "approach_person" in pickable:
                 motif = self._motif("approach_person")  # up to them, stopping at the stated distance
             if motif is not None:
@@ -340,6 +397,9 @@ class Composer:
                     # "lie down for two seconds": the step has no time of its own, so the pose is held that long
                     steps.append((f"hold it for {g.durations_s[0]:g} s", self._motif("hold_still"),
                                   Grounding(durations_s=g.durations_s)))
+        # "listen and nod along": one listening step, the nodding one
+        steps = [st for j, st in enumerate(steps) if not (st[1].name == "let_them_finish" and j + 1 < len(steps)
+                                                           and steps[j + 1][1].name == "listen_and_nod")]
         # a step that listens for itself (repeat_back) needs no wait for the question before it
         steps = [st for j, st in enumerate(steps) if not (st[1].name == "wait_for_question" and j + 1 < len(steps)
                                                            and self._listens(steps[j + 1][1]))]
@@ -436,7 +496,8 @@ class Composer:
         dark = {n for n in pickable if not self._uses_light(self._motif(n))} if pickable else set()
         out = []
         for clause, motif, g in steps:
-            named = re.search(rf"\b{motif.name.replace('_', ' ')}\b", " ".join(re.findall(r"[a-z]+", clause.lower())))
+            words = " ".join(re.findall(r"[a-z]+", clause.lower()))
+            named = re.search(rf"\b(?:{motif.name.replace('_', ' ')}|{motif.name.split('_')[0]})\b", words)
             if not self._light_only(motif) and self._uses_light(motif) and not g.colours and not named:
                 motif = self.pick(clause, dark, g) or motif  # (a motif the clause names outright stays)
             out.append((clause, motif, g))
@@ -477,6 +538,7 @@ class Composer:
             for p in motif.params:
                 if p.type == "person" or (motif.group != "motif" and not p.required
                                           and p.name not in ("color", "sound", "text", "pattern", "duration")
+                                          and not (g.brightness and p.name == "brightness")
                                           and not (g.pace and p.name in PACED)
                                           and not (_sided(p) and {"left", "right"} & set(g.directions))
                                           and not (g.distances_m and p.unit == "m" and p.name in ("forward", "left"))
@@ -518,10 +580,11 @@ class Composer:
             else:
                 body.append(f"    {call}")
             nxt = steps[i][1] if i < len(steps) else None
-            if not motif.blocking and motif.group == "light" and nxt is not None and self._light_only(nxt):
-                # "green, then yellow, then red": each colour shows for a while before the next one
+            if not motif.blocking and motif.group == "light" and (nxt is None or self._light_only(nxt)):
+                # "green, then yellow, then red": each colour shows for a while before the next one (and the last
+                # one before the behaviour ends)
                 key = _fresh(f"{motif.name}_hold_s", defaults)
-                shown = fixed.get(keys.get("duration", ""), 0.0) or 1.0
+                shown = fixed.get(keys.get("duration", ""), 0.0) or (1.0 if nxt is not None else 1.5)
                 defaults[key] = pinned[key] = float(shown)
                 types[key] = "float"
                 body.append(f"    wait(seconds={key})")
@@ -532,8 +595,9 @@ class Composer:
             # the person is talking: whatever the robot does, it does not talk over them
             body[:0] = ["    # 0. let the person finish talking first", "    let_them_finish()"]
             lines.insert(0, "0. Let the person finish talking (`let_them_finish`).")
-        someone = self._addresses_someone(steps, instruction)
         situation = " ".join(c for c, acting in clauses(instruction) if not acting)
+        someone = self._addresses_someone(steps, instruction) or (
+            ARRIVING.search(unquoted(situation)) is not None and steps[0][1].name in ("watch_person", "look_at_person"))
         if LEAVING_NOW.search(unquoted(situation)) and "wait_until_leaving" in allowed and all(
                 m.name != "wait_until_leaving" for _, m, _ in steps) and any(
                 m.group == "speech" or "text" in {p.name for p in m.params} for _, m, _ in steps):
@@ -546,6 +610,8 @@ class Composer:
             first = ["    turn_to_person()"] if someone and "turn_to_person" in allowed else []
             body[:0] = ["    # 0. watch the person until they wave, then face them", "    wait_for_wave()", *first]
             lines.insert(0, "0. Wait for the person's wave and face them (`wait_for_wave`).")
+        elif someone and PASSING_BY.search(unquoted(situation)) and self._uses_group(steps[0][1], "base"):
+            pass  # "someone is about to cross in front of you: back up": making room comes first, not waiting for them
         elif someone and "await_person" in allowed:
             # acting towards a person: wait until they are near and as close as they will come, and face them
             body[:0] = ["    # 0. wait until the person is near and as close as they will come, then face them",
@@ -562,6 +628,14 @@ class Composer:
         return source, defaults, choices, pinned, lines
 
 
+# "finally turn to face the front again", "look straight ahead again"
+FACE_FRONT = re.compile(r"(?:and\s+)?(?:(?:turn|come)\s+(?:back\s+)?(?:round\s+)?to\s+|(?:end|finish)(?:\s+up)?\s+|ending\s+(?:up\s+)?)?"
+                        r"(?:face|facing|look|looking)\s+(?:the\s+)?(?:front|forwards?|straight\s+ahead|ahead)(?:\s+again)?\b")
+# "back up the whole way to where you started"
+WHOLE_WAY = re.compile(r"\b(?:the\s+whole\s+way|all\s+the\s+way|to\s+where\s+you\s+(?:started|began|were)|back\s+to\s+the\s+start)\b")
+# the situation says the person goes by ("someone is about to cross in front of you"): they will not come up and stop
+PASSING_BY = re.compile(r"\b(?:cross(?:es|ing)?|walk(?:s|ing)?\s+(?:past|by)|pass(?:es|ing)?\s+(?:by|in\s+front)|"
+                        r"go(?:es|ing)?\s+(?:past|by)|hurr(?:y|ies|ying)\s+(?:past|by))\b", re.IGNORECASE)
 # the instruction says not to wait ("excuse yourself straight away"): no waiting for the speaker to finish first
 URGENT = re.compile(r"\b(?:straight\s+away|right\s+away|immediately|at\s+once|urgent(?:ly)?|right\s+now|"
                     r"without\s+waiting|interrupt(?:ing)?\s+(?:them|him|her))\b", re.IGNORECASE)

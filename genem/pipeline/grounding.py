@@ -393,6 +393,7 @@ def _prepare_numbers(text: str) -> str:
     t = re.sub(r"\bhalf\s+a\s+dozen\b", "6", t)
     t = re.sub(r"\b(?:a|one)\s+dozen\b", "12", t)
     t = re.sub(r"\ba\s+pair\s+of\b", "2", t)
+    t = re.sub(r"\ba\s+single\b", "1", t)  # "a single nod"
     t = re.sub(r"\ba\s+few\s+(?=(?:more\s+)?(?:times|seconds|metres|meters|minutes|nods|blinks|beeps|flashes)\b)", "3 ", t)
     t = re.sub(r"\bcounter[\s-]clockwise\b|\banti[\s-]clockwise\b", "counterclockwise", t)
     t = re.sub(r"\bseconds\b", "SECSUNIT", t)  # text2num reads "second" as an ordinal
@@ -411,6 +412,7 @@ def _prepare_numbers(text: str) -> str:
     return t
 
 
+OVER_SHOULDER_DEG = 90.0  # a look over one's shoulder turns the gaze about a right angle
 WIDE_BERTH_M = 1.0  # "give them a wide berth", "plenty of room": the distance a person would keep, unstated
 _AMOUNT = r"(?P<n>\d+(?:\.\d+)?)\s+(?P<unit>metres?|meters?|m|centimetres?|centimeters?|cm|steps?|paces?)"
 CLEARANCE = [re.compile(rf"\b(?:within|closer\s+than|nearer\s+than)\s+{_AMOUNT}"),
@@ -462,6 +464,8 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
             g.directions.append(DIRECTIONS[w])
     if re.search(r"\bturn\s+(?:a)?round\b", t) and not g.angles_deg:
         g.angles_deg.append(180.0)
+    if re.search(r"\bover\s+(?:your|its|the)\s+(?:left\s+|right\s+)?shoulder\b", t) and not g.angles_deg:
+        g.angles_deg.append(OVER_SHOULDER_DEG)  # "look back over your left shoulder": a look well round to that side
     g.colours = sorted((c for c in COLORS if re.search(rf"\b{c}\b", t)), key=lambda c: t.index(c))
     # a sound named by a noun ("a beep", "chime") counts anywhere; one named by a mood word ("happy", "sad") only
     # as a sound ("the sad sound", "play a happy tune", "a sad one"), not in "a happy birthday"
@@ -477,6 +481,8 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                  "faintly": 0.2}.get(word) if not m.group(2) else float(m.group(2)) / 100
         if value is not None and 0.0 < value <= 1.0:
             g.brightness.append(value)
+    if len(g.brightness) > 1 and not re.search(r"\b(?:half|full|low|\d+(?:\.\d+)?\s*(?:%|percent))\s+brightness\b", t):
+        g.brightness = [min(g.brightness)]  # "dim it to a faint blue": one low level, the lowest said
     if len(g.brightness) > 1 and re.search(r"\b(?:half|full|low|\d+(?:\.\d+)?\s*(?:%|percent))\s+brightness\b", t):
         # "dim your light to half brightness": the level stated, not dim's own
         stated = [m for m in re.finditer(r"\b(?:dim|dimly|faint|faintly)\b", t)]
@@ -512,11 +518,15 @@ def _prohibited(t: str) -> set[str]:
     # "stay completely still and quiet for five seconds, then say 'ready'", "wait quietly until they hang up, then
     # remind them", "don't say a word until they have finished": a stillness or a silence with a time or an end of
     # its own is a pause in the behaviour, not a rule for all of it
+    # "while the person is talking, stay perfectly still; once they have finished, nod": a rule for that while only
+    t = re.sub(r"\bwhile\s+(?:they|he|she|the\s+\w+(?:\s+\w+){0,4}?)\s+(?:is|are)\s+\w+ing\b[^;.]*?"
+               r"(?=;|\.|\bonce\b|\bthen\b|\buntil\b|$)", " , ", t)
     t = " , ".join(seg for seg in re.split(r"[,;]|\bthen\b", t) if not (
         re.search(r"\b(?:still|quiet|quietly|silent|silently|silence|motionless)\b|"
                   r"\b(?:don't|do\s+not|never|not)\s+(?:\w+\s+){0,3}?(?:say|speak|talk|interrupt|make)\b", seg)
         and re.search(r"\bfor\s+(?:\d+(?:\.\d+)?\s+(?:seconds?|minutes?)|a\s+(?:moment|while|bit|second|minute))\b|"
-                      r"\b(?:until|till)\b", seg)))
+                      r"\b(?:until|till|yet)\b|\bwhile\s+(?:they|he|she|the\s+\w+(?:\s+\w+){0,4}?)\s+(?:is|are)\s+\w+ing\b",
+                      seg)))
     out: set[str] = set()
     words = re.findall(r"[a-z]+(?:'t)?|[.,;:!?]", t)
     for i, w in enumerate(words):
