@@ -715,13 +715,13 @@ def test_a_reply_as_they_arrive_a_held_pose_and_heading_off():
     assert _names("quadruped", "Say goodbye and head off.")[-1] == "leave"
 
 
-def test_the_critic_looks_for_words_only_on_a_robot_that_speaks():
+def test_the_critic_says_when_stated_words_cannot_be_said():
     from genem.execution import run_program
     from genem.pipeline.critic import value_checks
 
     g = ground("Tell them the shop is closed.", MOBILE)
     quiet = run_program('def t():\n    """t."""\n    wait(seconds=0.5)\n', "quadruped", "empty")
-    assert value_checks(quiet, g) == []
+    assert value_checks(quiet, g) == [("the words 'The shop is closed.' (this robot cannot speak)", False)]
     mute = run_program('def t():\n    """t."""\n    wait(seconds=0.5)\n', "mobile", "empty")
     assert value_checks(mute, g) == [("the words 'The shop is closed.'", False)]
 

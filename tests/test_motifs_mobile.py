@@ -399,3 +399,9 @@ def test_back_and_forth_goes_out_and_comes_back_each_time():
     peaks = sum(1 for i in range(1, len(forward) - 1) if forward[i] > 0.45 and forward[i] >= forward[i - 1]
                 and forward[i] > forward[i + 1])
     assert peaks == 3
+
+
+def test_following_stops_once_the_person_stops():
+    r = run("follow_person(seconds=25.0)", "walk_away")
+    holds(r, {"is": "ends_near_person", "min": 0.8, "max": 2.5}, {"is": "keeps_distance"})
+    assert r.trajectory.duration < 20.0, "it stopped with them, not when its time ran out"

@@ -339,7 +339,8 @@ def assemble_task(instruction: str, procedure: RobotProcedure, robot: RobotDescr
     question = fill("adapt_question", instruction=instruction, procedure=procedure.r_exp)
     messages = _values_messages(instruction, procedure.r_exp, signature(code, name), defaults, question)
     return _values_task(code, name, defaults, choices, messages, constrained=constrained, agent=agent,
-                        fallbacks=lambda values: [dict(defaults)], pinned=pinned)
+                        fallbacks=lambda values: [dict(defaults)], pinned=pinned, robot=robot,
+                        callable_skills={s.name: s for s in learned})
 
 
 # --- compose ----------------------------------------------------------------------------------------------------
@@ -356,4 +357,5 @@ def compose_task(instruction: str, procedure: RobotProcedure | None, name: str, 
                     procedure=procedure.r_exp if procedure else shown_plan)
     messages = _values_messages(instruction, shown_plan, signature(code, name), defaults, question)
     return _values_task(code, name, defaults, choices, messages, constrained=constrained, agent=agent,
-                        fallbacks=lambda values: [dict(defaults)], pinned=pinned)
+                        fallbacks=lambda values: [dict(defaults)], pinned=pinned, robot=robot,
+                        callable_skills=callable_skills)

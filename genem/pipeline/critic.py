@@ -55,9 +55,9 @@ def value_checks(result: RunResult, grounding) -> list[tuple[str, bool]]:
     from genem.robots import load_robot
 
     skills = {sk.name: sk for sk in load_robot(result.robot).skills}
-    # stated words are looked for only on a robot that can say them (the quadruped signals instead)
-    speaks = any(sk.group == "speech" for sk in skills.values())
-    out = [(f"the words {s!r}", any(norm(s) in t for t in said)) for s in grounding.speech if speaks]
+    # stated words a robot without a voice cannot say: still reported (the person asked for them), and said why
+    mute = "" if any(sk.group == "speech" for sk in skills.values()) else " (this robot cannot speak)"
+    out = [(f"the words {s!r}{mute}", any(norm(s) in t for t in said)) for s in grounding.speech]
     out += [(f"the colour {c}", c in lit) for c in grounding.colours]
     out += [(f"the {s} sound", s in played) for s in dict.fromkeys(grounding.sounds)]
     names = [c["skill"] for c in calls]

@@ -576,6 +576,9 @@ class Session:
             if cand.ok:
                 return cand, result
             errors = cand.attempts[-1].errors
+            raws = [a.stage.attempts[-1].raw for a in cand.attempts if a.stage.attempts]
+            if len(raws) >= 2 and raws[-1] in raws[:-1]:
+                break  # the same answer again: asking once more would cost another call for it (the fallbacks follow)
             messages = [*messages, Message(role="assistant", content=stage.attempts[-1].raw),
                         Message(role="user", content=fill("repair", errors="\n".join(f"- {e}" for e in errors)))]
         for safer in (task.fallbacks(value) if task.fallbacks else []):
