@@ -133,8 +133,8 @@ BEHAVIOUR = [
     ("look_down(degrees=20, seconds=2.0)", [{"is": "looks", "side": "down", "min_deg": 19},
                                             {"is": "looks_for", "side": "down", "seconds": 2.0, "min_deg": 18}]),
     ("bow()", [{"is": "nods", "count": 1}, {"is": "posture_end", "pose": "upright"}]),
-    ("droop(keep_pose=True)", [{"is": "posture_end", "pose": "lowered"}]),
-    ("droop()", [{"is": "posture_end", "pose": "upright"}]),
+    ("droop()", [{"is": "posture_end", "pose": "lowered"}]),  # it stays down, as on the mobile robot
+    ("droop(keep_pose=False)", [{"is": "posture_end", "pose": "upright"}]),
     ("perk_up()", [{"is": "looks", "side": "up", "min_deg": 5}, {"is": "posture_end", "pose": "upright"}]),
     ("tilt_curious(side='left')", [{"is": "stays_put"}, {"is": "nods", "count": 0}]),
     ("startle()", [{"is": "moves", "distance": -0.15, "tol": 0.05}]),

@@ -786,7 +786,8 @@ def _stated_kinds(g: Grounding) -> set[str]:
     kinds = set()
     for kind, present in (("color", g.colours), ("count", g.counts), ("distance", g.distances_m),
                           ("angle", g.angles_deg), ("duration", g.durations_s), ("text", g.speech),
-                          ("sound", g.sounds), ("side", [d for d in g.directions if d in ("left", "right")])):
+                          ("sound", g.sounds), ("side", [d for d in g.directions if d in ("left", "right")]),
+                          ("brightness", g.brightness)):
         if present:
             kinds.add(kind)
     return kinds
@@ -812,6 +813,8 @@ def _param_kinds(m: Skill) -> set[str]:
             kinds.add("sound")
         elif n == "side":
             kinds.add("side")
+        elif n == "brightness":
+            kinds.add("brightness")
         elif p.unit == "m":  # translate(forward=..., left=...): a distance, and "left" a side too
             kinds.add("distance")
             if n == "left":
