@@ -126,9 +126,8 @@ class Composer:
         raw = [a + CAPABILITY_WEIGHT * b for a, b in zip(self.index.scores(q, ignore=("not",)),
                                                          self.capability_index.scores(q, ignore=("not",)))]
         # a clause that says a motif's name outright ("nod slowly", "look around") means that motif
-        said = " ".join(re.findall(r"[a-z]+", clause.lower()))
-        raw = [r + NAME_BONUS if re.search(rf"\b{m.name.replace('_', ' ')}\b", said) else r
-               for r, m in zip(raw, self.motifs)]
+        said = _words(clause)
+        raw = [r + NAME_BONUS if _names(said, m) else r for r, m in zip(raw, self.motifs)]
         if self.encoder is not None:
             plain = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d', "something", clause)
             if g.speech:  # "tell them to leave the package": meant is telling, not leaving
@@ -212,11 +211,8 @@ class Composer:
                 continue
             if STOP_AT.fullmatch(low) and steps and steps[-1][1].name in ("approach_person", "follow_person"):
                 continue  # "go over and stop in front of them": where the approach ends
-            if STAY_POSED.match(low) and steps and "hold_still" in allowed:  # "sit down and stay sitting for 10 s"
-                held = ground(clause, self.robot)
-                steps.append((clause, self._motif("hold_still"), held))
-                continue
-            if IDLE.fullmatch(low) and "hold_still" in allowed:  # "just stay as you are": still, doing nothing
+            # "sit down and stay sitting for 10 s": the pose held; "just stay as you are": still, doing nothing
+            if ((STAY_POSED.match(low) and steps) or IDLE.fullmatch(low)) and "hold_still" in allowed:
                 steps.append((clause, self._motif("hold_still"), ground(clause, self.robot)))
                 continue
             each = WITH_EACH.search(low)
@@ -224,8 +220,9 @@ class Composer:
                 # "nod four times, and flash green once with every nod": one flash with each nod
                 prev_clause, prev, prev_g = steps.pop()
                 n = prev_g.count_for(each.group("what")) or (prev_g.counts[0][1] if prev_g.counts else 2)
-                this_g = ground(WITH_EACH.sub("", clause), self.robot)
-                this = self.pick(WITH_EACH.sub("", clause), pickable, this_g)
+                bare = WITH_EACH.sub("", clause)
+                this_g = ground(bare, self.robot)
+                this = self.pick(bare, pickable, this_g)
                 one = [("", 1)]
                 dark = "lights_off_now" if "lights_off_now" in allowed else None
                 for _ in range(min(n, 10)):
@@ -496,9 +493,8 @@ class Composer:
         dark = {n for n in pickable if not self._uses_light(self._motif(n))} if pickable else set()
         out = []
         for clause, motif, g in steps:
-            words = " ".join(re.findall(r"[a-z]+", clause.lower()))
-            named = re.search(rf"\b(?:{motif.name.replace('_', ' ')}|{motif.name.split('_')[0]})\b", words)
-            if not self._light_only(motif) and self._uses_light(motif) and not g.colours and not named:
+            if not self._light_only(motif) and self._uses_light(motif) and not g.colours \
+                    and not _names(_words(clause), motif, verb=True):
                 motif = self.pick(clause, dark, g) or motif  # (a motif the clause names outright stays)
             out.append((clause, motif, g))
         return out
@@ -823,6 +819,17 @@ def _param_kinds(m: Skill) -> set[str]:
     if "times" in names and names & set(_CYCLE_TIMES):  # a repeated motif repeats for a stated time
         kinds.add("duration")
     return kinds
+
+
+def _words(clause: str) -> str:
+    return " ".join(re.findall(r"[a-z]+", clause.lower()))
+
+
+def _names(said: str, m: Skill, verb: bool = False) -> bool:
+    """The clause (its ``_words``) says the motif's name outright ("nod slowly", "look around"), or with ``verb``
+    its first word ("wave back" for wave_hello)."""
+    spoken = m.name.replace("_", " ")
+    return bool(re.search(rf"\b(?:{spoken}|{m.name.split('_')[0]})\b" if verb else rf"\b{spoken}\b", said))
 
 
 def _side_default(m: Skill) -> str:

@@ -474,19 +474,17 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                                                            t[m.end():])
             or re.search(r"\bplay(?:s|ing)?\s+(?:a\s+|an\s+|the\s+)?$", t[max(0, m.start() - 15):m.start()])]
     g.sounds = [name for _, name in sorted(hits)]  # in the order said, repeats kept
+    # a level stated ("half brightness", "30% brightness") wins over the words "dim" and "faint" ("dim your light to
+    # half brightness"); of several such words, the lowest ("dim it to a faint blue")
+    stated, dim = [], []
     for m in re.finditer(r"\b(half|full|low|(\d+(?:\.\d+)?)\s*(?:%|percent))\s+brightness\b|\b(dim|dimly|faint|faintly)\b",
                          t):
         word = m.group(1) or m.group(3)
         value = {"half": 0.5, "full": 1.0, "low": 0.3, "dim": 0.3, "dimly": 0.3, "faint": 0.2,
                  "faintly": 0.2}.get(word) if not m.group(2) else float(m.group(2)) / 100
         if value is not None and 0.0 < value <= 1.0:
-            g.brightness.append(value)
-    if len(g.brightness) > 1 and not re.search(r"\b(?:half|full|low|\d+(?:\.\d+)?\s*(?:%|percent))\s+brightness\b", t):
-        g.brightness = [min(g.brightness)]  # "dim it to a faint blue": one low level, the lowest said
-    if len(g.brightness) > 1 and re.search(r"\b(?:half|full|low|\d+(?:\.\d+)?\s*(?:%|percent))\s+brightness\b", t):
-        # "dim your light to half brightness": the level stated, not dim's own
-        stated = [m for m in re.finditer(r"\b(?:dim|dimly|faint|faintly)\b", t)]
-        g.brightness = g.brightness[len(stated):] or g.brightness
+            (dim if m.group(3) else stated).append(value)
+    g.brightness = stated or ([min(dim)] if dim else [])
     for m in sorted((m for pattern in CLEARANCE for m in pattern.finditer(t)), key=lambda m: m.start()):
         amount = "n" in m.re.groupindex  # a distance to keep is no distance to go
         value = round(float(m.group("n")) * UNITS[m.group("unit")][1], 4) if amount else WIDE_BERTH_M
