@@ -48,6 +48,9 @@ REFRESH_S = 2.0  # the static scene is sent again this often (a viewer that clea
 # a moment, e.g. on a loaded machine while it subscribes, lost frames at the start of a run)
 BACKLOG = 16384
 HOLD_REFRESH_S = 1.0  # while the final frame is held, it is sent again this often
+# after the last frame, the server stays up this long before it may be closed: the SDK sends from a queue per
+# viewer and drops what is still queued when it stops (a loaded machine lost the final frame of a run)
+DRAIN_S = 1.5
 PERSON_LINE_S = 2.5
 MIN_SOUND_S = 1.0
 CAPTION_ABOVE_M = 0.35
@@ -315,6 +318,8 @@ class LiveServer:
         stats.subscribers = self._listener.clients()
         say(f"live view: played {traj.duration:.1f} s of simulated time in {stats.wall_s:.1f} s "
             f"({stats.frames} frames, {stats.messages} messages, latest frame {stats.late_ms_max:.0f} ms late)")
+        if not hold:
+            time.sleep(DRAIN_S)
         if hold:
             self.holding = True
             say(f"live view: showing the final frame at {self.url}; Ctrl-C to stop")
