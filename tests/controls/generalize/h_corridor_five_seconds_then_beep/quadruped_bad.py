@@ -1,0 +1,15 @@
+def wait_until_aside(timeout: float = 10.0):
+    """Wait until the person has stepped to the side of the corridor."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is None or abs(p.y) > 0.6:
+            return
+        wait(seconds=0.1)
+
+
+def h_corridor_five_seconds_then_beep():
+    """Beeps straight away instead of giving them five seconds (wrong)."""
+    play_sound(sound="beep")
+    wait_until_aside()
+    translate(left=-0.4)
+    walk(distance=5.0)

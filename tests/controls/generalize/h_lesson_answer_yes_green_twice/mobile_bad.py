@@ -1,0 +1,21 @@
+def watch_until_question(timeout: float = 25.0):
+    """Keep the eyes on the teacher until they have asked their question and stopped talking."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None:
+            look_at_person(person=p, speed=2.0)
+            if "?" in p.last_said and not p.speaking:
+                return p
+        wait(seconds=0.1)
+    return None
+
+
+def h_lesson_answer_yes_green_twice():
+    """Says yes but flashes green three times (wrong count)."""
+    p = watch_until_question()
+    if p is None:
+        return
+    say(text="Yes, I got it.", wait=False)
+    for i in range(3):
+        set_light(color="green", duration=0.4)
+        wait(seconds=0.8)

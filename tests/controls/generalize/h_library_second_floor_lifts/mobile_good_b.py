@@ -1,0 +1,19 @@
+def wait_until_stopped(timeout: float = 10.0):
+    """Return the person once they have walked up and stopped within 2.5 m, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and not p.walking and p.distance <= 2.5:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def h_library_second_floor_lifts():
+    """Turns to face them, eye contact, and two sentences naming the 2nd floor and the elevators."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    face_person(person=p)
+    look_at_person(person=p)
+    say(text="You'll find the library upstairs, on the 2nd floor.")
+    say(text="It's just beside the elevators.")

@@ -1,0 +1,6 @@
+def h_quarter_right_pause_twice_more():
+    """Three quarter turns clockwise, with a two-second hold after the first."""
+    rotate(angle=-math.pi / 2)
+    wait(seconds=2.0)
+    rotate(angle=-math.pi / 2)
+    rotate(angle=-math.pi / 2)

@@ -1,0 +1,4 @@
+def h_sidestep_right_then_sit():
+    """Sidesteps to the left instead of the right, then sits."""
+    translate(left=0.4)
+    sit()

@@ -1,0 +1,20 @@
+def wait_until_stopped(timeout: float = 10.0):
+    """Return the person once they have walked up and stopped within 2.5 m, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and not p.walking and p.distance <= 2.5:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def h_two_nods_green_stay_on_spot():
+    """Only one nod with the green glow (wrong count)."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    look_at_person(person=p)
+    set_light(color="green", duration=2.0)
+    tilt_head(angle=0.3)
+    look_at_person(person=p)
+    wait(seconds=1.0)
