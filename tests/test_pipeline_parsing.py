@@ -150,7 +150,22 @@ def test_the_embedded_model_answers_within_the_grammars_bounds():
 
     values = json.loads(answer(params_grammar({"times": 2, "speed": 1.5, "color": "red"}, {}, {"color": "blue"})))
     assert set(values) == {"times", "speed"}, "a pinned value is not asked for"
-    assert re.fullmatch(r"-?\d{1,3}(\.\d{1,3})?", str(values["speed"]))
+    assert values["speed"] in (0.75, 1.125, 1.5, 2.25, 3.0), "a free number is its start value scaled"
+    assert values["times"] in (1, 2, 3, 4)
+
+
+def test_a_free_number_is_its_start_value_scaled_within_its_range():
+    from genem.pipeline.codegen import params_grammar, value_options
+
+    assert value_options(0.4) == [0.2, 0.3, 0.4, 0.6, 0.8]
+    assert value_options(0.4, (0.25, 0.5)) == [0.25, 0.3, 0.4, 0.5], "clamped into the inherited range"
+    assert value_options(-0.6) == [-1.2, -0.9, -0.6, -0.45, -0.3], "the sign (a direction) is kept"
+    assert value_options(1) == [1, 2] and value_options(3) == [1, 2, 3, 4, 5, 6] and value_options(8) == [4, 6, 8, 12, 16], "a count stays at least one"
+    assert value_options(True) == [] and value_options("red") == []
+    grammar = params_grammar({"pause": 0.0, "speed": 0.4, "side": "left"}, {"side": ["left", "right"]},
+                             ranges={"speed": (0.1, 0.5)})
+    assert '"\\"pause\\": "' not in grammar, "a number with one option is not asked for"
+    assert '("0.2" | "0.3" | "0.4" | "0.5")' in grammar
 
 
 def test_feedback_plan_parsed():

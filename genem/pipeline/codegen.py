@@ -107,31 +107,63 @@ def example_parameters(code: str, robot: RobotDescription, name: str,
     return program.params, choices
 
 
-def params_grammar(defaults: dict, choices: dict[str, list[str]], pinned: dict | None = None) -> str:
+# a number the instruction does not state is chosen from its start value scaled by one of these (within the range
+# the parameter inherits): a choice on the behaviour's own scale. (The small model, free to write any number, wrote
+# speeds like -124.678 that the range check then threw away; a choice of five keeps sign, unit and magnitude.)
+VALUE_SCALES = (0.5, 0.75, 1.0, 1.5, 2.0)
+
+
+def value_options(default, bounds: tuple[float, float] | None = None) -> list:
+    """The values a free number may take: ``default`` scaled by VALUE_SCALES, inside ``bounds``, in increasing
+    order; a count of at least one stays at least one (and a small count may be any from half to double it).
+    Not a number: []."""
+    if isinstance(default, bool) or not isinstance(default, (int, float)):
+        return []
+    lo, hi = bounds if bounds is not None else (-math.inf, math.inf)
+    out = set()
+    if isinstance(default, int) and 1 <= default <= 4:  # a small count: every count from half to double
+        return [v for v in range(max(1, default // 2), 2 * default + 1) if lo <= v <= hi] or [default]
+    for f in VALUE_SCALES:
+        v = default * f
+        if isinstance(default, int):
+            v = int(math.floor(v + 0.5)) if v >= 0 else -int(math.floor(-v + 0.5))
+            if default >= 1:
+                v = max(v, 1)
+        else:
+            v = round(v, 3)
+        v = min(max(v, lo), hi)
+        out.add(type(default)(v) if isinstance(default, int) else float(round(v, 3)))
+    return sorted(out)
+
+
+def params_grammar(defaults: dict, choices: dict[str, list[str]], pinned: dict | None = None,
+                   ranges: dict[str, tuple[float, float]] | None = None) -> str:
     """A JSON object with these keys, in order, each with a value of its default's type. A ``pinned`` key (a value
     the instruction states) is left out: its value is set whatever the answer, and each forced token would still
-    cost a decoding step. Numbers have at most three digits before the point and three after it: a value is a
-    choice on a robot's scale, and the small model otherwise writes out 16 digits ("1.5649873999999987")."""
+    cost a decoding step; so is a number with a single option. A number is one of its ``value_options`` (the
+    default scaled, within its inherited ``ranges``)."""
     pairs = []
     pinned = pinned or {}
+    ranges = ranges or {}
     for key, default in defaults.items():
         if key in pinned:
             continue
+        options = value_options(default, ranges.get(key))
         if key in choices:
             value = "(" + " | ".join('"\\"' + c + '\\""' for c in choices[key]) + ")"
         elif isinstance(default, bool):
             value = '("true" | "false")'
-        elif isinstance(default, int):
-            value = "int"
-        elif isinstance(default, float):
-            value = "num"
+        elif options:
+            if len(options) == 1:
+                continue
+            value = "(" + " | ".join(f'"{json.dumps(o)}"' for o in options) + ")"
         elif isinstance(default, str):
             value = "str"
         else:
             value = '("null" | num | str)'
         pairs.append(f'"\\"{key}\\": " {value}')
     body = ' ", " '.join(pairs) if pairs else '""'
-    return "\n".join([f'root ::= "{{" {body} "}}"', r'int ::= "-"? [0-9]{1,3}', r'num ::= "-"? [0-9]{1,3} ("." [0-9]{1,3})?',
+    return "\n".join([f'root ::= "{{" {body} "}}"', r'num ::= "-"? [0-9]{1,3} ("." [0-9]{1,3})?',
                       r'str ::= "\"" [^"\\\n]* "\""', ""])
 
 
@@ -242,7 +274,7 @@ def _values_task(code: str, name: str, defaults: dict, choices: dict[str, list[s
         return apply_parameters(code, name, typed)
 
     return CodeTask(agent=agent, messages=messages,
-                    grammar=params_grammar(defaults, choices, pinned) if constrained else None,
+                    grammar=params_grammar(defaults, choices, pinned, ranges) if constrained else None,
                     parse=lambda text: parse_params(text, defaults), to_code=to_code, max_tokens=200,
                     example=name, fallbacks=fallbacks)
 
