@@ -27,7 +27,12 @@ def _composer(robot: str, **kw) -> tuple[Composer, set[str]]:
 @pytest.mark.parametrize("text, field, value", [
     ("Nod three times.", "counts", [("nod", 3)]),
     ("Flash your lights yellow twice.", "counts", [("blink", 2)]),
-    ("Beep five times, one second apart.", "durations_s", [1.0]),
+    ("Beep five times, one second apart.", "gaps_s", [1.0]),
+    ("Beep five times, one second apart.", "durations_s", []),
+    ("Sound three chimes roughly two seconds apart.", "gaps_s", [2.0]),
+    ("Nod twice with a one-second pause between each.", "gaps_s", [1.0]),
+    ("Roll forward one metre twenty.", "distances_m", [1.2]),
+    ("Drive 2 metres 50, then wait 30 seconds.", "distances_m", [2.5]),
     ("Drive forward one and a half metres", "distances_m", [1.5]),
     ("Drive 60 centimetres forward", "distances_m", [0.6]),
     ("Turn right a quarter turn", "angles_deg", [90.0]),

@@ -245,6 +245,10 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
             # "Before you set off, flash blue, then go over": the going is said after
             parts = parts[1:] + ([] if SET_OFF.fullmatch(rest.strip(" ,")) else [rest])
             opening = False
+        during = re.match(r"while\s+you(?:'re|\s+are)?\s+(?=[a-z])", parts[0], re.IGNORECASE)
+        if during and len(parts) > 1 and imperative(parts[1]):
+            # "While you turn round, keep your light yellow": the step said next, with the turn alongside it
+            parts = [parts[1], f"while you {parts[0][during.end():]}", *parts[2:]]
         wait = re.match(r"(?:after|in)\s+(?P<time>(?:\d+(?:\.\d+)?|a|one|two|three|four|five|six|ten|a\s+few|a\s+couple\s+of)"
                         r"\s+(?:more\s+)?(?:seconds?|minutes?))$", parts[0], re.IGNORECASE)
         if opening and wait and len(parts) > 1:  # "After three seconds, turn it off": a wait, then the step

@@ -265,6 +265,14 @@ class Composer:
                 prev, own = steps[-1][2], ground(clause, self.robot)
                 same = {k: getattr(prev, k) for k in ("angles_deg", "distances_m", "durations_s", "counts")
                         if getattr(prev, k) and not getattr(own, k)}
+                that = re.search(r"\b(?:that|this|the)\s+same\s+(turn|move|movement|motion|step|glance|look)\b", low)
+                if that:  # "make that same turn twice more": the last such step again, as many times as said
+                    noun = {"movement": "move", "motion": "move", "step": ""}.get(that.group(1), that.group(1))
+                    j = next((j for j in range(len(steps) - 1, -1, -1) if noun and noun in steps[j][1].name.split("_")),
+                             len(steps) - 1)
+                    n = min(own.counts[0][1] if own.counts else 1, 10)
+                    steps += [steps[j]] * n
+                    continue
             if SAME_TIME.fullmatch(low):  # "nod twice and, at the same time, play the happy sound"
                 alongside = True
                 continue
@@ -673,7 +681,8 @@ PERSON = re.compile(r"\b(?:them|him|her|person|someone|somebody|everyone|visitor
 LIGHT_TO = re.compile(rf"(?:and\s+)?(?:turn|make|set|switch|change|light)\s+(?:it|them|(?:the|your)\s+(?:lights?|leds?|"
                       rf"light\s+strip|lamp))(?:\s+(?:to|into))?\s+(?:a\s+)?(?:{'|'.join(COLORS)})(?:\s+(?:again|now|next))?")
 _COLOUR_ONLY = re.compile(rf"(?:and\s+)?(?:in\s+|to\s+)?(?:{'|'.join(COLORS)})(?:\s+(?:again|too|next|now))?")
-SAME = re.compile(r"\b(?:(?:the\s+)?same\s+(?:amount|distance|angle|way|number|length|again)|as\s+(?:far|much)\s+again|"
+SAME = re.compile(r"\b(?:(?:the\s+|that\s+|this\s+)?same\s+(?:amount|distance|angle|way|number|length|again|time|duration|"
+                  r"turn|move|movement|motion|step|glance|look)|as\s+(?:far|much|long)\s+again|"
                   r"as\s+far|as\s+much)\b", re.IGNORECASE)
 _NUMBER_WORDS = {"once": 1, "twice": 2, "thrice": 3, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
                  "seven": 7, "eight": 8, "nine": 9, "ten": 10}
@@ -783,7 +792,7 @@ def _stated_kinds(g: Grounding) -> set[str]:
     for kind, present in (("color", g.colours), ("count", g.counts), ("distance", g.distances_m),
                           ("angle", g.angles_deg), ("duration", g.durations_s), ("text", g.speech),
                           ("sound", g.sounds), ("side", [d for d in g.directions if d in ("left", "right")]),
-                          ("brightness", g.brightness)):
+                          ("brightness", g.brightness), ("gap", g.gaps_s)):
         if present:
             kinds.add(kind)
     return kinds
@@ -811,6 +820,8 @@ def _param_kinds(m: Skill) -> set[str]:
             kinds.add("side")
         elif n == "brightness":
             kinds.add("brightness")
+        elif re.search(r"gap|interval|pause|between", n) and p.unit != "m":
+            kinds.add("gap")
         elif p.unit == "m":  # translate(forward=..., left=...): a distance, and "left" a side too
             kinds.add("distance")
             if n == "left":
@@ -827,9 +838,9 @@ def _words(clause: str) -> str:
 
 def _names(said: str, m: Skill, verb: bool = False) -> bool:
     """The clause (its ``_words``) says the motif's name outright ("nod slowly", "look around"), or with ``verb``
-    its first word ("wave back" for wave_hello)."""
+    its first word ("wave back" for wave_hello); a plural says it too ("three chimes")."""
     spoken = m.name.replace("_", " ")
-    return bool(re.search(rf"\b(?:{spoken}|{m.name.split('_')[0]})\b" if verb else rf"\b{spoken}\b", said))
+    return bool(re.search(rf"\b(?:{spoken}|{m.name.split('_')[0]})(?:e?s)?\b" if verb else rf"\b{spoken}(?:e?s)?\b", said))
 
 
 def _side_default(m: Skill) -> str:

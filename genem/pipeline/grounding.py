@@ -103,6 +103,8 @@ class Grounding(BaseModel):
     brightness: list[float] = Field(default_factory=list)  # "half brightness", "at 30% brightness", "dimly"
     # the least distance to keep from people: "never come within a metre of them", "a wide berth" (1 m)
     clearance_m: list[float] = Field(default_factory=list)
+    # the time between repeats: "three chimes two seconds apart", "with a one-second pause between them"
+    gaps_s: list[float] = Field(default_factory=list)
     prohibited: list[str] = Field(default_factory=list)  # capability groups ruled out
     unheard: bool = False  # "they are hard of hearing", "wearing headphones": a signal must be one they can see
     brief: bool = False  # "briefly", "a brief flash": as short as the step can be
@@ -134,7 +136,8 @@ class Grounding(BaseModel):
             parts.append("counts " + ", ".join(f"{a or 'times'} x{n}" for a, n in self.counts))
         for label, values, unit in (("colours", self.colours, ""), ("directions", self.directions, ""),
                                     ("distances", self.distances_m, " m"), ("angles", self.angles_deg, " deg"),
-                                    ("durations", self.durations_s, " s"), ("clearance", self.clearance_m, " m")):
+                                    ("durations", self.durations_s, " s"), ("clearance", self.clearance_m, " m"),
+                                    ("gaps", self.gaps_s, " s")):
             if values:
                 parts.append(f"{label} " + ", ".join(f"{v:g}{unit}" if isinstance(v, float) else str(v)
                                                      for v in values))
@@ -409,9 +412,17 @@ def _prepare_numbers(text: str) -> str:
     # "a metre and a half", "two seconds and a half": the half belongs to the number before the unit
     t = re.sub(r"\b(\d+(?:\.\d+)?)\s+(metres?|meters?|seconds?|minutes?|turns?|steps?|paces?)\s+and\s+a\s+half\b",
                lambda m: f"{float(m.group(1)) + 0.5:g} {m.group(2)}", t)
+    # "one metre twenty", "2 metres 50": the centimetres after the unit (as "a metre and a half" above)
+    t = re.sub(r"\b(\d+)\s+(metres?|meters?)\s+(\d{1,2})\b(?!\s*(?:%|centimetres?|centimeters?|cm|metres?|meters?|m\b|"
+               r"seconds?|minutes?|degrees?|times|turns?|steps?|paces?|percent))",
+               lambda m: f"{int(m.group(1)) + int(m.group(3)) / 100:g} {m.group(2)}", t)
     return t
 
 
+# "two seconds apart", "a 1 second pause between each", "with 3 seconds in between", "every 2 seconds"
+GAP = re.compile(r"(?:\bevery\s+)?(?P<n>\d+(?:\.\d+)?)\s+(?P<unit>seconds?|s)\b(?:\s+(?:apart|in\s+between|between\s+"
+                 r"(?:each|them|every|the)\b)|\s+(?:gap|pause|break|wait)s?\s+(?:in\s+)?between\b)|"
+                 r"\bevery\s+(?P<n2>\d+(?:\.\d+)?)\s+(?P<unit2>seconds?)\b")
 OVER_SHOULDER_DEG = 90.0  # a look over one's shoulder turns the gaze about a right angle
 WIDE_BERTH_M = 1.0  # "give them a wide berth", "plenty of room": the distance a person would keep, unstated
 _AMOUNT = r"(?P<n>\d+(?:\.\d+)?)\s+(?P<unit>metres?|meters?|m|centimetres?|centimeters?|cm|steps?|paces?)"
@@ -492,6 +503,12 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
             g.clearance_m.append(value)
         if amount and value in g.distances_m:
             g.distances_m.remove(value)
+    for m in GAP.finditer(t):  # a time between repeats is no time to hold anything
+        n, unit = (m.group("n"), m.group("unit")) if m.group("n") else (m.group("n2"), m.group("unit2"))
+        value = round(float(n) * UNITS.get(unit, ("s", 1.0))[1], 4)
+        g.gaps_s.append(value)
+        if value in g.durations_s:
+            g.durations_s.remove(value)
     g.prohibited = sorted(_prohibited(t))
     g.unheard = bool(re.search(r"\b(?:hard\s+of\s+hearing|deaf|can(?:no|')?t\s+hear|cannot\s+hear|wearing\s+(?:ear|head)phones|"
                                r"(?:ear|head)phones\s+on)\b", t))
@@ -636,6 +653,9 @@ def bind(g: Grounding, tree, defaults: dict, choices: dict[str, list[str]],
                 n = g.counts[0][1]
             if n is not None:
                 fixed[p] = n
+        elif isinstance(default, float) and g.gaps_s and len(g.gaps_s) == 1 and re.search(r"gap|interval|pause|between", p) \
+                and not p.endswith("_m"):
+            fixed[p] = float(g.gaps_s[0])  # "three chimes two seconds apart"
         elif isinstance(default, float) and g.clearance_m and re.search(r"clearance|gap|keep|min_dist", p):
             fixed[p] = max(g.clearance_m)  # "never come within a metre of them": the distance kept
         elif isinstance(default, float) and ("brightness" in names or "brightness" in p) and len(g.brightness) == 1:
