@@ -516,7 +516,49 @@ def test_the_light_in_a_colour_and_a_sideways_step():
         "set_leds", "set_leds"]
     source = _program("quadruped", "Step half a metre sideways to your left.")
     assert "translate_left: float = 0.5" in source and "translate_forward: float = 0.0" in source
-    assert "translate_left: float = -0.5" in _program("quadruped", "Step half a metre to the right.")
+    right = _program("quadruped", "Step half a metre to the right.")
+    assert "translate_left: float = -0.5" in right or (
+        "sidestep_side: str = 'right'" in right and "sidestep_metres: float = 0.5" in right), right
+    sideways = _program("quadruped", "Shuffle sideways 30 cm to your left, then stop.")
+    assert ("sidestep_side: str = 'left'" in sideways and "sidestep_metres: float = 0.3" in sideways) or (
+        "translate_left: float = 0.3" in sideways), sideways
+    assert "sidestep_side: str = 'right'" in _program("quadruped", "Sidestep 20 cm to your right.")
+
+
+def test_constraints_inside_a_clause_and_the_parts_kept_still():
+    from genem.pipeline.compose import query
+    from genem.robots import load_robot
+
+    mobile = load_robot("mobile")
+    assert "sound" not in query("Drive forward without a sound, with your lights kept off").split()
+    assert ground("Track them with just your head.", mobile).prohibited == ["base"]
+    assert ground("Look left, keeping your base where it is.", mobile).prohibited == ["base"]
+    assert ground("Nod with your head.", mobile).prohibited == []
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("Give her ten seconds to decide, then make your way past.", allowed)
+    assert [m.name for _, m, _ in plan] == ["hold_still", "get_past"]
+    assert plan[0][2].durations_s == [10.0]
+    plan = composer.plan("Tell them the exit is downstairs, next to the cafe.", allowed)
+    assert len(plan) == 1 and plan[0][2].speech == ["The exit is downstairs, next to the cafe."]
+    plan = composer.plan("Chime once to ask them to move aside.", allowed)
+    assert [m.name for _, m, _ in plan] == ["chime"] and not plan[0][2].speech
+    plan = composer.plan("Beep twice, then glow blue, still, with the sound off.", allowed)
+    assert len(plan) == 2, plan
+
+
+def test_the_same_step_again_and_turning_with_the_light_alongside():
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("Turn left 45 degrees, beep, then do that same turn three more times.", allowed)
+    turns = [g for _, m, g in plan if m.name == "turn"]
+    assert len(turns) == 4 and all(g.angles_deg == [45.0] and g.directions == ["left"] for g in turns)
+    plan = composer.plan("Glance right for 1.5 seconds, then left for the same time.", allowed)
+    assert [g.durations_s for _, m, g in plan if m.name == "glance"] == [[1.5], [1.5]]
+    plan = composer.plan("While you spin round, glow pink.", allowed)
+    assert [m.name for _, m, _ in plan][:1] in (["set_light"], ["glow"]) and len(plan) == 2
+    plan = composer.plan("Look up, then to the left, and come back to the middle.", allowed)
+    assert plan[-1][1].name in ("look_forward", "look_ahead")
+    plan = composer.plan("Ring three chimes four seconds apart.", allowed)
+    assert plan[0][1].name == "chime" and plan[0][2].gaps_s == [4.0]
 
 
 def test_looking_moves_the_gaze_and_the_light_clauses_change_the_light():

@@ -165,6 +165,7 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\b(?:in\s+)?a\s+figure\s+(?:of\s+)?(?:eight|8)\b", "drive figure eight"),
            (r"\b(?:drive|walk|go|move|roll|trot|travel)\s+(?:round\s+|around\s+)?in\s+a\s+square\b", "drive square"),
            (r"\bon\s+(?:all\s+)?(?:four|4)\s+(?:legs|feet|paws)\b", "stand"),
+           (r"\b(?:make|find|squeeze|edge|work)\s+(?:your|its)\s+way\s+(?:past|by|through|round|around)\b", "get past"),
            (r"\bback\s+up\b", "reverse drive backward"), (r"\bback\s+off\b", "back away"),
            (r"\b(?:get|getting|gets)\s+up\b", "wake up stand up"),
            (r"\blet\s+(?:them|him|her|the\s+\w+)\s+(?:cross|pass|go\s+by|go\s+past|through|go(?!\s+(?:of|first)\b))\b",

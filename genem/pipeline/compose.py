@@ -57,6 +57,7 @@ def query(clause: str, g: Grounding | None = None) -> str:
         if values:
             extra.append(_UNIT_WORDS[kind])
     q = re.sub(rf"\b({'|'.join(COLORS)})\b", " ", q, flags=re.IGNORECASE)
+    q = CONSTRAINT_WORDS.sub(" ", q)  # "wake up without a sound": the grounding keeps the rule; the step is waking
     for phrasal, meaning in PHRASAL:  # "light up" is not "look up"
         q = re.sub(phrasal, meaning, q, flags=re.IGNORECASE)
     return f"{q} {' '.join(extra)}"
@@ -270,7 +271,9 @@ class Composer:
                     noun = {"movement": "move", "motion": "move", "step": ""}.get(that.group(1), that.group(1))
                     j = next((j for j in range(len(steps) - 1, -1, -1) if noun and noun in steps[j][1].name.split("_")),
                              len(steps) - 1)
-                    n = min(own.counts[0][1] if own.counts else 1, 10)
+                    more = re.search(r"\b(\w+)\s+more\s+times?\b|\b(once|twice|thrice)\s+more\b", low)
+                    n = _times(more.group(1) or more.group(2)) if more else None
+                    n = min(n or (own.counts[0][1] if own.counts else 1), 10)
                     steps += [steps[j]] * n
                     continue
             if SAME_TIME.fullmatch(low):  # "nod twice and, at the same time, play the happy sound"
@@ -324,6 +327,10 @@ class Composer:
                                                        if getattr(last_g, k) and not getattr(merged, k)})
                     steps[-1] = (f"{last_clause}, {clause}", last_motif, merged)
                 continue
+            if low in _ADVERBS_ALONE:  # "..., still, with the lights off": no step of its own
+                continue
+            if steps and steps[-1][2].speech and _words(clause) and _words(clause) in _words(" ".join(steps[-1][2].speech)):
+                continue  # "tell them it's on the second floor, next to the lifts": the words of the step before
             bare = len(low.split()) == 1 and low not in self._verbs  # "act surprised, then happy"
             if (ELLIPTIC.match(low) or _COLOUR_ONLY.fullmatch(low) or bare) and verb:  # "glow green, then yellow"
                 clause = f"{verb} {clause}"
@@ -340,7 +347,8 @@ class Composer:
                 continue
             if CONSTRAINT.fullmatch(low):  # "stay where you are and glance left": a rule, not a step
                 continue
-            if PAUSE.fullmatch(low) and "hold_still" in allowed:  # "drive forward, stop, and beep"
+            if (PAUSE.fullmatch(low) or GIVE_TIME.match(low)) and "hold_still" in allowed:  # "drive forward, stop, and beep"
+                # ("give them five seconds in case they move": a wait)
                 motif = self._motif("hold_still")
                 steps.append((clause, motif, g))
                 continue
@@ -368,6 +376,9 @@ class Composer:
                     g = ground(clause, self.robot)
             if same:
                 g = g.model_copy(update=same)
+            if g.speech and said:  # words the clause split cut short ("tell them it's on the second floor, next to ...")
+                g = g.model_copy(update={"speech": [next((w for w in said if len(w) > len(s) and _words(w).startswith(
+                    _words(s))), s) for s in g.speech]})
             if light is not None and g.colours and LIGHT_TO.fullmatch(low):
                 # "turn your light green", "make it yellow": the light itself, in that colour
                 steps.append((clause, light, g))
@@ -633,8 +644,12 @@ class Composer:
 
 
 # "finally turn to face the front again", "look straight ahead again"
-FACE_FRONT = re.compile(r"(?:and\s+)?(?:(?:turn|come)\s+(?:back\s+)?(?:round\s+)?to\s+|(?:end|finish)(?:\s+up)?\s+|ending\s+(?:up\s+)?)?"
-                        r"(?:face|facing|look|looking)\s+(?:the\s+)?(?:front|forwards?|straight\s+ahead|ahead)(?:\s+again)?\b")
+FACE_FRONT = re.compile(r"(?:and\s+)?(?:(?:(?:turn|come)\s+(?:back\s+)?(?:round\s+)?to\s+|(?:end|finish)(?:\s+up)?\s+|"
+                        r"ending\s+(?:up\s+)?|go\s+back\s+to\s+)?(?:face|facing|look|looking)\s+(?:the\s+)?"
+                        r"(?:front|forwards?|straight\s+ahead|ahead)(?:\s+again)?\b|"
+                        # "come back to the centre" (after looks to the sides): the gaze, back to the middle
+                        r"(?:(?:come|go|get|turn|look)\s+back\s+|return\s+|back\s+)to\s+(?:the\s+)?(?:centre|center|middle)\b|"
+                        r"re-?cent(?:re|er)\b)")
 # "back up the whole way to where you started"
 WHOLE_WAY = re.compile(r"\b(?:the\s+whole\s+way|all\s+the\s+way|to\s+where\s+you\s+(?:started|began|were)|back\s+to\s+the\s+start)\b")
 # the situation says the person goes by ("someone is about to cross in front of you"): they will not come up and stop
@@ -681,6 +696,18 @@ PERSON = re.compile(r"\b(?:them|him|her|person|someone|somebody|everyone|visitor
 LIGHT_TO = re.compile(rf"(?:and\s+)?(?:turn|make|set|switch|change|light)\s+(?:it|them|(?:the|your)\s+(?:lights?|leds?|"
                       rf"light\s+strip|lamp))(?:\s+(?:to|into))?\s+(?:a\s+)?(?:{'|'.join(COLORS)})(?:\s+(?:again|now|next))?")
 _COLOUR_ONLY = re.compile(rf"(?:and\s+)?(?:in\s+|to\s+)?(?:{'|'.join(COLORS)})(?:\s+(?:again|too|next|now))?")
+# the words of a prohibition inside a clause ("without a sound", "with your lights kept off"): they say what the
+# step must not use, not what it is
+CONSTRAINT_WORDS = re.compile(r"\b(?:without|with\s+no)\s+(?:a\s+|any\s+|your\s+|the\s+)?(?:sounds?|noises?|lights?|words?|"
+                              r"speaking|talking|a\s+word|making\s+(?:a\s+|any\s+)?(?:sound|noise)s?|lighting\s+up)\b|"
+                              r"\bwith\s+(?:your|the|its)\s+lights?\s+(?:kept\s+|switched\s+|turned\s+|still\s+)?off\b",
+                              re.IGNORECASE)
+# "give them five seconds (in case ...)", "allow her a moment": time for someone else, the robot waiting
+GIVE_TIME = re.compile(r"(?:and\s+)?(?:give|allow|leave)\s+(?:them|him|her|it|the\s+\w+)\s+(?:\d+(?:\.\d+)?|a|one|two|three|"
+                       r"four|five|six|seven|eight|nine|ten|a\s+few|a\s+couple\s+of)\s+(?:more\s+)?(?:seconds?|minutes?|moments?)\b")
+# words that, left alone by the clause split, say when or how rather than what ("..., still, with the lights off")
+_ADVERBS_ALONE = frozenset({"still", "too", "also", "now", "then", "instead", "anyway", "meanwhile", "throughout",
+                            "as well", "again and again", "though", "please", "thanks"})
 SAME = re.compile(r"\b(?:(?:the\s+|that\s+|this\s+)?same\s+(?:amount|distance|angle|way|number|length|again|time|duration|"
                   r"turn|move|movement|motion|step|glance|look)|as\s+(?:far|much|long)\s+again|"
                   r"as\s+far|as\s+much)\b", re.IGNORECASE)

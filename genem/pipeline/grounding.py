@@ -66,6 +66,12 @@ PARTS = {"head", "body", "base", "wheels", "legs", "feet", "light", "lights", "l
 MOVE_VERBS = {"move", "moving", "moves", "budge"}
 STAY_PUT = re.compile(r"\b(?:stay|remain|staying|remaining)\s+(?:where\s+you\s+are|put|in\s+(?:your\s+)?place|"
                       r"on\s+the\s+spot|right\s+there|right\s+here)\b")
+# "keep your base where it is", "leaving your legs planted": that part stays as it is
+PART_KEPT = re.compile(r"\b(?:keep|keeping|leave|leaving)\s+(?:your|the|its)\s+(?P<part>base|wheels|legs|feet)\s+"
+                       r"(?:where\s+(?:it\s+is|they\s+are)|still|in\s+place|put|planted|fixed)\b")
+# "with your head only", "using just your head", "only your head moves"
+HEAD_ONLY = re.compile(r"\b(?:with|using)\s+(?:only\s+|just\s+)?(?:your|its)\s+head\s+(?:only|alone)\b|"
+                       r"\b(?:with|using)\s+(?:only|just)\s+(?:your|its)\s+head\b|\bonly\s+(?:your|its)\s+head\b")
 SILENT = re.compile(r"\b(?:silent(?:ly)?|quiet(?:ly)?|in silence|without (?:making )?(?:a|any) (?:sound|word|noise)s?|"
                     r"making no (?:sound|noise)s?)\b")
 # how fast the instruction says to move ("nod slowly", "a quick glance"); "fast asleep" is not a pace
@@ -181,10 +187,12 @@ def _speech(text: str) -> list[str]:
     if not out:  # reported speech: "tell them (that) the taxi has arrived", "announce that ...", "ask them to ..."
         plain = without_manner(text)
         m = REPORTED.search(plain)
-        if m and not PARTICIPLE.search(_same_sentence(plain.lower(), m.start())):
+        if m and not PARTICIPLE.search(_same_sentence(plain.lower(), m.start())) and not _purpose(plain.lower(), m.start()):
+            # ("beep once to ask them to step aside": the beep asks, no words)
             # the words end at the next clause, not at a comma before when or where ("..., at four o'clock")
             words = re.split(r",?\s+(?:and\s+)?then\b|,\s+(?!(?:at|in|on|by|from|until|around|tomorrow|today|tonight|"
-                             r"this|next)\b)", m.group("words").strip())[0].strip()
+                             r"this|next|near|beside|behind|opposite|across|past|outside|inside|under|just|right)\b)",
+                             m.group("words").strip())[0].strip()
             asking = (m.group("verb") or "").lower() in ("ask", "invite", "request")
             question = asking and re.match(r"(?:whether|if)\s+(?:they|he|she|you)\b", words, re.IGNORECASE)
             if not question and re.match(r"(?:before|when|once|after|as\s+soon\s+as|while|until|if|now|right\s+away|"
@@ -568,6 +576,10 @@ def _prohibited(t: str) -> set[str]:
             out.add("base")
             if m.group(1):
                 out.update(["head", "body"])
+    for m in PART_KEPT.finditer(t):  # "keeping your base where it is": that part does not move
+        out.update(GROUP_OF.get(m.group("part"), []))
+    if HEAD_ONLY.search(t):  # "follow them with your head only": the head moves, the base stays
+        out.add("base")
     if STAY_PUT.search(t) and not re.search(r"\b(?:turn|turns|turning|face|facing|rotate|spin|swivel)\b", t):
         out.add(TRAVEL)  # "stay where you are": no going anywhere; turning on the spot to face someone is staying
     if re.search(r"\blights?\s+off\b", t) and re.search(r"\bkeep(?:ing)?\b[^.]*\blights?\s+off\b", t):
