@@ -320,7 +320,7 @@ class LiveServer:
             f"({stats.frames} frames, {stats.messages} messages, latest frame {stats.late_ms_max:.0f} ms late)")
         if not hold:
             time.sleep(DRAIN_S)
-        if hold:
+        else:
             self.holding = True
             say(f"live view: showing the final frame at {self.url}; Ctrl-C to stop")
             pub.hold()

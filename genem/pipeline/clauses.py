@@ -87,14 +87,15 @@ LEAVING_NOW = re.compile(r"\b(?:walks?|heads?|goes|go|is\s+(?:walking|heading|go
                          r"starts?\s+(?:walking|to\s+walk))\s+(?:off|away|home|out)\b|\b(?:is|are)\s+leaving\b",
                          re.IGNORECASE)
 # a time clause that waits on the person's words ("only when they ask whether you got it", "once she has finished")
-WHEN_THEY = re.compile(r"^(?:and\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+as|until)\s+(?:they|he|she|the\s+\w+)(?:'ve|'s)?\s+"
-                       r"(?:(?:have|has|had)\s+)?(?:completely\s+|fully\s+|really\s+|finally\s+)?(?:(?P<ask>ask(?:s|ed)?)|finish(?:es|ed)?|(?:are|is)\s+(?:done|finished)|"
-                       r"done|stop(?:s|ped)?\s+(?:talking|speaking|explaining))\b", re.IGNORECASE)
+# the opening of a time clause about the person: "only when they have", "once she's", "after the visitor"
+_WHEN_PERSON = r"^(?:and\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+as{until})\s+(?:they|he|she|the\s+\w+)(?:'ve|'s)?\s+" \
+               r"(?:(?:have|has|had)\s+)?"
+WHEN_THEY = re.compile(_WHEN_PERSON.format(until="|until") + r"(?:completely\s+|fully\s+|really\s+|finally\s+)?"
+                       r"(?:(?P<ask>ask(?:s|ed)?)|finish(?:es|ed)?|(?:are|is)\s+(?:done|finished)|done|stop(?:s|ped)?\s+(?:talking|speaking|explaining))\b", re.IGNORECASE)
 # "once they've gone past, chime": wait until they have passed; "when the person stops in front of you": until
 # they have arrived
-WHEN_PASSED = re.compile(r"^(?:and\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+as)\s+(?:they|he|she|the\s+\w+)(?:'ve|'s)?\s+"
-                         r"(?:(?:have|has|had)\s+)?(?:gone|walked|passed|got|gotten|crossed|moved)\s*(?:past|by|through)?\b",
-                         re.IGNORECASE)
+WHEN_PASSED = re.compile(_WHEN_PERSON.format(until="") + r"(?:gone|walked|passed|got|gotten|crossed|moved)\s*"
+                         r"(?:past|by|through)?\b", re.IGNORECASE)
 WHEN_ARRIVED = re.compile(r"^(?:and\s+)?(?:only\s+)?(?:when|once|as\s+soon\s+as)\s+(?:they|he|she|the\s+\w+(?:\s+\w+){0,4}?)\s+"
                           r"(?:(?:have|has)\s+)?(?:stops?|stopped|arrives?|arrived|reach(?:es)?|reached|gets?\s+(?:to|close)|"
                           r"comes?\s+(?:up|close|near)|(?:is|are)\s+(?:close|near|here|in\s+front))\b", re.IGNORECASE)

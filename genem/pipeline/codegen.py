@@ -120,20 +120,13 @@ def value_options(default, bounds: tuple[float, float] | None = None) -> list:
     if isinstance(default, bool) or not isinstance(default, (int, float)):
         return []
     lo, hi = bounds if bounds is not None else (-math.inf, math.inf)
-    out = set()
-    if isinstance(default, int) and 1 <= default <= 4:  # a small count: every count from half to double
-        return [v for v in range(max(1, default // 2), 2 * default + 1) if lo <= v <= hi] or [default]
-    for f in VALUE_SCALES:
-        v = default * f
-        if isinstance(default, int):
-            v = int(math.floor(v + 0.5)) if v >= 0 else -int(math.floor(-v + 0.5))
-            if default >= 1:
-                v = max(v, 1)
-        else:
-            v = round(v, 3)
-        v = min(max(v, lo), hi)
-        out.add(type(default)(v) if isinstance(default, int) else float(round(v, 3)))
-    return sorted(out)
+    if isinstance(default, int):
+        if 1 <= default <= 4:  # a small count: every count from half to double
+            return [v for v in range(max(1, default // 2), 2 * default + 1) if lo <= v <= hi] or [default]
+        # rounded half away from zero; a count stays at least one
+        scaled = (int(math.copysign(math.floor(abs(default * f) + 0.5), default)) for f in VALUE_SCALES)
+        return sorted({int(min(max(max(v, 1) if default >= 1 else v, lo), hi)) for v in scaled})
+    return sorted({float(round(min(max(default * f, lo), hi), 3)) for f in VALUE_SCALES})
 
 
 def params_grammar(defaults: dict, choices: dict[str, list[str]], pinned: dict | None = None,
@@ -148,12 +141,11 @@ def params_grammar(defaults: dict, choices: dict[str, list[str]], pinned: dict |
     for key, default in defaults.items():
         if key in pinned:
             continue
-        options = value_options(default, ranges.get(key))
         if key in choices:
             value = "(" + " | ".join('"\\"' + c + '\\""' for c in choices[key]) + ")"
         elif isinstance(default, bool):
             value = '("true" | "false")'
-        elif options:
+        elif options := value_options(default, ranges.get(key)):
             if len(options) == 1:
                 continue
             value = "(" + " | ".join(f'"{json.dumps(o)}"' for o in options) + ")"

@@ -15,11 +15,11 @@ import ast
 import re
 from functools import cache
 
-from genem.pipeline.clauses import (AGAIN, ARRIVING, STAY_POSED, CONCURRENT, CONSTRAINT, ELLIPTIC, IMPERATIVE_VERBS, LEAVING, MODIFIER, NEGATED,
-                                    IDLE, MEANS, SET_OFF, STOP_AT, TURN_BACK, WHEN_ARRIVED, WHEN_PASSED,
-                                    WITH_EACH, _from_gerund,
-                                    LEAVING_NOW, ORDINAL, PASSING, PAUSE, PHRASAL, REPEAT_ALL, RESPOND, SAME_TIME, TALKING,
-                                    UNTIL_NEAR, WAVES_AT_YOU, WHEN_THEY, clauses, imperative, unquoted)
+from genem.pipeline.clauses import (AGAIN, ARRIVING, CONCURRENT, CONSTRAINT, ELLIPTIC, IDLE, IMPERATIVE_VERBS,
+                                    LEAVING, LEAVING_NOW, MEANS, MODIFIER, NEGATED, ORDINAL, PASSING, PAUSE, PHRASAL,
+                                    REPEAT_ALL, RESPOND, SAME_TIME, SET_OFF, STAY_POSED, STOP_AT, TALKING, TURN_BACK,
+                                    UNTIL_NEAR, WAVES_AT_YOU, WHEN_ARRIVED, WHEN_PASSED, WHEN_THEY, WITH_EACH,
+                                    clauses, _from_gerund, imperative, unquoted)
 from genem.pipeline.grounding import REPORTED, Grounding, bind, ground, without_manner
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import COLORS, SOUNDS
@@ -329,7 +329,8 @@ class Composer:
                 continue
             if low in _ADVERBS_ALONE:  # "..., still, with the lights off": no step of its own
                 continue
-            if steps and steps[-1][2].speech and _words(clause) and _words(clause) in _words(" ".join(steps[-1][2].speech)):
+            own_words = _words(clause)
+            if steps and steps[-1][2].speech and own_words and own_words in _words(" ".join(steps[-1][2].speech)):
                 continue  # "tell them it's on the second floor, next to the lifts": the words of the step before
             bare = len(low.split()) == 1 and low not in self._verbs  # "act surprised, then happy"
             if (ELLIPTIC.match(low) or _COLOUR_ONLY.fullmatch(low) or bare) and verb:  # "glow green, then yellow"

@@ -428,7 +428,7 @@ def _prepare_numbers(text: str) -> str:
 
 
 # "two seconds apart", "a 1 second pause between each", "with 3 seconds in between", "every 2 seconds"
-GAP = re.compile(r"(?:\bevery\s+)?(?P<n>\d+(?:\.\d+)?)\s+(?P<unit>seconds?|s)\b(?:\s+(?:apart|in\s+between|between\s+"
+GAP = re.compile(r"(?P<n>\d+(?:\.\d+)?)\s+(?P<unit>seconds?|s)\b(?:\s+(?:apart|in\s+between|between\s+"
                  r"(?:each|them|every|the)\b)|\s+(?:gap|pause|break|wait)s?\s+(?:in\s+)?between\b)|"
                  r"\bevery\s+(?P<n2>\d+(?:\.\d+)?)\s+(?P<unit2>seconds?)\b")
 OVER_SHOULDER_DEG = 90.0  # a look over one's shoulder turns the gaze about a right angle
