@@ -245,3 +245,23 @@ def test_a_round_whose_feedback_agent_gives_nothing_usable_still_carries_out_the
     blinks = [c for c in b2.result.trace if c["skill"] == "set_light" and c["args"].get("color") == "blue"]
     assert len(blinks) == 3
     assert b2.record.last.plan["redo"] == "code"
+
+
+@pytest.mark.parametrize("text, slower", [("Do it more slowly, please.", True), ("Go a bit faster.", False)])
+def test_feedback_that_says_how_fast_moves_the_speeds_whatever_the_model_answers(text, slower):
+    """A model that answers the values in use (as the small one did for "Nod more slowly") still gets a slower
+    (or faster) run: the pace the feedback states scales the speed parameters, and the nods take longer."""
+    session, b, _ = adapted_nod(extra_codegen=[NOD_PARAMS] * 4)
+    before = {k: v for k, v in b.result.program.params.items() if "speed" in k}
+    assert before
+    after = session.feedback(b, text)
+    assert after.ok, after.error
+    speeds = {k: v for k, v in after.result.program.params.items() if "speed" in k}
+    for key, value in before.items():
+        assert (speeds[key] < value) if slower else (speeds[key] > value), (key, value, speeds[key])
+
+    def nodding(beh):
+        tilts = [c for c in beh.result.trace if c["skill"] == "tilt_head"]
+        return tilts[-1]["t_end"] - tilts[0]["t_start"]
+
+    assert (nodding(after) > nodding(b)) if slower else (nodding(after) < nodding(b))

@@ -129,6 +129,23 @@ def value_options(default, bounds: tuple[float, float] | None = None) -> list:
     return sorted({float(round(min(max(default * f, lo), hi), 3)) for f in VALUE_SCALES})
 
 
+FEEDBACK_PACE = {"slow": 0.5, "fast": 1.5}  # the scale (one of VALUE_SCALES) a feedback round's pace gives a speed
+
+
+def revise_pace(values: dict, pace: str, ranges: dict[str, tuple[float, float]]) -> dict:
+    """The speed parameters of ``values`` (names with "speed") scaled for feedback saying ``pace`` ("slow",
+    "fast"), within their inherited ranges; {} for no pace."""
+    factor = FEEDBACK_PACE.get(pace)
+    if factor is None:
+        return {}
+    out = {}
+    for key, value in values.items():
+        if "speed" in key and isinstance(value, float):
+            lo, hi = ranges.get(key, (-math.inf, math.inf))
+            out[key] = float(round(min(max(value * factor, lo), hi), 3))
+    return out
+
+
 def params_grammar(defaults: dict, choices: dict[str, list[str]], pinned: dict | None = None,
                    ranges: dict[str, tuple[float, float]] | None = None) -> str:
     """A JSON object with these keys, in order, each with a value of its default's type. A ``pinned`` key (a value
@@ -293,6 +310,12 @@ def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Exam
     if revise is not None:
         defaults = {**defaults, **{k: v for k, v in revise[0].items() if k in defaults}}
     defaults, choices, pinned = _bind(code, defaults, choices, grounding)
+    if revise is not None and grounding is not None and grounding.pace:
+        # feedback that says how fast ("nod more slowly"): the speeds move whatever the model answers (the small
+        # model answered the values in use, and the round changed nothing)
+        ranges = inherited_ranges(code, defaults, robot, learned)
+        for key, value in revise_pace(defaults, grounding.pace, ranges).items():
+            defaults[key] = pinned[key] = value
 
     def fallbacks(values: dict | None) -> list[dict]:
         """Undo the model's changes one at a time, then all of them: the example's own defaults work."""
