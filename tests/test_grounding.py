@@ -822,3 +822,14 @@ def test_a_stillness_while_they_talk_is_no_rule_for_after():
     assert g.prohibited == []
     assert _names("mobile", "While they are talking, stay completely still; once they have finished, nod.")[-2:] == [
         "let_them_finish", "nod"]
+
+
+def test_an_answer_with_its_words_is_no_bare_response_to_the_situation():
+    """"Answer yes" says what to answer: the question is waited for and answered, not replaced by the reaction
+    the situation calls for (a listening nod); a bare "respond" still takes the reaction."""
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("A colleague is about to teach you how the printer works. Listen quietly, and when they ask if "
+                         "it is clear, reply yes.", allowed)
+    names = [m.name for _, m, _ in plan]
+    assert "wait_for_question" in names and names[-1] == "nod", names
+    assert [m.name for _, m, _ in composer.plan("Someone waves at you. Respond.", allowed)] != []

@@ -128,7 +128,7 @@ SAME_TIME = re.compile(r"(?:and\s+)?(?:at\s+the\s+same\s+time|simultaneously|mea
 OTHER_SUBJECT = re.compile(r"(?:they|he|she|it|there|someone|somebody|everyone|people|the\s+person)\s+(?!QUOTED)\w+")
 # a clause that asks for a response without saying which ("respond", "react to them", "answer them")
 RESPOND = re.compile(r"(?:\w+ly\s+)?(?:respond|react|reply|answer|acknowledge|reciprocate|return\s+the\s+gesture)\b"
-                     r"(?:\s+(?:to\s+)?(?:them|him|her|it|this|that|the\s+\w+))?(?!\s+(?:with|by|saying)\b)")
+                     r"(?:\s+(?:to\s+)?(?:them|him|her|it|this|that|the\s+\w+))?(?!\s+(?:with|by|saying|yes|no)\b)")
 # a clause that only says to stop or pause for a moment
 PAUSE = re.compile(r"(?:and\s+)?(?:stop|halt|pause|freeze|wait|hold\s+on|stop\s+there|come\s+to\s+a\s+stop|"
                    r"stop\s+(?:whatever|what)\s+you\s+are\s+doing|stop\s+everything)(?:\s+(?:for\s+)?"
