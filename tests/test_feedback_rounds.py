@@ -265,3 +265,12 @@ def test_feedback_that_says_how_fast_moves_the_speeds_whatever_the_model_answers
         return tilts[-1]["t_end"] - tilts[0]["t_start"]
 
     assert (nodding(after) > nodding(b)) if slower else (nodding(after) < nodding(b))
+
+
+def test_a_speed_the_model_itself_moves_the_way_the_feedback_says_is_kept():
+    slower = '{"times": 2, "depth": 0.35, "down_speed": 1.8, "up_speed": 1.2}'
+    session, b, _ = adapted_nod(extra_codegen=[slower])
+    after = session.feedback(b, "Nod more slowly.")
+    assert after.ok, after.error
+    params = after.result.program.params
+    assert params["down_speed"] == 1.8 and params["up_speed"] == 1.2

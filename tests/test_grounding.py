@@ -833,3 +833,12 @@ def test_an_answer_with_its_words_is_no_bare_response_to_the_situation():
     names = [m.name for _, m, _ in plan]
     assert "wait_for_question" in names and names[-1] == "nod", names
     assert [m.name for _, m, _ in composer.plan("Someone waves at you. Respond.", allowed)] != []
+
+
+def test_waking_from_standby_and_hearing_someone_out():
+    from genem.pipeline.compose import query
+
+    composer, allowed = _composer("mobile")
+    assert composer.pick("Come out of standby mode", allowed).name == "wake_up"
+    assert composer.pick("Hear her out", allowed).name == "let_them_finish"
+    assert "saying" not in query("Listen without saying a word").split()

@@ -111,3 +111,22 @@ def test_stages_are_reported_as_they_begin_and_end():
     assert b.ran, b.error
     assert began == ["instruction", "procedure", "code"]
     assert ended == ["grounding", "instruction", "procedure", "code"]
+
+
+def test_a_motif_that_uses_a_ruled_out_capability_in_passing_is_composed_without_it():
+    """"Wake up with your lights off": the wake-up motif brightens the light as the head rises; with the light
+    ruled out it is defined in the program without its light calls (as `remove` feedback would), and the run
+    raises the head and never lights the strip. A motif that is nothing but the ruled-out capability is not
+    offered."""
+    from genem.llm.null import NullBackend
+
+    s = Session("mobile", NullBackend(), strategy="compose")
+    b = s.generate("Wake up slowly, keeping your lights off.", scenario="empty")
+    assert b.ok, b.error
+    assert "def wake_up(" in b.code and "set_light" not in b.code, b.code
+    called = [c["skill"] for c in b.result.trace]
+    assert called.count("tilt_head") >= 5 and "pan_head" in called  # the head rises, then a look around
+    assert not {"set_light", "lights_off"} & set(called)
+    stripped = s._stripped_motifs(frozenset({"set_light", "lights_off"}))
+    assert "wake_up" in stripped and "blink_light" not in stripped and "glow" not in stripped
+    assert s._stripped_motifs(frozenset()) == {}

@@ -231,7 +231,9 @@ def test_adapt_strategy_assembles_a_program_that_calls_the_learned_skills(lib):
     # feedback on an assembled program adapts its own parameters
     b2 = b.feedback("Look at them faster")
     assert b2.ok, b2.error
-    assert "look_at_person_speed: float = 2.0" in b2.code
+    # faster, as asked: the model answered the value in use (2.0), so the stated pace scales it (x1.5, within the
+    # head's 3 rad/s)
+    assert "look_at_person_speed: float = 3.0" in b2.code
 
 
 def test_assembled_start_values_come_from_the_example_bank():

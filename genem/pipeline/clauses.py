@@ -166,6 +166,9 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\b(?:in\s+)?a\s+figure\s+(?:of\s+)?(?:eight|8)\b", "drive figure eight"),
            (r"\b(?:drive|walk|go|move|roll|trot|travel)\s+(?:round\s+|around\s+)?in\s+a\s+square\b", "drive square"),
            (r"\bon\s+(?:all\s+)?(?:four|4)\s+(?:legs|feet|paws)\b", "stand"),
+           (r"\bhear\s+(?:them|him|her|the\s+\w+)\s+out\b", "let them finish talking"),
+           (r"\b(?:come|comes|coming)\s+out\s+of\s+(?:sleep|standby|rest)(?:\s+mode)?\b|"
+            r"\b(?:exit|leave|leaves|leaving)\s+(?:sleep|standby)(?:\s+mode)?\b", "wake up"),
            (r"\b(?:make|find|squeeze|edge|work)\s+(?:your|its)\s+way\s+(?:past|by|through|round|around)\b", "get past"),
            (r"\bback\s+up\b", "reverse drive backward"), (r"\bback\s+off\b", "back away"),
            (r"\b(?:get|getting|gets)\s+up\b", "wake up stand up"),

@@ -256,13 +256,18 @@ def inherited_ranges(code: str, params: dict, robot: RobotDescription | None,
 def _values_task(code: str, name: str, defaults: dict, choices: dict[str, list[str]], messages: list[Message], *,
                  constrained: bool, agent: str, fallbacks: Callable[[Any], list[Any]],
                  pinned: dict | None = None, robot: RobotDescription | None = None,
-                 callable_skills: dict[str, Skill] | None = None) -> CodeTask:
+                 callable_skills: dict[str, Skill] | None = None, pace: str = "") -> CodeTask:
     """A task whose answer is the values of ``name``'s parameters in ``code`` (adapted or assembled programs);
     ``pinned`` values (stated in the instruction) win over whatever is answered. A chosen number outside the
     range its parameter inherits from the skill argument it feeds (``inherited_ranges``) is replaced by the
-    parameter's start value (or, if that is outside too, the nearest end of the range)."""
+    parameter's start value (or, if that is outside too, the nearest end of the range). ``pace`` ("slow",
+    "fast"; feedback saying how fast): the speeds the answer leaves unchanged, or moves the other way, are scaled
+    (``revise_pace``)."""
     pinned = pinned or {}
     ranges = inherited_ranges(code, defaults, robot, callable_skills)
+    # feedback that says how fast ("nod more slowly"): a speed the answer does not move that way is scaled (the
+    # small model answered the values in use, and the round changed nothing)
+    paced = revise_pace(defaults, pace, ranges)
 
     def in_range(key: str, value):
         if key not in ranges or isinstance(value, bool) or not isinstance(value, (int, float)):
@@ -277,6 +282,10 @@ def _values_task(code: str, name: str, defaults: dict, choices: dict[str, list[s
 
     def to_code(values: dict) -> str:
         values = {k: in_range(k, v) for k, v in values.items()}
+        for key, value in paced.items():
+            answered = values.get(key, defaults[key])
+            if not (answered < defaults[key] if pace == "slow" else answered > defaults[key]):
+                values[key] = value
         values = {**values, **pinned}
         typed = {k: (float(v) if isinstance(defaults.get(k), float) and isinstance(v, int) else v)
                  for k, v in values.items()}
@@ -310,12 +319,6 @@ def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Exam
     if revise is not None:
         defaults = {**defaults, **{k: v for k, v in revise[0].items() if k in defaults}}
     defaults, choices, pinned = _bind(code, defaults, choices, grounding)
-    if revise is not None and grounding is not None and grounding.pace:
-        # feedback that says how fast ("nod more slowly"): the speeds move whatever the model answers (the small
-        # model answered the values in use, and the round changed nothing)
-        ranges = inherited_ranges(code, defaults, robot, learned)
-        for key, value in revise_pace(defaults, grounding.pace, ranges).items():
-            defaults[key] = pinned[key] = value
 
     def fallbacks(values: dict | None) -> list[dict]:
         """Undo the model's changes one at a time, then all of them: the example's own defaults work."""
@@ -327,7 +330,8 @@ def adapt_task(instruction: str, procedure: RobotProcedure | None, example: Exam
     return _values_task(code, example.name, defaults, choices,
                         adapt_messages(instruction, procedure, example, robot, defaults, revise),
                         constrained=constrained, agent=agent, fallbacks=fallbacks, pinned=pinned, robot=robot,
-                        callable_skills=learned)
+                        callable_skills=learned,
+                        pace=grounding.pace if revise is not None and grounding is not None else "")
 
 
 # --- edit -------------------------------------------------------------------------------------------------------

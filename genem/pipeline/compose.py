@@ -700,7 +700,7 @@ _COLOUR_ONLY = re.compile(rf"(?:and\s+)?(?:in\s+|to\s+)?(?:{'|'.join(COLORS)})(?
 # the words of a prohibition inside a clause ("without a sound", "with your lights kept off"): they say what the
 # step must not use, not what it is
 CONSTRAINT_WORDS = re.compile(r"\b(?:without|with\s+no)\s+(?:a\s+|any\s+|your\s+|the\s+)?(?:sounds?|noises?|lights?|words?|"
-                              r"speaking|talking|a\s+word|making\s+(?:a\s+|any\s+)?(?:sound|noise)s?|lighting\s+up)\b|"
+                              r"speaking|talking|a\s+word|saying\s+(?:a\s+(?:single\s+)?word|anything)|making\s+(?:a\s+|any\s+)?(?:sound|noise)s?|lighting\s+up)\b|"
                               r"\bwith\s+(?:your|the|its)\s+lights?\s+(?:kept\s+|switched\s+|turned\s+|still\s+)?off\b",
                               re.IGNORECASE)
 # "give them five seconds (in case ...)", "allow her a moment": time for someone else, the robot waiting

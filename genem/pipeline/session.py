@@ -187,6 +187,7 @@ class Session:
         self.motif_index = MotifIndex(self.motifs)
         self.motif_uses = learned_uses(self.learned_code, self.robot)
         self.composer = Composer(self.robot, self.motifs, self.motif_uses)
+        self._stripped: dict[frozenset[str], dict[str, str]] = {}  # ruled-out skills -> motifs without them
         self.notes = ("\n" + self.preferences.prompt_text()) if self.preferences and self.preferences.list() else ""
         bank = [e for e in (self.examples or load_examples()) if self.robot.name in e.robots]
         self.by_instruction = ExampleIndex(bank)
@@ -520,16 +521,47 @@ class Session:
                                   constrained=self.constrained)
 
     def _allowed_motifs(self, refused: set[str]) -> set[str]:
+        """The motifs the composer may pick: those that use nothing ``refused``, and those that use it only in
+        passing (``_stripped_motifs``)."""
         return {m.name for m in self.composer.motifs if m.name not in refused
-                and not (self.motif_uses.get(m.name, set()) & refused)}
+                and not (self.motif_uses.get(m.name, set()) & refused)} | set(self._stripped_motifs(refused))
+
+    def _stripped_motifs(self, refused: set[str] | frozenset[str]) -> dict[str, str]:
+        """Motifs that use a ruled-out capability only in passing ("wake up" brightens the light as the head
+        rises; the instruction says "with your lights off"): by name, the motif's code with those calls removed, as
+        ``remove`` feedback removes them, to define in the composed program (its own function wins). A motif that
+        calls other motifs, or that no longer does anything but perceive and wait, is left out."""
+        key = frozenset(refused)
+        if key not in self._stripped:
+            out: dict[str, str] = {}
+            names = {lc.name for lc in self.learned_code}  # motifs and learned skills (the composer also picks skills)
+            pickable = {m.name for m in self.composer.motifs}
+            acting = {s.name for s in self.robot.skills if s.group != "perception"} - key
+            for lc in self.learned_code if key else []:
+                if lc.name not in pickable or not (self.motif_uses.get(lc.name, set()) & key):
+                    continue
+                code = self._without(lc.source, lc.name, key)
+                calls = {n.func.id for n in ast.walk(ast.parse(code))
+                         if isinstance(n, ast.Call) and isinstance(n.func, ast.Name)}
+                if code != lc.source and not calls & (key | names) and calls & acting:
+                    out[lc.name] = code
+            self._stripped[key] = out
+        return self._stripped[key]
 
     def _compose(self, text: str, refused: set[str], steps=None):
-        """The compose strategy's program for ``text`` (genem.pipeline.compose), or None if no clause acts."""
+        """The compose strategy's program for ``text`` (genem.pipeline.compose), or None if no clause acts; a
+        motif it uses without a ruled-out capability is defined after the behaviour function, stripped."""
         allowed = self._allowed_motifs(refused)
         name = behaviour_name(text, self.robot, {s.name for s in self.composer.motifs}
                               | {e.name for e in self.by_robot.examples})
         made = self.composer.compose(text, allowed, name, steps)
-        return None if made is None else (name, *made)
+        if made is None:
+            return None
+        source, *rest = made
+        used = {n.func.id for n in ast.walk(ast.parse(source)) if isinstance(n, ast.Call) and isinstance(n.func, ast.Name)}
+        stripped = self._stripped_motifs(refused)
+        extra = [stripped[n] for n in sorted(used & set(stripped))]
+        return (name, "\n\n".join([source.rstrip("\n"), *(c.rstrip("\n") for c in extra)]) + "\n", *rest)
 
     def _callable(self, code: str) -> list:
         """The learned skills and motifs a program can call: all but those it defines itself (its own function of
