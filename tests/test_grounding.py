@@ -842,3 +842,56 @@ def test_waking_from_standby_and_hearing_someone_out():
     assert composer.pick("Come out of standby mode", allowed).name == "wake_up"
     assert composer.pick("Hear her out", allowed).name == "let_them_finish"
     assert "saying" not in query("Listen without saying a word").split()
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_the_means_named_for_a_message_are_its_steps(robot):
+    """"Welcome the guest with a bow and a happy sound": the bow and the sound, in that order; what the means
+    convey ("that you agree") is no step of its own, and a noun means takes no verb from the clause before it."""
+    assert _names(robot, "Welcome the guest with a bow and a happy sound.") == ["bow", "play_happy"]
+    names = _names(robot, "Stay where you are and tell them, by nodding and flashing blue, that you agree.")
+    assert names[0] == "nod" and len(names) == 2 and "light" in names[1], names
+    composer, allowed = _composer(robot)
+    plan = composer.plan("Answer with three beeps and a red light.", allowed)
+    assert [m.name for _, m, _ in plan][0] == "beep" and plan[0][2].counts == [("beep", 3)]
+    assert plan[1][2].colours == ["red"]
+
+
+def test_a_soft_light_is_dim_and_a_gentle_nod_is_no_light_level():
+    assert ground("Show a gentle green glow.", MOBILE).brightness == [0.4]
+    assert ground("Switch on a soft blue light.", MOBILE).brightness == [0.4]
+    assert ground("Nod gently, then glow green.", MOBILE).brightness == []
+    assert ground("Glow a soft, faint pink.", MOBILE).brightness == [0.2]
+
+
+@pytest.mark.parametrize("text", ["Watch them without moving from your place.", "Don't move from where you are.",
+                                  "Never budge off the spot, and nod."])
+def test_not_moving_from_a_place_rules_out_travel_not_turning(text):
+    assert ground(text, load_robot("quadruped")).prohibited == ["travel"]
+    assert ground("Don't move your head.", MOBILE).prohibited == ["head"]
+
+
+def test_keeping_the_lights_off_is_a_rule_not_a_step():
+    composer, allowed = _composer("mobile")
+    g = ground("Keep your lights switched off, and nod twice.", MOBILE)
+    assert "light" in g.prohibited
+    allowed = {a for a in allowed if not composer._uses_group(composer._motif(a), "light")}
+    assert [m.name for _, m, _ in composer.plan("Keep your lights switched off, and nod twice.", allowed)] == ["nod"]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_averting_the_gaze_and_watching_until_they_have_gone(robot):
+    composer, allowed = _composer(robot)
+    assert composer.pick("Avert your gaze to the right", allowed).name == "look_away"
+    assert composer.pick("look away from her", allowed).name == "look_away"
+    plan = composer.plan("Flash twice, then follow her with your eyes, without a sound, until she has gone.", allowed)
+    assert len(plan) == 2 and plan[1][2].durations_s == [10.0] and composer._moves_gaze(plan[1][1])
+    assert composer.plan("Follow her with your eyes for two seconds.", allowed)[0][2].durations_s == [2.0]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_signal_to_someone_walking_off_waits_until_they_set_off(robot):
+    composer, allowed = _composer(robot)
+    source = composer.compose("Your friend heads off home. Blink your light blue twice.", allowed, "bye")[0]
+    body = [line.strip() for line in source.splitlines() if line.startswith("    ") and not line.strip().startswith("#")]
+    assert body[1].startswith("wait_until_leaving(") and body[2].startswith("blink_light("), body

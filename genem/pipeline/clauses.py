@@ -47,6 +47,14 @@ MEANS = re.compile(r"(?:and\s+)?(?:let\s+(?:them|him|her|everyone|the\s+\w+)\s+k
                    r"show\s+(?:them|him|her|everyone|the\s+\w+)|signal(?:\s+to\s+(?:them|him|her))?|answer|reply|respond)"
                    r"\s+(?:with|by|using)\s+(?P<means>(?:(?:a|an|one|two|your|some)\s+)?(?:\w+\s+){0,2}?\w+)"
                    r"(?:\s+(?:that|to\s+say|so)\b.*)?$", re.IGNORECASE)
+# "greet them with two nods and a green glow", "let them know, with a red light and the sad sound, that you can't
+# come": the means named are the steps, in the order said, and what they convey is no step of its own
+MEANS_LIST = re.compile(r"(?P<joined>\band\s+)?\b(?:(?:let|make)\s+(?:them|him|her|everyone|the\s+\w+)\s+know|(?:tell|show|greet|welcome|thank|"
+                        r"warn|acknowledge|reassure|answer|reply\s+to|respond\s+to|signal\s+to|say\s+(?:hello|hi|goodbye|"
+                        r"bye|thanks|thank\s+you|sorry)\s+to)\s+(?:them|him|her|everyone|the\s+\w+)|answer|reply|respond|"
+                        r"signal|say\s+(?:hello|hi|goodbye|bye|thanks|sorry))(?:\s+\w+ly)?(?:\s*,\s*|\s+)(?:with|by|using)\s+"
+                        r"(?P<means>(?:(?!QUOTED)[^,.;:!?])+?\s+and\s+(?:(?!QUOTED)[^,.;:!?])+?)"
+                        r"(?:\s*,?\s+(?:that|to\s+say|to\s+show|so\s+that|so)\b[^.;!?]*)?(?=[,.;!?]|$)", re.IGNORECASE)
 # "turn left, wait, then turn back": the last turn undone, the same amount the other way
 TURN_BACK = re.compile(r"(?:and\s+)?(?:turn|rotate|swivel)\s+(?:back|back\s+again|back\s+(?:a)?round)(?:\s+(?:again|the\s+other\s+way|"
                        r"to\s+(?:the\s+)?(?:front|start|centre|center|where\s+you\s+(?:were|started))))?", re.IGNORECASE)
@@ -68,7 +76,9 @@ CONSTRAINT = re.compile(r"(?:and\s+)?(?:(?:stay|remain|keep|be|stand|sit|staying
                         r"sitting)\s+(?:where\s+you\s+are|put|in\s+(?:your\s+)?place|"
                         r"on\s+the\s+spot|(?:perfectly\s+|completely\s+)?(?:quiet|silent|still|calm|relaxed))|"
                         r"(?:do\s+not|don't|never)\s+(?:move|budge|speak|talk|make\s+a\s+sound)|"
-                        r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still)"
+                        r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still|"
+                        r"(?:keep|leave|have)\s+(?:your\s+|the\s+|all\s+(?:your\s+|the\s+)?)?(?:lights?|light\s+strip|leds?)"
+                        r"\s+(?:switched\s+|turned\s+)?(?:off|dark|out))"
                         r"(?:\s+(?:the\s+(?:whole|entire)\s+(?:time|way)|throughout|all\s+along|at\s+all\s+times|"
                         r"all\s+the\s+(?:time|while|way)))?")
 # everyday verbs that start a new step after "and" ("welcome them and lead them in")
@@ -177,11 +187,13 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\blook\s+over\s+(?:to\s+)?", "glance "), (r"\blet\s+(?:them|him|her|everyone|people|the\s+\w+)\s+know\b", "tell get attention"),
            (r"\b(light|lights|glow|shine)\s+up\b", r"\1 glow"), (r"\bsettle\s+down\b", "settle"),
            (r"\bcalm\s+down\b", "calm"), (r"\bsee\s+(?:them|him|her|\w+)\s+off\b", "say goodbye farewell"),
-           (r"\blook\s+away\b", "glance aside"), (r"\b(?:lower|drop|hang)\s+(?:your\s+)?head\b", "look down droop"),
+           (r"\breturn\s+(?:the|their|his|her)\s+(?:greeting|wave|hello|hi)\b", "greet hello back"),
+           (r"\blook\s+away\b", "look away avert aside"), (r"\b(?:lower|drop|hang)\s+(?:your\s+)?head\b", "look down droop"),
            (r"\b(?:raise|lift)\s+(?:your\s+)?head\b", "look up"),
            (r"\bturn\s+(?:your\s+)?head\b", "glance look head"),
            (r"\blook\s+at\s+(?:me|them|him|her|the\s+(?:person|man|woman|child|visitor|guest))\b", "watch the person"),
-           (r"\blook\s+(?:them|him|her|the\s+\w+)\s+(?:straight\s+)?in\s+the\s+eyes?\b|\bmake\s+eye\s+contact\b",
+           (r"\blook\s+(?:them|him|her|the\s+\w+)\s+(?:straight\s+)?in\s+the\s+eyes?\b|\bmake\s+eye\s+contact\b|"
+            r"\b(?:follow|track)\s+(?:them|him|her|the\s+\w+)\s+with\s+(?:your|its)\s+(?:eyes|gaze|head)\b",
             "watch the person"),
            (r"\b(?:go|come|walk|drive|head|move|roll)\s+(?:over\s+|up\s+)?to\s+(?:them|him|her|the\s+(?:\w+\s+)?"
             r"(?:person|man|woman|child|visitor|guest|people))\b", "approach the person")]
@@ -220,6 +232,7 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
     # "I'd like you to nod", "Could you please nod?", "Please nod": a polite request is an order too
     text = re.sub(r"(^|[.;!?:]\s+)(?:(?:i'd|i\s+would)\s+like\s+you\s+to|i\s+want\s+you\s+to|(?:could|can|would|will)"
                   r"\s+you(?:\s+please)?|please)\s+", lambda m: m.group(1), text, flags=re.IGNORECASE)
+    text = MEANS_LIST.sub(_means_steps, text)
     out = []
     for sentence in SENTENCE.split(text):
         parts = [p.strip(" ,.") for p in SPLIT.split(sentence) if p and p.strip(" ,.")]
@@ -264,6 +277,20 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
                  acting and not (opening and i == 0) and not (i > 0 and OTHER_SUBJECT.match(p.lower())))
                 for i, p in enumerate(parts)]
     return out
+
+
+def _means_steps(m: re.Match) -> str:
+    """'greet them with two nods and a green glow' -> 'two nods, then a green glow' ('by nodding and flashing
+    green' -> 'nod, then flash green')."""
+    items = [i.strip() for i in re.split(r"\s*,\s*|\s+and\s+", m.group("means")) if i.strip()]
+    steps = []
+    for item in items:
+        gerund = re.match(r"([a-z]+ing)\b", item, re.IGNORECASE)
+        if gerund and not item.lower().startswith(("bring", "ring", "sing")):
+            steps.append(_from_gerund(gerund.group(1).lower()) + item[gerund.end():])
+        else:  # a noun ("two nods", "the sad sound") is a step of its own, not the verb before it elided
+            steps.append(f"give {item}" if ELLIPTIC.match(item.lower()) else item)
+    return ("and then " if m.group("joined") else "") + ", then ".join(steps)
 
 
 def _from_gerund(word: str) -> str:

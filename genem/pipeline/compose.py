@@ -35,6 +35,9 @@ NAME_BONUS = 3.0
 MIN_SCORE = 0.5  # BM25 score below which a clause names no motif
 SEM_WEIGHT = 10.0  # BM25 points per unit of cosine above SEM_FLOOR between the clause and a motif's summary
 SEM_FLOOR = 0.25  # cosines below this say nothing (unrelated short texts reach 0.2-0.3 with MiniLM)
+WATCH_UNTIL_GONE_S = 10.0  # how long "watch them until they've gone" watches: a walk out of sight
+UNTIL_GONE = re.compile(r"\b(?:until|till)\s+(?:they|he|she|the\s+\w+)(?:'ve|'s|\s+(?:have|has|are|is))?\s+(?:gone|left|"
+                        r"disappeared|vanished|out\s+of\s+(?:sight|view)|walked\s+(?:off|away))\b", re.IGNORECASE)
 KIND_BONUS = 2.0  # per kind of stated value (colour, count, distance...) the motif has (or lacks) a parameter for
 
 
@@ -58,6 +61,9 @@ def query(clause: str, g: Grounding | None = None) -> str:
             extra.append(_UNIT_WORDS[kind])
     q = re.sub(rf"\b({'|'.join(COLORS)})\b", " ", q, flags=re.IGNORECASE)
     q = CONSTRAINT_WORDS.sub(" ", q)  # "wake up without a sound": the grounding keeps the rule; the step is waking
+    # "give them a small nod": a light verb, the noun after it says the step
+    q = re.sub(r"\b(?:give|gives|giving|do|does|make|makes)\s+(?:them|him|her|everyone|the\s+\w+)?\s*(?=(?:a|an|one|two|three|"
+               r"four|five|another|some|\d+)\s)", " ", q, flags=re.IGNORECASE)
     for phrasal, meaning in PHRASAL:  # "light up" is not "look up"
         q = re.sub(phrasal, meaning, q, flags=re.IGNORECASE)
     return f"{q} {' '.join(extra)}"
@@ -144,6 +150,9 @@ class Composer:
         if not re.search(r"\b(?:until|till|for)\s+(?:they|he|she|them|him|her|the\s+\w+|a|their|his)\s+(?:to\s+)?"
                          r"(?:ask|asks|question)", clause.lower()):
             allowed = allowed - {"wait_for_question"}  # "wait ... instead of asking them" is no wait for a question
+        if not re.search(r"\b(?:away|avert\w*|aside|off\s+to|not\s+at|(?:don't|never)\s+(?:\w+\s+)?(?:look|stare))\b",
+                         clause.lower()):
+            allowed = allowed - {"look_away"}  # "look left" is a glance; looking away is picked by its words
         if re.match(r"(?:\w+ly\s+)?(?:look|looks|glance|peek|gaze|stare|peer)\b", clause.strip().lower()):
             # "look right": the gaze moves (head, or a body that looks with itself), not only the base
             gazing = {m.name for m in self.motifs if self._moves_gaze(m)}
@@ -414,6 +423,10 @@ class Composer:
                     # "lie down for two seconds": the step has no time of its own, so the pose is held that long
                     steps.append((f"hold it for {g.durations_s[0]:g} s", self._motif("hold_still"),
                                   Grounding(durations_s=g.durations_s)))
+        # "follow them with your eyes until they've gone round the corner": a watch as long as a walk out of sight
+        steps = [(c, m, gs.model_copy(update={"durations_s": [WATCH_UNTIL_GONE_S]}))
+                 if UNTIL_GONE.search(c) and not gs.durations_s and self._moves_gaze(m) and "duration" in _param_kinds(m)
+                 else (c, m, gs) for c, m, gs in steps]
         # "listen and nod along": one listening step, the nodding one
         steps = [st for j, st in enumerate(steps) if not (st[1].name == "let_them_finish" and j + 1 < len(steps)
                                                            and steps[j + 1][1].name == "listen_and_nod")]
@@ -615,9 +628,10 @@ class Composer:
         someone = self._addresses_someone(steps, instruction) or (
             ARRIVING.search(unquoted(situation)) is not None and steps[0][1].name in ("watch_person", "look_at_person"))
         if LEAVING_NOW.search(unquoted(situation)) and "wait_until_leaving" in allowed and all(
-                m.name != "wait_until_leaving" for _, m, _ in steps) and any(
-                m.group == "speech" or "text" in {p.name for p in m.params} for _, m, _ in steps):
-            # "your colleague walks off: call out 'see you tomorrow'": said to them as they go, once they set off
+                m.name != "wait_until_leaving" for _, m, _ in steps) and steps[0][1].name not in (
+                "follow_person", "watch_person", "look_at_person"):
+            # "your colleague walks off: call out 'see you tomorrow'", "... flash white twice as a goodbye": said or
+            # shown to them as they go, once they set off (a step that tracks them needs no wait)
             body[:0] = ["    # 0. watch the person until they set off", "    wait_until_leaving()"]
             lines.insert(0, "0. Wait until the person sets off (`wait_until_leaving`).")
         elif WAVES_AT_YOU.search(unquoted(instruction)) and "wait_for_wave" in allowed and steps[0][1].name not in (

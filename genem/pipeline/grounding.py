@@ -503,6 +503,11 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                  "faintly": 0.2}.get(word) if not m.group(2) else float(m.group(2)) / 100
         if value is not None and 0.0 < value <= 1.0:
             (dim if m.group(3) else stated).append(value)
+    # "a soft blue light", "a gentle glow": a manner word of the light itself is dim too (not "nod gently")
+    hue = "|".join(COLORS)
+    for m in re.finditer(rf"\b(soft|softly|gentle|gently|subtle|subtly|muted|pale|low)\s+(?:(?:{hue})\s+)?"
+                         rf"(?:light|lights|glow|glowing|colou?r|shine|shining|{hue})\b", t):
+        dim.append(0.4)
     g.brightness = stated or ([min(dim)] if dim else [])
     for m in sorted((m for pattern in CLEARANCE for m in pattern.finditer(t)), key=lambda m: m.start()):
         amount = "n" in m.re.groupindex  # a distance to keep is no distance to go
@@ -560,6 +565,12 @@ def _prohibited(t: str) -> set[str]:
                     break
                 scope.append(v)
             named = {g for v in scope if v in PARTS for g in GROUP_OF[v]}
+            # "without moving from your spot", "don't budge from where you are": no going anywhere (turning is
+            # staying)
+            if re.match(r"(?:\w+\s+)?(?:from|off)\s+(?:your|the|this|that|its)\s+(?:spot|place|position|post|mark)\b|"
+                        r"(?:\w+\s+)?from\s+where\s+you\s+are\b", " ".join(scope[1:6])) and scope[0] in MOVE_VERBS:
+                out.add(TRAVEL)
+                continue
             for v in scope:
                 groups = GROUP_OF.get(v, [])
                 if v in MOVE_VERBS and named:  # "don't move your head": the part named, not the base
@@ -582,7 +593,7 @@ def _prohibited(t: str) -> set[str]:
         out.add("base")
     if STAY_PUT.search(t) and not re.search(r"\b(?:turn|turns|turning|face|facing|rotate|spin|swivel)\b", t):
         out.add(TRAVEL)  # "stay where you are": no going anywhere; turning on the spot to face someone is staying
-    if re.search(r"\blights?\s+off\b", t) and re.search(r"\bkeep(?:ing)?\b[^.]*\blights?\s+off\b", t):
+    if re.search(r"\bkeep(?:ing)?\b[^.]*\blights?\s+(?:switched\s+|turned\s+)?off\b", t):
         out.add("light")
     return out
 

@@ -1,5 +1,5 @@
 def nod(times: int = 2, depth: float = 0.3, speed: float = 2.0):
-    """Nod: agree, say yes, acknowledge (silent head nods, down and back up).
+    """Nod: agree, say yes, acknowledge or greet someone with a small or deep nod (silent head nods, down and back up).
 
     times: 1..10
     depth: 0.15..0.8 rad

@@ -1,5 +1,5 @@
 def nod(times: int = 2, depth: float = 0.25, speed: float = 0.8):
-    """Nod: agree, say yes, acknowledge (dips the body's nose down and back up).
+    """Nod: agree, say yes, acknowledge or greet someone with a small or deep nod (dips the body's nose down and back up).
 
     times: 1..10
     depth: 0.15..0.4 rad
