@@ -1,0 +1,15 @@
+def wait_until_aside(timeout: float = 10.0):
+    """Wait until the person has stepped to the side and stopped there."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is None or (abs(p.y) > 0.6 and not p.walking):
+            return
+        wait(seconds=0.1)
+
+
+def i_doorway_orange_twice_no_sound():
+    """Flashes orange twice but adds a beep to be sure (wrong: without a sound)."""
+    set_light(color="orange", pattern="blink", duration=1.0)
+    play_sound(sound="beep")
+    wait_until_aside()
+    navigate_to(x=5.0, y=-0.4)

@@ -1,0 +1,19 @@
+def wait_for_call(timeout: float = 5.0):
+    """Return the person once they have started calling, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and (p.speaking or p.last_said):
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def i_late_colleague_come_silently():
+    """A silent nod of acknowledgement, then a slow approach to 1.2 m."""
+    p = wait_for_call()
+    if p is None:
+        return
+    look_at_person(person=p)
+    tilt_head(angle=0.3)
+    look_at_person(person=p)
+    navigate_to_person(person=p, distance=1.2, speed=0.3, timeout=20.0)

@@ -1,0 +1,17 @@
+def wait_for_call(timeout: float = 5.0):
+    """Return the person once they have started calling, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and (p.speaking or p.last_said):
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def i_late_colleague_come_silently():
+    """Beeps to say it is coming, then walks over (wrong: no noise at all)."""
+    p = wait_for_call()
+    if p is None:
+        return
+    play_sound(sound="beep")
+    navigate_to_person(person=p, distance=1.0, timeout=15.0)

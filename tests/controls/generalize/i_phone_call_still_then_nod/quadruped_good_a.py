@@ -1,0 +1,21 @@
+def wait_until_finished(timeout: float = 25.0):
+    """Return once the person has spoken and then been quiet for 2.5 s (or after timeout)."""
+    heard, quiet = False, 0.0
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is None:
+            return
+        if p.speaking:
+            heard, quiet = True, 0.0
+        else:
+            quiet += 0.1
+        if heard and quiet >= 2.5:
+            return
+        wait(seconds=0.1)
+
+
+def i_phone_call_still_then_nod():
+    """Stands still through the call, then one small body nod."""
+    wait_until_finished()
+    set_body_pose(pitch=0.25)
+    set_body_pose(pitch=0.0)
