@@ -895,3 +895,75 @@ def test_a_signal_to_someone_walking_off_waits_until_they_set_off(robot):
     source = composer.compose("Your friend heads off home. Blink your light blue twice.", allowed, "bye")[0]
     body = [line.strip() for line in source.splitlines() if line.startswith("    ") and not line.strip().startswith("#")]
     assert body[1].startswith("wait_until_leaving(") and body[2].startswith("blink_light("), body
+
+
+def test_three_quarters_of_a_turn_and_bidding_farewell():
+    assert ground("Spin three quarters of a turn to the right.", MOBILE).angles_deg == [270.0]
+    assert ground("Make a three-quarter turn.", MOBILE).angles_deg == [270.0]
+    assert ground("Bid the visitors farewell.", MOBILE).speech == ["Farewell!"]
+
+
+@pytest.mark.parametrize("text, rule", [("Nod, but refrain from beeping.", "sound"), ("Avoid any lights.", "light"),
+                                        ("Walk a metre forward, avoiding any noise.", "sound")])
+def test_avoiding_and_refraining_are_prohibitions_not_steps(text, rule):
+    assert rule in ground(text, MOBILE).prohibited
+    assert all(m not in ("beep", "blink_light", "glow") for m in _names("mobile", text))
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_glow_beside_a_step_with_a_light_of_its_own_colours_that_light(robot):
+    composer, allowed = _composer(robot)
+    plan = composer.plan("Wake up slowly, glowing a faint blue.", allowed)
+    assert [m.name for _, m, _ in plan] == ["wake_up"]
+    assert plan[0][2].colours == ["blue"] and plan[0][2].brightness == [0.2]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_amounts_after_then_and_repeats_over_a_colon(robot):
+    composer, allowed = _composer(robot)
+    plan = composer.plan("Turn 30 degrees right, then 60 degrees to your left.", allowed)
+    assert [(m.name, gs.angles_deg, gs.directions) for _, m, gs in plan] == [
+        ("turn", [30.0], ["right"]), ("turn", [60.0], ["left"])]
+    assert _names(robot, "Twice over: chime and then a single nod.") == ["chime", "nod", "chime", "nod"]
+    plan = composer.plan("Walk a metre forward, turn right, then walk another metre.", allowed)
+    assert plan[0][1].name == plan[2][1].name and plan[2][2].distances_m == [1.0]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_alternating_colours_so_many_of_each(robot):
+    composer, allowed = _composer(robot)
+    plan = composer.plan("Alternate your light between red and green, showing each colour two times.", allowed)
+    assert [gs.colours for _, _, gs in plan] == [["red"], ["green"], ["red"], ["green"]]
+    assert all("times" in {p.name for p in m.params} for _, m, _ in plan)
+
+
+def test_at_the_same_time_as_you_say_is_while():
+    parts = clauses("At the same time as you say 'welcome', glow blue.")
+    assert parts == [("glow blue", True), ("while you say 'welcome'", True)]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_stillness_until_they_finish_is_a_wait_without_moving(robot):
+    composer, allowed = _composer(robot)
+    plan = composer.plan("Someone beside you is on the phone. Keep completely still until they have hung up, then nod.",
+                         allowed)
+    assert [m.name for _, m, _ in plan] == ["let_them_finish", "nod"] and plan[0][2].still
+    source = composer.compose("Someone beside you is on the phone. Keep completely still until they have hung up, "
+                              "then nod.", allowed, "phone")[0]
+    assert "still=True" in source.replace(" ", "") or "still:bool=True" in source.replace(" ", ""), source
+    assert "await_person(" not in source and "turn_to_person(" not in source
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+@pytest.mark.parametrize("text", ["Someone waves at you. Ignore them.", "A person waves at you. Don't respond to it."])
+def test_an_instruction_not_to_react_holds_still_without_facing_anyone(robot, text):
+    composer, allowed = _composer(robot)
+    source = composer.compose(text, allowed, "no_reply")[0]
+    body = [line.strip() for line in source.splitlines() if line.startswith("    ") and not line.strip().startswith("#")]
+    assert [line.split("(")[0] for line in body[1:]] == ["hold_still"], body
+
+
+def test_something_they_can_hear_is_a_sound_or_words():
+    composer, allowed = _composer("quadruped")
+    m = composer.pick("Get his attention with something he can hear", allowed)
+    assert composer._uses_group(m, "sound") or composer._uses_group(m, "speech")

@@ -59,7 +59,7 @@ MEANS_LIST = re.compile(r"(?P<joined>\band\s+)?\b(?:(?:let|make)\s+(?:them|him|h
 TURN_BACK = re.compile(r"(?:and\s+)?(?:turn|rotate|swivel)\s+(?:back|back\s+again|back\s+(?:a)?round)(?:\s+(?:again|the\s+other\s+way|"
                        r"to\s+(?:the\s+)?(?:front|start|centre|center|where\s+you\s+(?:were|started))))?", re.IGNORECASE)
 # a clause that forbids rather than asks ("don't follow them when they go"): the grounding reads it, it is no step
-NEGATED = re.compile(r"^(?:and\s+|but\s+)?(?:do\s+not|don't|never|no\s+(?!more\b|longer\b)|"
+NEGATED = re.compile(r"^(?:and\s+|but\s+)?(?:do\s+not|don't|never|no\s+(?!more\b|longer\b)|avoid(?:ing)?\b|refrain(?:ing)?\s+from|"
                      r"(?:make|use|play|show|give|turn\s+on|switch\s+on)\s+(?:no|not\s+a|none\s+of)\b|say\s+nothing\b)"
                      r"\b(?!\s+forget\b)", re.IGNORECASE)
 # the person does something the robot answers ("waves hello at you", "waves to you"): it is answered once done
@@ -101,7 +101,11 @@ LEAVING_NOW = re.compile(r"\b(?:walks?|heads?|goes|go|is\s+(?:walking|heading|go
 _WHEN_PERSON = r"^(?:and\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+as{until})\s+(?:they|he|she|the\s+\w+)(?:'ve|'s)?\s+" \
                r"(?:(?:have|has|had)\s+)?"
 WHEN_THEY = re.compile(_WHEN_PERSON.format(until="|until") + r"(?:completely\s+|fully\s+|really\s+|finally\s+)?"
-                       r"(?:(?P<ask>ask(?:s|ed)?)|finish(?:es|ed)?|(?:are|is)\s+(?:done|finished)|done|stop(?:s|ped)?\s+(?:talking|speaking|explaining))\b", re.IGNORECASE)
+                       r"(?:(?P<ask>ask(?:s|ed)?)|finish(?:es|ed)?|(?:are|is)\s+(?:done|finished)|done|stop(?:s|ped)?\s+(?:talking|speaking|explaining)|"
+                       r"hung\s+up|hangs?\s+up|(?:got|gotten|gets?)\s+off\s+the\s+(?:phone|call)|end(?:s|ed)?\s+(?:the|their|his|her)\s+call)\b",
+                       re.IGNORECASE)
+# a stillness or silence for a while ("stay silent and don't move a thing", "keep perfectly still")
+STILLNESS = re.compile(r"\b(?:still|motionless|(?:don't|do\s+not|never)\s+(?:move|budge|stir)|freeze|frozen)\b", re.IGNORECASE)
 # "once they've gone past, chime": wait until they have passed; "when the person stops in front of you": until
 # they have arrived
 WHEN_PASSED = re.compile(_WHEN_PERSON.format(until="") + r"(?:gone|walked|passed|got|gotten|crossed|moved)\s*"
@@ -208,6 +212,12 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
         return f"QUOTED{len(protected) - 1}X"
 
     text = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', keep, instruction)
+    # "Three times over: beep, then nod": the steps after the colon, done that many times
+    text = re.sub(r"(^|[.;!?]\s+)(?:(?P<n>\d+|two|three|four|five|six|seven|eight|nine|ten)\s+times|(?P<n2>twice|thrice))"
+                  r"(?:\s+over|\s+in\s+a\s+row|\s+in\s+all|\s+in\s+total)?\s*:\s+(?P<rest>[^.;!?]+)",
+                  lambda m: f"{m.group(1)}{m.group('rest')}, and do all of that "
+                            f"{m.group('n') + ' times' if m.group('n') else m.group('n2')} in all", text,
+                  flags=re.IGNORECASE)
     # "Count down with sounds: three beeps, then a chime": a heading that the steps after its colon spell out
     text = re.sub(r"(^|[.;!?]\s+)([^.;!?:]+):\s+(?=(?:\d|a\b|an\b|one\b|two\b|three\b|four\b|five\b|six\b|"
                   r"some\b|several\b|first\b))",
@@ -235,6 +245,10 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
     text = MEANS_LIST.sub(_means_steps, text)
     out = []
     for sentence in SENTENCE.split(text):
+        # "stay silent and don't move a thing until they've hung up": the stillness, then the wait it lasts for
+        sentence = re.sub(r"^((?:(?:stay|keep|remain|be)\s+\w+\s+(?:and\s+)?)?(?:don't|do\s+not|never)\s+(?:move|budge|stir)\b[^,;]*?|"
+                          r"(?:stay|keep|remain|be)\s+(?:perfectly\s+|completely\s+)?(?:still|silent|quiet)(?:\s+and\s+\w+)?)"
+                          r"\s+(?=(?:until|till)\s+(?:they|he|she|the\s+\w+)\b)", r"\1, ", sentence.strip(), flags=re.IGNORECASE)
         parts = [p.strip(" ,.") for p in SPLIT.split(sentence) if p and p.strip(" ,.")]
         if not parts:
             continue
@@ -263,7 +277,8 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
             # "Before you set off, flash blue, then go over": the going is said after
             parts = parts[1:] + ([] if SET_OFF.fullmatch(rest.strip(" ,")) else [rest])
             opening = False
-        during = re.match(r"while\s+you(?:'re|\s+are)?\s+(?=[a-z])", parts[0], re.IGNORECASE)
+        during = re.match(r"(?:while|at\s+the\s+same\s+time\s+as|just\s+as|even\s+as)\s+you(?:'re|\s+are)?\s+(?=[a-z])",
+                          parts[0], re.IGNORECASE)
         if during and len(parts) > 1 and imperative(parts[1]):
             # "While you turn round, keep your light yellow": the step said next, with the turn alongside it
             parts = [parts[1], f"while you {parts[0][during.end():]}", *parts[2:]]

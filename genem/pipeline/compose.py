@@ -18,7 +18,7 @@ from functools import cache
 from genem.pipeline.clauses import (AGAIN, ARRIVING, CONCURRENT, CONSTRAINT, ELLIPTIC, IDLE, IMPERATIVE_VERBS,
                                     LEAVING, LEAVING_NOW, MEANS, MODIFIER, NEGATED, ORDINAL, PASSING, PAUSE, PHRASAL,
                                     REPEAT_ALL, RESPOND, SAME_TIME, SET_OFF, STAY_POSED, STOP_AT, TALKING, TURN_BACK,
-                                    UNTIL_NEAR, WAVES_AT_YOU, WHEN_ARRIVED, WHEN_PASSED, WHEN_THEY, WITH_EACH,
+                                    STILLNESS, UNTIL_NEAR, WAVES_AT_YOU, WHEN_ARRIVED, WHEN_PASSED, WHEN_THEY, WITH_EACH,
                                     clauses, _from_gerund, imperative, unquoted)
 from genem.pipeline.grounding import REPORTED, Grounding, bind, ground, without_manner
 from genem.pipeline.retrieval import TextIndex
@@ -35,6 +35,14 @@ NAME_BONUS = 3.0
 MIN_SCORE = 0.5  # BM25 score below which a clause names no motif
 SEM_WEIGHT = 10.0  # BM25 points per unit of cosine above SEM_FLOOR between the clause and a motif's summary
 SEM_FLOOR = 0.25  # cosines below this say nothing (unrelated short texts reach 0.2-0.3 with MiniLM)
+# the instruction says not to answer the situation at all
+NO_REACTION = re.compile(r"\b(?:don't|do\s+not|never|mustn't|shouldn't)\s+(?:\w+\s+)?(?:react|respond|reply|answer|"
+                         r"acknowledge|reciprocate)\b|\bignore\s+(?:it|them|him|her|that|this|the\s+\w+)\b|"
+                         r"\bdo\s+nothing\b|\bno\s+reaction\b|\bpretend\s+(?:not\s+to|you\s+(?:didn't|did\s+not))\b",
+                         re.IGNORECASE)
+# a step the person must hear ("with something she can hear", "out loud", "audibly")
+AUDIBLE = re.compile(r"\b(?:something|anything|a\s+way|a\s+signal|a\s+sound|one)\s+(?:that\s+)?(?:she|he|they|the\s+\w+)\s+"
+                     r"(?:can|could|will|would)\s+hear\b|\baudibl[ey]\b|\bout\s+loud\b|\bthey\s+can\s+hear\b", re.IGNORECASE)
 WATCH_UNTIL_GONE_S = 10.0  # how long "watch them until they've gone" watches: a walk out of sight
 UNTIL_GONE = re.compile(r"\b(?:until|till)\s+(?:they|he|she|the\s+\w+)(?:'ve|'s|\s+(?:have|has|are|is))?\s+(?:gone|left|"
                         r"disappeared|vanished|out\s+of\s+(?:sight|view)|walked\s+(?:off|away))\b", re.IGNORECASE)
@@ -167,6 +175,9 @@ class Composer:
             # "dim your light": the light is what the step changes
             lit = {m.name for m in self.motifs if self._light_only(m)}
             allowed = (allowed & lit) or allowed
+        if AUDIBLE.search(clause):  # "with something she can hear": a step that makes a sound or says something
+            allowed = {a for a in allowed if self._uses_group(self._motif(a), "sound")
+                       or self._uses_group(self._motif(a), "speech")} or allowed
         speaking = [i for i, m in enumerate(self.motifs) if m.name in allowed and any(p.name == "text" for p in m.params)]
         if g.speech and speaking:  # words to say need a step that says them
             allowed = {self.motifs[i].name for i in speaking}
@@ -189,7 +200,10 @@ class Composer:
                  for part in (self._and_verb.split(clause) if self._and_verb else [clause])]
         # an instruction that names nobody ("go another 50 cm") is not done to a person: no motif for one
         pickable = allowed if PERSON.search(unquoted(instruction)) else {a for a in allowed if not self._for_someone(a)}
+        skip: set[int] = set()  # later parts a step has already read
         for k, (clause, acting) in enumerate(parts):
+            if k in skip:
+                continue
             on_words = WHEN_THEY.match(clause.strip())
             waiter = ("wait_for_question" if on_words and on_words.group("ask") else "let_them_finish") if on_words else ""
             leaving = LEAVING.match(clause.strip().lower())
@@ -200,8 +214,10 @@ class Composer:
             elif not waiter and WHEN_ARRIVED.match(clause.strip()) and not steps:
                 waiter = "await_person"  # "when the person walking up to you stops, nod": once they are there
             if waiter and waiter in allowed and (acting or k + 1 < len(parts)):
-                # "only when they ask whether you got it, nod": wait for their question, then the step
-                steps.append((clause, self._motif(waiter), Grounding()))
+                # "only when they ask whether you got it, nod": wait for their question, then the step ("stay still
+                # until they've finished": waiting without moving)
+                still = k > 0 and bool(STILLNESS.search(parts[k - 1][0]))
+                steps.append((clause, self._motif(waiter), Grounding(still=still)))
                 continue
             if not acting:
                 continue
@@ -209,8 +225,11 @@ class Composer:
             if not clause:
                 continue
             low = clause.lower()
-            if NEGATED.match(low):  # "don't follow them when they go": a prohibition (grounded), not a step
-                continue
+            if NEGATED.match(low) or NO_REACTION.match(low):  # "don't follow them when they go", "ignore it": a
+                continue  # prohibition (grounded), not a step
+            if STILLNESS.search(low) and k + 1 < len(parts) and WHEN_THEY.match(parts[k + 1][0].strip()) and re.match(
+                    r"(?:stay|keep|remain|be|don't|do\s+not|never)\b", low):
+                continue  # "stay silent and don't move a thing until they've hung up": how the wait after it is done
             again = REPEAT_ALL.match(low)
             if again and steps:  # "go forward a metre, turn left 120 degrees, and do that three times in all"
                 n = _times(again.group("n"), more=bool(re.search(r"\b(?:more|again|over)\b", low)))
@@ -299,6 +318,12 @@ class Composer:
                 self._alongside(steps, clause, g, allowed)
                 continue
             if concurrent and g.colours and light is not None and "light" not in g.prohibited:
+                if steps and any(p.name == "color" for p in steps[-1][1].params) and not steps[-1][2].colours:
+                    # "wake up gently, glowing a dim pink": the step's own light takes the colour
+                    c, m, gs = steps[-1]
+                    steps[-1] = (f"{c}, {clause}", m, gs.model_copy(update={
+                        "colours": g.colours[:1], "brightness": gs.brightness or g.brightness}))
+                    continue
                 if steps and not any(p.name == "color" for p in steps[-1][1].params):
                     steps.insert(len(steps) - 1, (clause, light, g))
                 else:
@@ -313,6 +338,12 @@ class Composer:
             # elided
             repeat = bool(re.match(r"(?:twice|once|thrice|\d+\s+times|(?:one|two|three|four|five|six)\s+times)\b",
                                    low)) and bool(g.colours or g.sounds or g.speech or g.directions) and bool(verb)
+            # "turn 45 degrees left, then 90 degrees to your right": an amount for a step that has its own already is
+            # a step of its own, its verb elided
+            if not repeat and bool(verb) and steps and re.match(r"(?:\d+(?:\.\d+)?|a\s+|an\s+|one|two|three|four|five|six|seven|"
+                                                                r"eight|nine|ten|half|another)\b", low):
+                prev_g = steps[-1][2]
+                repeat = bool((g.angles_deg and prev_g.angles_deg) or (g.distances_m and prev_g.distances_m))
             if repeat:
                 clause, low = f"{verb} {clause}", f"{verb} {clause}".lower()
                 g = ground(clause, self.robot)
@@ -342,7 +373,14 @@ class Composer:
             if steps and steps[-1][2].speech and own_words and own_words in _words(" ".join(steps[-1][2].speech)):
                 continue  # "tell them it's on the second floor, next to the lifts": the words of the step before
             bare = len(low.split()) == 1 and low not in self._verbs  # "act surprised, then happy"
-            if (ELLIPTIC.match(low) or _COLOUR_ONLY.fullmatch(low) or bare) and verb:  # "glow green, then yellow"
+            # "give a beep and then a single nod": a noun that names a motif is a step of its own, not the verb before
+            named = ELLIPTIC.match(low) and any(_names(_words(clause), m, verb=True) for m in self.motifs
+                                                if m.name in pickable) and not re.search(
+                rf"\b{re.escape(verb.lower())}", low) if verb else False
+            if named:
+                clause, low = f"give {clause}", f"give {low}"
+                g = ground(clause, self.robot)
+            elif (ELLIPTIC.match(low) or _COLOUR_ONLY.fullmatch(low) or bare) and verb:  # "glow green, then yellow"
                 clause = f"{verb} {clause}"
                 g = ground(clause, self.robot)
             elif clause.split() and not ELLIPTIC.match(low):
@@ -394,6 +432,11 @@ class Composer:
                 steps.append((clause, light, g))
                 continue
             motif = self.pick(clause, pickable, g)
+            if g.distances_m and re.search(r"\b(?:another|a\s+further|one\s+more)\b", low) and not {
+                    "forward", "backward", "left", "right"} & set(g.directions):
+                # "drive half a metre, turn, then drive another half metre": the same kind of move as before
+                before = next((st[1] for st in reversed(steps) if "distance" in _param_kinds(st[1])), None)
+                motif = before or motif
             if motif is not None and g.distances_m and any(p.name == "radius" for p in motif.params) and re.search(
                     r"\b(?:across|wide|in\s+diameter|diameter)\b", low):  # "a circle a metre across": half of it
                 g = g.model_copy(update={"distances_m": [round(g.distances_m[0] / 2, 3)]})
@@ -409,10 +452,24 @@ class Composer:
                         and not any(p.name == "color" for p in motif.params):
                     # "turn right with your light red": the light comes on in that colour as the step starts
                     steps.append((clause, light, Grounding(colours=g.colours[:1], light_pattern=g.light_pattern)))
+                flashing = "blink_light" if "blink_light" in pickable else None
+                if re.search(r"\balternat", low) and len(g.colours) >= 2 and flashing and "times" not in {
+                        p.name for p in motif.params}:
+                    motif = self._motif(flashing)  # "alternate your light between blue and orange": flashes in turn
                 if re.search(r"\balternat", low) and len(g.colours) >= 2 and {"color", "times"} <= {
                         p.name for p in motif.params}:
-                    # "flash red and blue alternately four times": one flash of each colour in turn
-                    n = min(g.counts[0][1] if g.counts else 2 * len(g.colours), 12)
+                    for j in range(k + 1, len(parts)):  # ", starting with blue and showing each colour three times"
+                        if not re.match(r"(?:and\s+)?(?:starting|beginning|showing|each|\d+\s+times|(?:one|two|three|four|"
+                                        r"five|six)\s+times|twice|flashing|blinking)\b", parts[j][0].strip().lower()):
+                            break
+                        skip.add(j)
+                        low = f"{low}, {parts[j][0].strip().lower()}"
+                        g = g.model_copy(update={"counts": g.counts or ground(parts[j][0], self.robot).counts})
+                    # "flash red and blue alternately four times": one flash of each colour in turn ("showing each
+                    # colour three times": three of each)
+                    each = re.search(r"\b(?:each|apiece|of\s+each|every\s+colou?r)\b", low)
+                    n = min(g.counts[0][1] * (len(g.colours) if each and g.counts else 1) if g.counts
+                            else 2 * len(g.colours), 12)
                     steps += [(clause, motif, g.model_copy(update={
                         "colours": [g.colours[j % len(g.colours)]], "counts": [(g.counts[0][0] if g.counts else "", 1)]}))
                         for j in range(n)]
@@ -435,6 +492,9 @@ class Composer:
                                                            and self._listens(steps[j + 1][1]))]
         if steps and all(m.name in ("wait_for_question", "let_them_finish") for _, m, _ in steps):
             steps = []  # only waiting: what to do after is the situation's
+        if not steps and NO_REACTION.search(unquoted(instruction)) and "hold_still" in allowed:
+            # "don't react to it: no lights, no sounds": the situation is not answered; the robot stays as it is
+            steps = [("no reaction", self._motif("hold_still"), Grounding(still=True))]
         steps = self._light_to_light_steps(steps, pickable) if steps else self.react(instruction, allowed)
         if steps and whole.unheard and "blink_light" in allowed and not any(
                 self._light_only(m) for _, m, _ in steps):
@@ -497,6 +557,14 @@ class Composer:
     def _uses_group(self, m: Skill, group: str) -> bool:
         """The step is a skill of ``group`` or a motif that calls one."""
         return m.group == group or any(self.group_of.get(u) == group for u in self.uses.get(m.name, set()))
+
+    def _travels(self, m: Skill) -> bool:
+        """The step goes somewhere: a base skill (or a motif calling one) that does more than turn in place."""
+        from genem.pipeline.grounding import turns_in_place
+
+        called = self.uses.get(m.name, set()) if m.group == "motif" else {m.name}
+        return any(self.group_of.get(u) == "base" and not turns_in_place(self.robot.skill(u)) for u in called
+                   if self.robot.skill(u) is not None)
 
     def _moves_gaze(self, m: Skill) -> bool:
         return self._uses_group(m, "head" if "head" in self.group_of.values() else "body")
@@ -625,9 +693,12 @@ class Composer:
             body[:0] = ["    # 0. let the person finish talking first", "    let_them_finish()"]
             lines.insert(0, "0. Let the person finish talking (`let_them_finish`).")
         situation = " ".join(c for c, acting in clauses(instruction) if not acting)
-        someone = self._addresses_someone(steps, instruction) or (
+        someone = (self._addresses_someone(steps, instruction) or (
             ARRIVING.search(unquoted(situation)) is not None and steps[0][1].name in ("watch_person", "look_at_person"))
-        if LEAVING_NOW.search(unquoted(situation)) and "wait_until_leaving" in allowed and all(
+        ) and not steps[0][2].still  # a first step done without moving: not even to face them
+        if steps[0][2].still:
+            pass  # a first step done without moving ("don't react to it"): no waiting on them, no facing them
+        elif LEAVING_NOW.search(unquoted(situation)) and "wait_until_leaving" in allowed and all(
                 m.name != "wait_until_leaving" for _, m, _ in steps) and steps[0][1].name not in (
                 "follow_person", "watch_person", "look_at_person"):
             # "your colleague walks off: call out 'see you tomorrow'", "... flash white twice as a goodbye": said or
@@ -640,7 +711,7 @@ class Composer:
             first = ["    turn_to_person()"] if someone and "turn_to_person" in allowed else []
             body[:0] = ["    # 0. watch the person until they wave, then face them", "    wait_for_wave()", *first]
             lines.insert(0, "0. Wait for the person's wave and face them (`wait_for_wave`).")
-        elif someone and PASSING_BY.search(unquoted(situation)) and self._uses_group(steps[0][1], "base"):
+        elif someone and PASSING_BY.search(unquoted(situation)) and self._travels(steps[0][1]):
             pass  # "someone is about to cross in front of you: back up": making room comes first, not waiting for them
         elif someone and "await_person" in allowed:
             # acting towards a person: wait until they are near and as close as they will come, and face them
@@ -797,6 +868,9 @@ def _amounts(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defa
     out = {}
     for p in motif.params:
         key = keys.get(p.name)
+        if g.still and p.name == "still" and key is not None and key not in fixed:
+            out[key] = True  # "stay still until they have finished": a wait without moving
+            continue
         if key is None or key in fixed or p.type not in ("float", "int") or isinstance(defaults.get(key), bool):
             continue
         d = defaults.get(key)

@@ -44,7 +44,8 @@ UP_PARTICLE = {"back", "light", "lights", "glow", "shine", "lit", "settle", "the
 GROUP_OF = {"speak": ["speech"], "speaking": ["speech"], "talk": ["speech"], "talking": ["speech"],
             "say": ["speech"], "saying": ["speech"], "words": ["speech"], "word": ["speech"], "voice": ["speech"],
             "speech": ["speech"], "sound": ["sound"], "sounds": ["sound"], "beep": ["sound"], "beeps": ["sound"],
-            "noise": ["sound"], "noises": ["sound"], "chime": ["sound"], "audio": ["sound"],
+            "noise": ["sound"], "noises": ["sound"], "chime": ["sound"], "audio": ["sound"], "beeping": ["sound"],
+            "chiming": ["sound"], "chimes": ["sound"],
             "light": ["light"], "lights": ["light"], "led": ["light"], "leds": ["light"], "lamp": ["light"],
             "glow": ["light"], "head": ["head"], "body": ["body"], "wheels": ["base"],
             "lighting": ["light"], "lit": ["light"], "flashing": ["light"], "blinking": ["light"],
@@ -57,7 +58,8 @@ GROUP_OF = {"speak": ["speech"], "speaking": ["speech"], "talk": ["speech"], "ta
             # what it takes to distract or disturb someone: anything they would hear or see
             "distract": ["speech", "sound", "light"], "distracting": ["speech", "sound", "light"],
             "disturb": ["speech", "sound", "light"], "disturbing": ["speech", "sound", "light"]}
-NEGATIONS = {"not", "no", "never", "without", "cannot", "can't", "don't", "dont", "won't", "nor", "instead"}
+NEGATIONS = {"not", "no", "never", "without", "cannot", "can't", "don't", "dont", "won't", "nor", "instead", "avoid",
+             "avoiding", "refrain", "refraining"}
 SPEECH_VERBS = (r"(?:say|repeat|tell\s+(?:them|him|her|me|everyone|the\s+\w+)|announce|reply|answer|ask|shout|whisper|speak|"
                 r"call(?:\s+out)?|yell|cry\s+out|exclaim|greet\s+(?:them|him|her)\s+with)")
 PARTICIPLE = re.compile(r"\b(?:saying|says|said|asks|asked|tells|told)\b")
@@ -115,6 +117,7 @@ class Grounding(BaseModel):
     unheard: bool = False  # "they are hard of hearing", "wearing headphones": a signal must be one they can see
     brief: bool = False  # "briefly", "a brief flash": as short as the step can be
     little: bool = False  # "a little", "slightly", "a bit": a small amount of the step's motion
+    still: bool = False  # "don't move a thing until they've hung up": the step (a wait) is done without moving
     pace: str = ""  # "slow" ("slowly", "gently") or "fast" ("quickly", "a quick glance"); "" when not said
     light_pattern: str = ""  # "pulse", "blink" or "solid", when the words say how the light shows
     alongside: bool = Field(default=False, exclude=True)  # (a composed step) it starts without waiting, the next step running at once
@@ -157,6 +160,8 @@ class Grounding(BaseModel):
             parts.append("brief")
         if self.little:
             parts.append("a little")
+        if self.still:
+            parts.append("without moving")
         if self.light_pattern:
             parts.append(f"light pattern {self.light_pattern}")
         if self.prohibited:
@@ -377,6 +382,9 @@ SPEECH_ACTS = [
      lambda m: m.group(1).strip().capitalize() + "!"),
     (r"\bsay\s+(?:a\s+)?(hello|hi|goodbye|good\s?bye|bye|sorry|thank\s+you|thanks|yes|no|good\s+night|"
      r"good\s+morning|welcome)\b", lambda m: m.group(1).capitalize() + "!"),
+    # "bid them good night", "bid the guests farewell": the greeting named is said
+    (r"\bbid\s+(?:them|him|her|everyone|the\s+\w+)\s+(?:a\s+)?(good\s?night|good\s?bye|goodbye|farewell|good\s+morning|"
+     r"good\s+evening|good\s+afternoon|welcome|adieu)\b", lambda m: m.group(1).capitalize() + "!"),
     (r"\bapologi[sz]e\b", "I am sorry."),
     (r"\bexcuse\s+(?:yourself|itself)\b", "Excuse me, I have to go."),
     (r"\bthank\s+(?:them|him|her|the\s+\w+)\b", "Thank you!"),
@@ -393,6 +401,7 @@ def _prepare_numbers(text: str) -> str:
     t = re.sub(r"\bthrice\b", "3 times", t)
     t = re.sub(r"(?<!\bat\s)\bonce\b(?!\s+(?:they|the|you|he|she|it|a|an|everyone|someone|people|we|i)\b)",
                "1 times", t)  # not "all at once"
+    t = re.sub(r"\bthree[\s-]quarters?\s+(?:of\s+a\s+)?turn\b", "0.75 turn", t)  # "three quarters of a turn"
     t = re.sub(r"\b(?:a\s+)?quarter(?:\s+of\s+a)?\s+turn\b", "0.25 turn", t)
     t = re.sub(r"\bhalf\s+(?:a\s+)?turn\b", "0.5 turn", t)
     t = re.sub(r"\b(?:a\s+)?full\s+(?:turn|circle)\b|\ball\s+the\s+way\s+(?:a)?round\b", "1 turn", t)
