@@ -967,3 +967,15 @@ def test_something_they_can_hear_is_a_sound_or_words():
     composer, allowed = _composer("quadruped")
     m = composer.pick("Get his attention with something he can hear", allowed)
     assert composer._uses_group(m, "sound") or composer._uses_group(m, "speech")
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_facing_forward_again_turns_the_base_back_and_facing_the_start_faces_it(robot):
+    """After facing someone, "go back to facing forward" turns the base back to the start heading (a look to the
+    side is undone the same way); "face back towards where you started" faces the start spot."""
+    composer, allowed = _composer(robot)
+    plan = composer.plan("Turn to the person and nod, then go back to facing forward.", allowed)
+    assert plan[-1][1].name == "face_start_heading"
+    assert composer.plan("Look ahead again.", allowed)[-1][1].name != "face_start_heading"
+    plan = composer.plan("Drive forward a metre, then turn so that you face back towards where you started.", allowed)
+    assert plan[-1][1].name == "face_start_point"

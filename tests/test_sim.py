@@ -257,3 +257,13 @@ def test_the_critic_does_not_blame_the_robot_for_a_person_walking_into_it(tmp_pa
     assert not any("safety stop" in m for m in critique(r, []).unmet)
     r = run_program(behaviour("move_forward(distance=3.0, speed=0.5)"), "mobile", _walk_in(tmp_path, (2.0, 0.0)))
     assert any("safety stop" in m for m in critique(r, []).unmet)  # the robot drove at them
+
+
+@pytest.mark.parametrize("robot, drive", [("mobile", "move_forward(distance=1.0)"), ("quadruped", "walk(distance=1.0)")])
+def test_the_base_turns_to_a_world_heading_and_to_face_a_point(robot, drive):
+    """face_heading turns back to the start heading after any turning; face_point faces a spot (here, the start)."""
+    r = run_program(behaviour(f"rotate(angle=1.2)\nface_heading(heading=0.0)"), robot, "empty")
+    assert r.ok and abs(r.trajectory.channel("base_yaw")[-1]) < 0.05
+    r = run_program(behaviour(f"rotate(angle=-1.5707963)\n{drive}\nface_point(x=0.0, y=0.0)"), robot, "empty")
+    assert r.ok and abs(r.trajectory.channel("base_yaw")[-1] - math.pi / 2) < 0.05
+    assert abs(r.trajectory.channel("base_y")[-1] + 1.0) < 0.05

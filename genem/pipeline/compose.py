@@ -279,7 +279,10 @@ class Composer:
             turned = [st for st in steps if {"angle", "side"} <= _param_kinds(st[1]) and self._uses_group(st[1], "base")]
             front = FACE_FRONT.match(low)
             if front and not turned:  # "look over your shoulder, then face the front again": the gaze comes back
-                ahead = next((n for n in ("look_ahead", "look_forward") if n in allowed), None)
+                # (and "go back to facing forward" after facing someone: the base turns back to where it faced)
+                facing = re.search(r"\b(?:fac(?:e|ing)|turn)\b", low) and "face_start_heading" in allowed
+                ahead = next((n for n in (("face_start_heading",) if facing else ()) + ("look_ahead", "look_forward")
+                              if n in allowed), None)
                 if ahead:
                     steps.append((clause, self._motif(ahead), ground(clause, self.robot)))
                     continue

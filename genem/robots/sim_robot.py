@@ -74,6 +74,15 @@ class SimRobot:
         self.sim.command_base(TurnTo(self._heading_to(*self._live(person)), speed))
         self._wait_base()
 
+    def face_heading(self, heading: float, speed: float) -> None:
+        self.sim.command_base(TurnTo(heading, speed))
+        self._wait_base()
+
+    def face_point(self, x: float, y: float, speed: float) -> None:
+        if math.hypot(x - self.sim.base.x, y - self.sim.base.y) > 1e-3:
+            self.sim.command_base(TurnTo(self._heading_to(x, y), speed))
+            self._wait_base()
+
     def navigate_to(self, x: float, y: float, speed: float) -> None:
         if math.hypot(x - self.sim.base.x, y - self.sim.base.y) > 1e-3:
             self.sim.command_base(TurnTo(self._heading_to(x, y), self.description.max_angular_speed * 0.7),

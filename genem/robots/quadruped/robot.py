@@ -51,6 +51,14 @@ class QuadrupedRobot(SimRobot):
         self._ensure_standing()
         super().rotate(angle, speed)
 
+    def face_heading(self, heading: float, speed: float) -> None:
+        self._ensure_standing()
+        super().face_heading(heading, speed)
+
+    def face_point(self, x: float, y: float, speed: float) -> None:
+        self._ensure_standing()
+        super().face_point(x, y, speed)
+
     def navigate_to(self, x: float, y: float, speed: float) -> None:
         self._ensure_standing()
         super().navigate_to(x, y, speed)
