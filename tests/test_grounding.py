@@ -798,7 +798,7 @@ def test_eye_contact_going_up_to_someone_and_a_stated_brightness_over_dim():
     ("mobile", "Someone beckons from the door. Before you set off, chime, then go over and stop in front of them.",
      ["chime", "approach_person"]),
     ("quadruped", "Lie down, stay lying down for five seconds, then stand back up.", ["lie_down", "hold_still", "stand"]),
-    ("mobile", "Look up at the ceiling, then look left, and end up facing forward.", ["look_up", "glance", "look_forward"]),
+    ("mobile", "Look up at the ceiling, then look left, and end up facing forward.", ["look_up", "glance", "face_start_heading"]),
     ("mobile", "Have a look around: first to your right, then to your left.", ["look_around", "glance", "glance"]),
 ])
 def test_situations_that_wait_rest_or_carry_on(robot, text, names):

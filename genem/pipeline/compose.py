@@ -958,7 +958,8 @@ def _words(clause: str) -> str:
 def _names(said: str, m: Skill, verb: bool = False) -> bool:
     """The clause (its ``_words``) says the motif's name outright ("nod slowly", "look around"), or with ``verb``
     its first word ("wave back" for wave_hello); a plural says it too ("three chimes")."""
-    spoken = m.name.replace("_", " ")
+    # ("drive in a circle", "turn to the person": a few small words between the name's words say it too)
+    spoken = r"(?:\s+(?:a|an|the|in|to|at|your|their|them|his|her|its)){0,2}\s+".join(m.name.split("_"))
     return bool(re.search(rf"\b(?:{spoken}|{m.name.split('_')[0]})(?:e?s)?\b" if verb else rf"\b{spoken}(?:e?s)?\b", said))
 
 
