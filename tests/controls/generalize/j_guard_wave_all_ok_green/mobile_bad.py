@@ -1,0 +1,19 @@
+def wait_for_wave(timeout: float = 10.0):
+    """Return the person once they are waving, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.waving:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def j_guard_wave_all_ok_green():
+    """Drives over to them first (wrong: without moving its base)."""
+    p = wait_for_wave()
+    if p is None:
+        return
+    navigate_to_person(person=p, distance=1.2, timeout=5.0)
+    set_light(color="green", pattern="blink", duration=1.0)
+    tilt_head(angle=0.3)
+    tilt_head(angle=0.0)

@@ -1,0 +1,18 @@
+def wait_for_call(timeout: float = 5.0):
+    """Return the person once they have called out, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and (p.speaking or p.last_said):
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def j_guarding_entrance_decline_shake():
+    """Once called: the body twists left, right and back."""
+    p = wait_for_call()
+    if p is None:
+        return
+    set_body_pose(yaw=0.4, speed_scale=1.0)
+    set_body_pose(yaw=-0.4, speed_scale=1.0)
+    set_body_pose(yaw=0.0, speed_scale=1.0)

@@ -1,0 +1,17 @@
+def wait_until_asked(timeout: float = 30.0):
+    """Return the person once they have finished asking a question (their last words end in '?')."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and "?" in p.last_said and not p.speaking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def j_lesson_single_chime_answer():
+    """Watches them without nodding, and once they have asked, one chime."""
+    p = wait_until_asked()
+    if p is None:
+        return
+    play_sound(sound="chime")
+    wait(seconds=1.0)
