@@ -979,3 +979,51 @@ def test_facing_forward_again_turns_the_base_back_and_facing_the_start_faces_it(
     assert composer.plan("Look ahead again.", allowed)[-1][1].name != "face_start_heading"
     plan = composer.plan("Drive forward a metre, then turn so that you face back towards where you started.", allowed)
     assert plan[-1][1].name == "face_start_point"
+
+
+def test_seconds_as_s_and_two_tellings_and_a_telling_ruled_out():
+    assert ground("Hold it for 2 s, then 0.5s more.", MOBILE).durations_s == [2.0, 0.5]
+    assert ground("Play some 1990s music.", MOBILE).durations_s == []
+    assert ground("Ask the visitors to wait here, and tell them the guide is coming.", MOBILE).speech == [
+        "Could you please wait here?", "The guide is coming."]
+    g = ground("Walk up to them, but don't ask them to leave.", MOBILE)
+    assert g.speech == [] and g.prohibited == ["speech"]
+    assert ground("Wait there: no lights, sounds or words.", MOBILE).prohibited == ["light", "sound", "speech"]
+    assert ground("Don't beep, glow green and nod.", MOBILE).prohibited == ["sound"]
+    assert ground("Back up without turning your base.", MOBILE).prohibited == []
+    assert ground("Keep quiet and dark.", MOBILE).prohibited == ["light", "sound", "speech"]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+@pytest.mark.parametrize("text, names", [
+    ("Bob your head three times.", ["nod"]),
+    ("Peek to the right.", ["glance"]),
+    ("Blink blue once and finish with a beep.", ["blink_light", "beep"]),
+    ("Nod, and after you've done that, chime.", ["nod", "chime"]),
+    ("Turn left, and only then beep.", ["turn", "beep"]),
+    ("Nod, then keep quiet and dark, and stay exactly where you are.", ["nod"]),
+    ("Glance left so they know you noticed.", ["glance"]),
+    ("Signal that you agree with a nod and a chime.", ["nod", "chime"]),
+])
+def test_more_clause_readings(robot, text, names):
+    assert _names(robot, text) == names
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_stop_short_a_kept_colour_and_a_light_only_while(robot):
+    composer, allowed = _composer(robot)
+    plan = composer.plan("Go over to them and stop about two metres short.", allowed)
+    assert [m.name for _, m, _ in plan] == ["approach_person"] and plan[0][2].distances_m == [2.0]
+    plan = composer.plan("Glow purple, then make it blink.", allowed)
+    assert plan[-1][2].colours == ["purple"]
+    names = [m.name for _, m, _ in composer.plan("Spin round with your light glowing red, only while you spin.", allowed)]
+    assert names[-1] == "lights_off_now" and "spin" in names
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_someone_waving_without_a_you_is_answered_once_they_wave(robot):
+    composer, allowed = _composer(robot)
+    source = composer.compose("A guard across the hall waves to check on you. Nod.", allowed, "guard")[0]
+    assert "wait_for_wave()" in source
+    source = composer.compose("Someone waves at a friend behind you. Nod.", allowed, "friend")[0]
+    assert "wait_for_wave()" not in source

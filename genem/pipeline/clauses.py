@@ -29,7 +29,9 @@ MODIFIER = re.compile(r"^(?:no|not|nothing|none|without|with|keeping|keep\s+\w+\
 # words that only say where a step comes in the order ("First turn green, second yellow, last of all red")
 ORDINAL = re.compile(r"^(?:and\s+)?(?:first(?:ly)?|second(?:ly)?|third(?:ly)?|next|last(?:ly)?(?:\s+of\s+all)?|"
                      r"finally|after\s+that|afterwards|to\s+finish|to\s+start(?:\s+with)?|to\s+begin(?:\s+with)?|"
-                     r"at\s+the\s+end|in\s+the\s+end)\b[\s,]*", re.IGNORECASE)
+                     r"at\s+the\s+end|in\s+the\s+end|only\s+then|and\s+only\s+then|"
+                     r"(?:after|once|when)\s+you(?:'ve|\s+have)\s+(?:done|finished)(?:\s+(?:that|this|it))?)\b[\s,]*",
+                     re.IGNORECASE)
 # "do that three times in all": the steps so far, repeated
 REPEAT_ALL = re.compile(r"^(?:and\s+)?(?:do|repeat)\s+(?:that|this|it|all\s+(?:of\s+)?(?:that|this)|the\s+(?:whole\s+)?"
                         r"(?:thing|sequence|lot))\s+(?P<n>\d+|once|twice|thrice|one|two|three|four|five|six|seven|eight|nine|ten)\b(?:\s+(?:more\s+)?times)?(?:\s+in\s+all|\s+altogether|\s+in\s+total)?",
@@ -52,7 +54,8 @@ MEANS = re.compile(r"(?:and\s+)?(?:let\s+(?:them|him|her|everyone|the\s+\w+)\s+k
 MEANS_LIST = re.compile(r"(?P<joined>\band\s+)?\b(?:(?:let|make)\s+(?:them|him|her|everyone|the\s+\w+)\s+know|(?:tell|show|greet|welcome|thank|"
                         r"warn|acknowledge|reassure|answer|reply\s+to|respond\s+to|signal\s+to|say\s+(?:hello|hi|goodbye|"
                         r"bye|thanks|thank\s+you|sorry)\s+to)\s+(?:them|him|her|everyone|the\s+\w+)|answer|reply|respond|"
-                        r"signal|say\s+(?:hello|hi|goodbye|bye|thanks|sorry))(?:\s+\w+ly)?(?:\s*,\s*|\s+)(?:with|by|using)\s+"
+                        r"signal|say\s+(?:hello|hi|goodbye|bye|thanks|sorry))(?:\s+\w+ly)?"
+                        r"(?:\s+that(?:\s+(?!with\b|by\b|using\b)[\w']+){1,5}?)?(?:\s*,\s*|\s+)(?:with|by|using)\s+"
                         r"(?P<means>(?:(?!QUOTED)[^,.;:!?])+?\s+and\s+(?:(?!QUOTED)[^,.;:!?])+?)"
                         r"(?:\s*,?\s+(?:that|to\s+say|to\s+show|so\s+that|so)\b[^.;!?]*)?(?=[,.;!?]|$)", re.IGNORECASE)
 # "turn left, wait, then turn back": the last turn undone, the same amount the other way
@@ -74,7 +77,8 @@ ELLIPTIC = re.compile(r"^(?:up|down|left|right|forward|back|backwards|ahead|arou
 # a clause that only states a constraint, which the grounding already applies to the whole behaviour
 CONSTRAINT = re.compile(r"(?:and\s+)?(?:(?:stay|remain|keep|be|stand|sit|staying|remaining|keeping|being|standing|"
                         r"sitting)\s+(?:where\s+you\s+are|put|in\s+(?:your\s+)?place|"
-                        r"on\s+the\s+spot|(?:perfectly\s+|completely\s+)?(?:quiet|silent|still|calm|relaxed))|"
+                        r"on\s+the\s+spot|(?:perfectly\s+|completely\s+)?(?:quiet|silent|still|calm|relaxed|dark)"
+                        r"(?:\s+and\s+(?:quiet|silent|still|calm|dark))?|(?:exactly|right|just)\s+where\s+you\s+are)|"
                         r"(?:do\s+not|don't|never)\s+(?:move|budge|speak|talk|make\s+a\s+sound)|"
                         r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still|"
                         r"(?:keep|leave|have)\s+(?:your\s+|the\s+|all\s+(?:your\s+|the\s+)?)?(?:lights?|light\s+strip|leds?)"
@@ -126,7 +130,11 @@ ARRIVING = re.compile(r"\b(?:walks?|comes?|runs?|hurries|heads?|wanders?)\s+(?:u
 # "go over and stop in front of them": where the approach ends, no step of its own
 STOP_AT = re.compile(r"(?:and\s+)?(?:stop|halt|come\s+to\s+a\s+(?:stop|halt))\s+(?:right\s+)?(?:in\s+front\s+of|near|next\s+to|"
                      r"close\s+to|by|beside|a\s+\w+\s+\w+\s+from)\s+(?:them|him|her|the\s+\w+)|"
-                     r"(?:and\s+)?stop\s+(?:once|when|as\s+soon\s+as)\s+(?:they|he|she)\s+(?:do|does|stop|stops)", re.IGNORECASE)
+                     r"(?:and\s+)?stop\s+(?:once|when|as\s+soon\s+as)\s+(?:they|he|she)\s+(?:do|does|stop|stops)|"
+                     # "stop about a metre short (of them)": where the approach ends
+                     r"(?:and\s+)?(?:stop|halt)\s+(?:about\s+|around\s+|roughly\s+|some\s+)?(?:a|an|one|half\s+a|\d+(?:\.\d+)?|"
+                     r"two)\s+(?:\w+\s+)?(?:metres?|meters?|m|cm|centimetres?|steps?)\s+(?:short|away|back)"
+                     r"(?:\s+of\s+(?:them|him|her|the\s+\w+))?", re.IGNORECASE)
 # "flash green once with every nod": one of this with each of the step before
 WITH_EACH = re.compile(r"\b(?:with|after|on|at|for)\s+(?:every|each)\s+(?:single\s+)?(?P<what>[a-z]+?)(?:s)?\b", re.IGNORECASE)
 # "drive forward until you are one metre from the person": going up to them, to that distance
@@ -192,6 +200,7 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\b(light|lights|glow|shine)\s+up\b", r"\1 glow"), (r"\bsettle\s+down\b", "settle"),
            (r"\bcalm\s+down\b", "calm"), (r"\bsee\s+(?:them|him|her|\w+)\s+off\b", "say goodbye farewell"),
            (r"\breturn\s+(?:the|their|his|her)\s+(?:greeting|wave|hello|hi)\b", "greet hello back"),
+           (r"\bbob\s+(?:your\s+|its\s+|the\s+)?head\b", "nod"), (r"\bpeek\b", "glance"),
            (r"\blook\s+away\b", "look away avert aside"), (r"\b(?:lower|drop|hang)\s+(?:your\s+)?head\b", "look down droop"),
            (r"\b(?:raise|lift)\s+(?:your\s+)?head\b", "look up"),
            (r"\bturn\s+(?:your\s+)?head\b", "glance look head"),
@@ -199,7 +208,7 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\blook\s+(?:them|him|her|the\s+\w+)\s+(?:straight\s+)?in\s+the\s+eyes?\b|\bmake\s+eye\s+contact\b|"
             r"\b(?:follow|track)\s+(?:them|him|her|the\s+\w+)\s+with\s+(?:your|its)\s+(?:eyes|gaze|head)\b",
             "watch the person"),
-           (r"\b(?:go|come|walk|drive|head|move|roll)\s+(?:over\s+|up\s+)?to\s+(?:them|him|her|the\s+(?:\w+\s+)?"
+           (r"\b(?:go|come|walk|drive|head|move|roll)\s+(?:over\s+|up\s+)?(?:to|behind|towards)\s+(?:them|him|her|the\s+(?:\w+\s+)?"
             r"(?:person|man|woman|child|visitor|guest|people))\b", "approach the person")]
 
 def clauses(instruction: str) -> list[tuple[str, bool]]:
@@ -242,7 +251,15 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
     # "I'd like you to nod", "Could you please nod?", "Please nod": a polite request is an order too
     text = re.sub(r"(^|[.;!?:]\s+)(?:(?:i'd|i\s+would)\s+like\s+you\s+to|i\s+want\s+you\s+to|(?:could|can|would|will)"
                   r"\s+you(?:\s+please)?|please)\s+", lambda m: m.group(1), text, flags=re.IGNORECASE)
+    text = re.sub(r"\b(?:and\s+)?only\s+then\b", "then", text, flags=re.IGNORECASE)  # "..., and only then flash"
+    # "spin with your light red, only while you spin": how long the light lasts (the composer reads it), no step
+    text = re.sub(r"\s*(?:,|[\u2014\u2013]|\s-)?\s*\bonly\s+(?:while|as\s+long\s+as|during|when)\s+you(?:'re|\s+are)?\s+\w+"
+                  r"(?:\s+(?:round|around|about|on\s+the\s+spot))?(?=\s*[.,;!?]|$)", "", text, flags=re.IGNORECASE)
     text = MEANS_LIST.sub(_means_steps, text)
+    # "nod twice and finish with a chime", "start off with a beep": the chime, the beep
+    text = re.sub(r"\b(?:finish|end|close|wrap\s+up|start|begin|open)(?:\s+(?:off|up))?\s+(?:with|by)\s+(?=(?:a|an|the|one|two|"
+                  r"three|your|some)\b|[a-z]+ing\b)", "give ", text, flags=re.IGNORECASE)
+    text = re.sub(r"\bgive\s+([a-z]+ing)\b", lambda m: _from_gerund(m.group(1).lower()), text)
     out = []
     for sentence in SENTENCE.split(text):
         # "stay silent and don't move a thing until they've hung up": the stillness, then the wait it lasts for

@@ -35,6 +35,13 @@ NAME_BONUS = 3.0
 MIN_SCORE = 0.5  # BM25 score below which a clause names no motif
 SEM_WEIGHT = 10.0  # BM25 points per unit of cosine above SEM_FLOOR between the clause and a motif's summary
 SEM_FLOOR = 0.25  # cosines below this say nothing (unrelated short texts reach 0.2-0.3 with MiniLM)
+# the situation has someone wave, not at someone else ("a guard across the lobby waves to check you're working")
+WAVE_SEEN = re.compile(r"\b(?:waves|is\s+waving)\b(?!\s+(?:at|to|towards)\s+(?:a|an|the|his|her|their|someone|somebody|"
+                       r"another|other|people)\b)(?![^.;]*\bnot\s+(?:at|to)\s+you\b)", re.IGNORECASE)
+# a purpose after the step ("so you don't wake them", "so that they know you're friendly")
+PURPOSE = re.compile(r",?\s+(?:so\s+(?:that\s+)?|in\s+order\s+that\s+)(?:you|they|he|she|it|nobody|no\s+one|everyone|people|"
+                     r"the\s+\w+)\s+(?:don't|do\s+not|doesn't|won't|will\s+not|can't|cannot|can|could|know|knows|see|sees|"
+                     r"feel|feels|hear|hears|notice|understand|realise|realize|aren't|are\s+not|isn't)\b.*$", re.IGNORECASE)
 # the instruction says not to answer the situation at all
 NO_REACTION = re.compile(r"\b(?:don't|do\s+not|never|mustn't|shouldn't)\s+(?:\w+\s+)?(?:react|respond|reply|answer|"
                          r"acknowledge|reciprocate)\b|\bignore\s+(?:it|them|him|her|that|this|the\s+\w+)\b|"
@@ -69,6 +76,9 @@ def query(clause: str, g: Grounding | None = None) -> str:
             extra.append(_UNIT_WORDS[kind])
     q = re.sub(rf"\b({'|'.join(COLORS)})\b", " ", q, flags=re.IGNORECASE)
     q = CONSTRAINT_WORDS.sub(" ", q)  # "wake up without a sound": the grounding keeps the rule; the step is waking
+    # "spin round with your light red": the light is how the step is done (lit alongside), not the step
+    q = re.sub(r"(?<=\w)\s+with\s+(?:your|the|its)\s+(?:lights?|leds?|light\s+strip)\b(?:\s+(?:on|lit|glowing|shining|pulsing|"
+               r"flashing|blinking))?", " ", q, flags=re.IGNORECASE)
     # "give them a small nod": a light verb, the noun after it says the step
     q = re.sub(r"\b(?:give|gives|giving|do|does|make|makes)\s+(?:them|him|her|everyone|the\s+\w+)?\s*(?=(?:a|an|one|two|three|"
                r"four|five|another|some|\d+)\s)", " ", q, flags=re.IGNORECASE)
@@ -201,6 +211,7 @@ class Composer:
         # an instruction that names nobody ("go another 50 cm") is not done to a person: no motif for one
         pickable = allowed if PERSON.search(unquoted(instruction)) else {a for a in allowed if not self._for_someone(a)}
         skip: set[int] = set()  # later parts a step has already read
+        negated_before = False  # the clause before was a prohibition
         for k, (clause, acting) in enumerate(parts):
             if k in skip:
                 continue
@@ -222,11 +233,14 @@ class Composer:
             if not acting:
                 continue
             clause = ORDINAL.sub("", clause.strip()).strip()  # "second, make it yellow": the order is the plan's
+            # "stay put so you don't wake them": the purpose is no step of its own
+            clause = PURPOSE.sub("", clause).strip() or clause
             if not clause:
                 continue
             low = clause.lower()
             if NEGATED.match(low) or NO_REACTION.match(low):  # "don't follow them when they go", "ignore it": a
-                continue  # prohibition (grounded), not a step
+                negated_before = True  # prohibition (grounded), not a step
+                continue
             if STILLNESS.search(low) and k + 1 < len(parts) and WHEN_THEY.match(parts[k + 1][0].strip()) and re.match(
                     r"(?:stay|keep|remain|be|don't|do\s+not|never)\b", low):
                 continue  # "stay silent and don't move a thing until they've hung up": how the wait after it is done
@@ -239,7 +253,15 @@ class Composer:
             if SET_OFF.fullmatch(low) and k + 1 < len(parts):  # the clause after it says where to
                 continue
             if STOP_AT.fullmatch(low) and steps and steps[-1][1].name in ("approach_person", "follow_person"):
-                continue  # "go over and stop in front of them": where the approach ends
+                # "go over and stop in front of them", "stop about a metre short": where the approach ends
+                at = ground(clause, self.robot).distances_m
+                if at:
+                    c, m, gs = steps[-1]
+                    steps[-1] = (c, m, gs.model_copy(update={"distances_m": at}))
+                continue
+            if negated_before and not self._own_action(low) and not imperative_verb(low):
+                continue  # "don't ask them to move — no sounds, words or lights": the rest of the prohibition
+            negated_before = False
             # "sit down and stay sitting for 10 s": the pose held; "just stay as you are": still, doing nothing
             if ((STAY_POSED.match(low) and steps) or IDLE.fullmatch(low)) and "hold_still" in allowed:
                 steps.append((clause, self._motif("hold_still"), ground(clause, self.robot)))
@@ -483,6 +505,19 @@ class Composer:
                     # "lie down for two seconds": the step has no time of its own, so the pose is held that long
                     steps.append((f"hold it for {g.durations_s[0]:g} s", self._motif("hold_still"),
                                   Grounding(durations_s=g.durations_s)))
+        # "pivot left with your light pulsing green, only while you pivot": the light goes off when the step ends
+        lit = [j for j, (_, m, _) in enumerate(steps) if self._light_only(m) and not m.blocking]
+        if re.search(r"\bonly\s+(?:while|as\s+long\s+as|during|when)\b", unquoted(instruction).lower()) and lit and \
+                lit[-1] + 1 < len(steps) and "lights_off_now" in allowed and not any(
+                self._uses_light(m) for _, m, _ in steps[lit[-1] + 1:]):
+            steps.insert(lit[-1] + 2, ("the light off as that step ends", self._motif("lights_off_now"), Grounding()))
+        # "glow a steady cyan, then let it pulse": a light step that names no colour keeps the one before
+        shown = ""
+        for j, (c, m, gs) in enumerate(steps):
+            if gs.colours:
+                shown = gs.colours[-1]
+            elif shown and self._light_only(m) and any(p.name == "color" for p in m.params):
+                steps[j] = (c, m, gs.model_copy(update={"colours": [shown]}))
         # "follow them with your eyes until they've gone round the corner": a watch as long as a walk out of sight
         steps = [(c, m, gs.model_copy(update={"durations_s": [WATCH_UNTIL_GONE_S]}))
                  if UNTIL_GONE.search(c) and not gs.durations_s and self._moves_gaze(m) and "duration" in _param_kinds(m)
@@ -708,7 +743,8 @@ class Composer:
             # shown to them as they go, once they set off (a step that tracks them needs no wait)
             body[:0] = ["    # 0. watch the person until they set off", "    wait_until_leaving()"]
             lines.insert(0, "0. Wait until the person sets off (`wait_until_leaving`).")
-        elif WAVES_AT_YOU.search(unquoted(instruction)) and "wait_for_wave" in allowed and steps[0][1].name not in (
+        elif (WAVES_AT_YOU.search(unquoted(instruction)) or WAVE_SEEN.search(unquoted(situation))) and \
+                "wait_for_wave" in allowed and steps[0][1].name not in (
                 "wait_for_wave", "await_person"):
             # they wave at the robot: it answers the wave once it is made, watching them until then
             first = ["    turn_to_person()"] if someone and "turn_to_person" in allowed else []
@@ -949,6 +985,11 @@ def _param_kinds(m: Skill) -> set[str]:
     if "times" in names and names & set(_CYCLE_TIMES):  # a repeated motif repeats for a stated time
         kinds.add("duration")
     return kinds
+
+
+def imperative_verb(low: str) -> bool:
+    """The clause starts with an everyday verb of command ("give", "wave", "stay")."""
+    return bool(low.split()) and low.split()[0] in IMPERATIVE_VERBS
 
 
 def _words(clause: str) -> str:

@@ -12,6 +12,7 @@ handled before it runs.
 
 from __future__ import annotations
 
+import itertools
 import re
 
 from pydantic import BaseModel, Field
@@ -25,6 +26,11 @@ ACTIONS = {"nod": "nod", "nods": "nod", "nodding": "nod", "shake": "shake", "sha
            "waves": "wave", "bow": "bow", "bows": "bow", "chime": "chime", "chimes": "chime", "spin": "spin",
            "spins": "spin", "say": "say", "repeat": "say", "look": "look", "glance": "look", "turn": "turn",
            "play": "sound", "sound": "sound", "sounds": "sound", "alert": "sound", "pulse": "blink"}
+def _action(word: str) -> str:
+    """The action a counted noun names ("nods", "flashes"), or ""."""
+    return ACTIONS.get(word) or ACTIONS.get(word.rstrip("s"), "")
+
+
 UNITS = {"metre": ("m", 1.0), "metres": ("m", 1.0), "meter": ("m", 1.0), "meters": ("m", 1.0), "m": ("m", 1.0),
          "centimetre": ("m", 0.01), "centimetres": ("m", 0.01), "centimeter": ("m", 0.01),
          "centimeters": ("m", 0.01), "cm": ("m", 0.01), "degree": ("deg", 1.0), "degrees": ("deg", 1.0),
@@ -191,8 +197,11 @@ def _speech(text: str) -> list[str]:
             out.append(inner.rstrip())
     if not out:  # reported speech: "tell them (that) the taxi has arrived", "announce that ...", "ask them to ..."
         plain = without_manner(text)
-        m = REPORTED.search(plain)
-        if m and not PARTICIPLE.search(_same_sentence(plain.lower(), m.start())) and not _purpose(plain.lower(), m.start()):
+        for m in REPORTED.finditer(plain):  # each telling in turn
+            if PARTICIPLE.search(_same_sentence(plain.lower(), m.start())) or _purpose(plain.lower(), m.start()) or \
+                    re.search(r"\b(?:don't|do\s+not|never|without|mustn't|shouldn't)\s+(?:\w+\s+)?$",
+                              _same_sentence(plain.lower(), m.start())):
+                continue  # ("don't ask them to move": no telling)
             # ("beep once to ask them to step aside": the beep asks, no words)
             # the words end at the next clause, not at a comma before when or where ("..., at four o'clock")
             words = re.split(r",?\s+(?:and\s+)?then\b|,\s+(?!(?:at|in|on|by|from|until|around|tomorrow|today|tonight|"
@@ -258,10 +267,15 @@ def _speech(text: str) -> list[str]:
 # who is told: a pronoun, "everyone", or "the <noun>" ("tell the visitor ...")
 _PEOPLE = (r"(?:person|people|man|woman|men|women|child|children|kid|kids|visitor|guest|customer|user|boy|girl|group|"
            r"team|staff|doctor|nurse|patient|friend|student|teacher|driver|worker|owner|lady|gentleman|passenger)s?")
-_LISTENER = rf"(?:them|him|her|everyone|everybody|people|the\s+(?:\w+\s+)?{_PEOPLE}|the\s+\w+)(?:\s+\w+ly)?"
+_LISTENER = rf"(?:them|him|her|everyone|everybody|people|the\s+(?:\w+\s+)?{_PEOPLE}|the\s+\w+)" \
+            rf"(?:\s+(?:in|at|on|by)\s+the\s+(?:\w+\s+)?\w+(?=\s+(?:to|that|about|whether|if)\b))?(?:\s+\w+ly)?"
 REPORTED = re.compile(
     rf"\b(?:(?P<verb>tell|inform|remind|ask|invite|request)\s+{_LISTENER}|(?P<verb2>let)\s+{_LISTENER}\s+know|"
-    rf"(?P<verb3>announce|explain))\s+(?P<about>(?:that|about)\s+)?(?P<words>[^.;!?\"]+)", re.IGNORECASE)
+    rf"(?P<verb3>announce|explain))\s+(?P<about>(?:that|about)\s+)?"
+    # (the words end where the next telling starts: "ask them to sit, and tell them the doctor is coming")
+    rf"(?P<words>(?:(?!(?:,\s*(?:and\s+)?|\s+and\s+)(?:then\s+)?(?:tell|ask|remind|inform|let\s+\w+\s+know|invite|"
+    rf"announce)\s)[^.;!?\"])+)",
+    re.IGNORECASE)
 # the listener's point of view, from the instruction's: "tell them their taxi is here" -> "your taxi is here"
 _VIEWPOINT = [(r"\byou\s+are\b", "I am"), (r"\byou're\b", "I'm"), (r"\byou'll\b", "I'll"),
               (r"\byou\s+(?=(?:will|would|can|could|should|must|have|had|were|was|do|did|need|want|may|might)\b)",
@@ -396,6 +410,7 @@ def _prepare_numbers(text: str) -> str:
     t = text.lower().replace("\u2019", "'")
     t = re.sub(r"\b(\w+)-(metres?|meters?|centimetres?|centimeters?|cm|degrees?|seconds?|minutes?)\b", r"\1 \2", t)
     t = re.sub(r"(\d+(?:\.\d+)?)\s*(?:\u00b0|deg\b)", r"\1 degrees", t)  # "45°", "45 deg"
+    t = re.sub(r"(?<![\d.])(\d{1,3}(?:\.\d+)?)\s*(?:s|secs?)\b(?!')", r"\1 seconds", t)  # "1.5 s", "3s", "2 secs"
     t = re.sub(r"\b(\d+)\s*[x\u00d7](?=\s|[.,;!?]|$)", r"\1 times", t)  # "3x", "4 ×"
     t = re.sub(r"\btwice\b", "2 times", t)
     t = re.sub(r"\bthrice\b", "3 times", t)
@@ -477,11 +492,11 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                 kind, k = UNITS[nxt]
                 value = round(n * k, 4)
                 {"m": g.distances_m, "deg": g.angles_deg, "s": g.durations_s}[kind].append(value)
-            elif nxt.rstrip("s") in ACTIONS and n == int(n):  # "three nods", "two beeps"
-                g.counts.append((ACTIONS[nxt.rstrip("s")], int(n)))
-            elif i + 2 < len(words) and words[i + 2].rstrip("s") in ACTIONS and n == int(n) \
-                    and re.fullmatch(r"[a-z]+", nxt) and nxt not in UNITS:  # "two short beeps"
-                g.counts.append((ACTIONS[words[i + 2].rstrip("s")], int(n)))
+            elif _action(nxt) and n == int(n):  # "three nods", "two beeps", "two flashes"
+                g.counts.append((_action(nxt), int(n)))
+            elif i + 2 < len(words) and _action(words[i + 2]) and n == int(n) \
+                    and re.fullmatch(r"[a-z]+", nxt) and nxt not in UNITS:  # "two short beeps", "two green flashes"
+                g.counts.append((_action(words[i + 2]), int(n)))
         elif w in DIRECTIONS and DIRECTIONS[w] not in g.directions and not (
                 w == "up" and i and words[i - 1] in UP_PARTICLE):
             if w == "back" and nxt not in ("up", "to", "away", ",", ".", "") and nxt not in UNITS:
@@ -569,11 +584,22 @@ def _prohibited(t: str) -> set[str]:
     for i, w in enumerate(words):
         if w in NEGATIONS or (w == "t" and i and words[i - 1] in ("don", "can", "won")):
             scope = []
-            for v in words[i + 1:i + 8]:
+            for k, v in enumerate(words[i + 1:i + 8], start=i + 1):
+                if v == ",":  # "no sounds, words or lights": a list of what is ruled out goes on after the comma
+                    rest = list(itertools.takewhile(lambda x: x not in (".", ",", ";", ":", "!", "?"), words[k + 1:]))
+                    if rest and all(x in GROUP_OF or x in ("or", "and", "nor", "any", "no") for x in rest) and \
+                            any(x in ("or", "and", "nor") for x in rest):
+                        continue
                 if v in ("then", "but", "so", "while", ".", ",", ";", ":", "!", "?") or (v == "instead" and w != "instead"):
                     break
                 scope.append(v)
+            if scope and scope[0] in ("ask", "asking", "tell", "telling", "request", "beg", "order"):
+                out.update(GROUP_OF.get(scope[0], ["speech"]))  # "don't ask them to move": no asking; what would be
+                continue  # asked ("move") is theirs, not a rule for the robot
             named = {g for v in scope if v in PARTS for g in GROUP_OF[v]}
+            if scope and scope[0] in ("turn", "turns", "turning", "rotate", "rotating", "spin", "spinning", "swivel") \
+                    and named <= {"base"}:
+                continue  # "edge forward without turning your base": no turning, the base still moves
             # "without moving from your spot", "don't budge from where you are": no going anywhere (turning is
             # staying)
             if re.match(r"(?:\w+\s+)?(?:from|off)\s+(?:your|the|this|that|its)\s+(?:spot|place|position|post|mark)\b|"
@@ -602,7 +628,8 @@ def _prohibited(t: str) -> set[str]:
         out.add("base")
     if STAY_PUT.search(t) and not re.search(r"\b(?:turn|turns|turning|face|facing|rotate|spin|swivel)\b", t):
         out.add(TRAVEL)  # "stay where you are": no going anywhere; turning on the spot to face someone is staying
-    if re.search(r"\bkeep(?:ing)?\b[^.]*\blights?\s+(?:switched\s+|turned\s+)?off\b", t):
+    if re.search(r"\bkeep(?:ing)?\b[^.]*\blights?\s+(?:switched\s+|turned\s+)?off\b|\b(?:keep|stay|remain)(?:ing)?\s+"
+                 r"(?:\w+\s+and\s+)?dark\b", t):
         out.add("light")
     return out
 
