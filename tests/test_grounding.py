@@ -1027,3 +1027,13 @@ def test_someone_waving_without_a_you_is_answered_once_they_wave(robot):
     assert "wait_for_wave()" in source
     source = composer.compose("Someone waves at a friend behind you. Nod.", allowed, "friend")[0]
     assert "wait_for_wave()" not in source
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_looking_where_someone_points_turns_the_way_the_situation_says(robot):
+    composer, allowed = _composer(robot)
+    plan = composer.plan("A visitor points at a poster behind you, over your left shoulder. Turn and look at what "
+                         "she is pointing at.", allowed)
+    assert [(m.name, gs.directions, gs.angles_deg) for _, m, gs in plan] == [("turn", ["left"], [135.0])]
+    plan = composer.plan("Someone points at the door to your right. Look where they are pointing.", allowed)
+    assert [(m.name, gs.directions, gs.angles_deg) for _, m, gs in plan] == [("turn", ["right"], [90.0])]

@@ -38,6 +38,9 @@ SEM_FLOOR = 0.25  # cosines below this say nothing (unrelated short texts reach 
 # the situation has someone wave, not at someone else ("a guard across the lobby waves to check you're working")
 WAVE_SEEN = re.compile(r"\b(?:waves|is\s+waving)\b(?!\s+(?:at|to|towards)\s+(?:a|an|the|his|her|their|someone|somebody|"
                        r"another|other|people)\b)(?![^.;]*\bnot\s+(?:at|to)\s+you\b)", re.IGNORECASE)
+# joint attention: "look where they're pointing", "turn to see what she is pointing at"
+POINTED = re.compile(r"\b(?:look|turn|glance|see)\b.*\b(?:where|what|at\s+what)\s+(?:they|he|she|the\s+\w+)(?:'re|'s|\s+(?:is|are))?\s+"
+                     r"(?:pointing|gesturing|showing)\b", re.IGNORECASE)
 # a purpose after the step ("so you don't wake them", "so that they know you're friendly")
 PURPOSE = re.compile(r",?\s+(?:so\s+(?:that\s+)?|in\s+order\s+that\s+)(?:you|they|he|she|it|nobody|no\s+one|everyone|people|"
                      r"the\s+\w+)\s+(?:don't|do\s+not|doesn't|won't|will\s+not|can't|cannot|can|could|know|knows|see|sees|"
@@ -241,6 +244,19 @@ class Composer:
             if NEGATED.match(low) or NO_REACTION.match(low):  # "don't follow them when they go", "ignore it": a
                 negated_before = True  # prohibition (grounded), not a step
                 continue
+            if re.fullmatch(r"(?:and\s+)?turn(?:\s+(?:a)?round)?", low) and k + 1 < len(parts) and POINTED.search(parts[k + 1][0]):
+                continue  # "turn and look where they're pointing": one step, below
+            pointed = POINTED.search(low)
+            if pointed and "turn" in pickable:
+                # "look where they're pointing" (the situation says where: "behind you, over your right shoulder")
+                situation = " ".join(c for c, a in parts if not a)
+                there = ground(situation, self.robot)
+                sides = [d for d in there.directions if d in ("left", "right")]
+                if sides:
+                    deg = 135.0 if re.search(r"\bbehind\s+(?:you|the\s+robot)\b", situation, re.IGNORECASE) else (
+                        there.angles_deg[0] if there.angles_deg else 90.0)
+                    steps.append((clause, self._motif("turn"), Grounding(directions=sides[:1], angles_deg=[deg])))
+                    continue
             if STILLNESS.search(low) and k + 1 < len(parts) and WHEN_THEY.match(parts[k + 1][0].strip()) and re.match(
                     r"(?:stay|keep|remain|be|don't|do\s+not|never)\b", low):
                 continue  # "stay silent and don't move a thing until they've hung up": how the wait after it is done
