@@ -405,3 +405,10 @@ def test_following_stops_once_the_person_stops():
     r = run("follow_person(seconds=25.0)", "walk_away")
     holds(r, {"is": "ends_near_person", "min": 0.8, "max": 2.5}, {"is": "keeps_distance"})
     assert r.trajectory.duration < 20.0, "it stopped with them, not when its time ran out"
+
+
+def test_a_hello_to_someone_walking_on_by_comes_while_they_are_close():
+    """greet_hello waits for someone still walking up, but not for someone walking past (it said hello as they
+    went away, 8 s in, when it waited for them to "arrive")."""
+    holds(run("greet_hello()", "walk_by"), {"is": "signals", "kinds": ["say"], "within": 3.0, "min": 1})
+    holds(run("greet_hello()", "stop_by"), {"is": "signals", "kinds": ["say"], "within": 2.0, "min": 1})
