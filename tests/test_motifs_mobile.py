@@ -157,7 +157,9 @@ def test_glance_side(side, other):
 def test_glance_seconds():
     short, long = run("glance(seconds=0.5)"), run("glance(seconds=4)")
     assert long.trajectory.duration - short.trajectory.duration == pytest.approx(3.5, abs=0.1)
-    holds(long, {"is": "looks_while", "side": "left", "min_deg": 40, "min_s": 3.9})
+    # the look lasts about the seconds asked, the turn to the side included ("peek left for 1.5 s")
+    holds(long, {"is": "looks_while", "side": "left", "min_deg": 40, "min_s": 3.4})
+    assert not evaluate(long, [{"is": "looks_while", "side": "left", "min_deg": 40, "min_s": 4.3}]).passed
 
 
 def test_look_around_up_down():

@@ -8,5 +8,5 @@ def glance(side: str = "left", degrees: float = 45.0, seconds: float = 1.0, spee
     """
     sign = 1.0 if side == "left" else -1.0
     pan_head(angle=sign * math.radians(degrees), speed=speed)
-    wait(seconds=seconds)
+    wait(seconds=max(0.0, seconds - math.radians(degrees) / speed))  # the look lasts about seconds, the turn included
     pan_head(angle=0.0, speed=speed)
