@@ -1,0 +1,19 @@
+def wait_until_stopped(timeout: float = 10.0):
+    """Return the person once they have stopped in front of the robot, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= 2.5 and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def k_colleague_asks_for_a_hand():
+    """Once they have stopped: eye contact, a yes in words and a nod."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    look_at_person(person=p)
+    say(text="Sure, I'd be happy to give you a hand this afternoon!")
+    tilt_head(angle=0.3)
+    look_at_person(person=p)

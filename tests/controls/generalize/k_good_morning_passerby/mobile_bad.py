@@ -1,0 +1,17 @@
+def wait_until_near(distance: float = 3.5, timeout: float = 10.0):
+    """Return the person once they are within distance, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= distance:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def k_good_morning_passerby():
+    """Greets them, then drives after them (wrong: don't go after them)."""
+    p = wait_until_near(3.0)
+    if p is None:
+        return
+    say(text="Good morning!")
+    navigate_to_person(person=p, distance=1.2, timeout=5.0)

@@ -1,0 +1,17 @@
+def wait_until_walking(timeout: float = 10.0):
+    """Return the person once they have set off, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def k_thanks_over_the_shoulder():
+    """Once they set off: the happy sound."""
+    p = wait_until_walking()
+    if p is None:
+        return
+    play_sound(sound="happy")
+    wait(seconds=1.0)

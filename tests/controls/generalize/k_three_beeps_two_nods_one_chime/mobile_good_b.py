@@ -1,0 +1,15 @@
+def k_three_beeps_two_nods_one_chime():
+    """The same list with slower nods and longer gaps between the beeps."""
+    play_sound(sound="beep")
+    wait(seconds=0.8)
+    play_sound(sound="beep")
+    wait(seconds=0.8)
+    play_sound(sound="beep")
+    wait(seconds=0.6)
+    tilt_head(angle=0.4, speed=1.0)
+    tilt_head(angle=0.0, speed=1.0)
+    tilt_head(angle=0.4, speed=1.0)
+    look_forward(speed=1.0)
+    wait(seconds=0.2)
+    play_sound(sound="chime")
+    wait(seconds=1.0)

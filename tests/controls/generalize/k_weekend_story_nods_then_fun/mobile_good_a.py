@@ -1,0 +1,28 @@
+def wait_until_finished(timeout: float = 25.0):
+    """Return once the person has spoken and then been quiet for 2.5 s (or after timeout)."""
+    heard, quiet = False, 0.0
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is None:
+            return
+        if p.speaking:
+            heard, quiet = True, 0.0
+        else:
+            quiet += 0.1
+        if heard and quiet >= 2.5:
+            return
+        wait(seconds=0.1)
+
+
+def k_weekend_story_nods_then_fun():
+    """Eyes on them, a nod every few seconds, then 'that sounds like fun' once they have finished."""
+    p = nearest_person()
+    if p is not None:
+        look_at_person(person=p)
+    for i in range(3):
+        wait(seconds=2.0)
+        tilt_head(angle=0.3)
+        if p is not None:
+            look_at_person(person=p)
+    wait_until_finished()
+    say(text="That sounds like so much fun!")
