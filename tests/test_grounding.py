@@ -1037,3 +1037,23 @@ def test_looking_where_someone_points_turns_the_way_the_situation_says(robot):
     assert [(m.name, gs.directions, gs.angles_deg) for _, m, gs in plan] == [("turn", ["left"], [135.0])]
     plan = composer.plan("Someone points at the door to your right. Look where they are pointing.", allowed)
     assert [(m.name, gs.directions, gs.angles_deg) for _, m, gs in plan] == [("turn", ["right"], [90.0])]
+
+
+def test_terse_and_chatty_orders():
+    """"Left 90, then right 180" (a bare number after a side is an angle); "Hey, could you ...": no greeting;
+    "just one full turn" qualifies the spin before it; "red light, 4 seconds, then off"; "scoot over" sidesteps;
+    "everything except moving your head" rules the head out; a dash ends a prohibition's reach."""
+    assert ground("Left 90, then right 180.", MOBILE).angles_deg == [90.0, 180.0]
+    assert ground("Go left 2 metres.", MOBILE).angles_deg == []
+    assert _names("mobile", "Hey, could you do a spin to the right, just one full turn?") == ["spin"]
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("Hey, could you do a spin to the right, just one full turn?", allowed)
+    assert plan[0][2].angles_deg == [360.0]
+    assert _names("mobile", "Green light, 3 seconds, then off.")[-1] == "lights_off_now"
+    assert _names("quadruped", "Scoot over half a metre to your right.") == ["sidestep"]
+    assert _names("mobile", "Scoot over half a metre to your right.") == ["sidestep"]
+    assert ground("Dance with everything except moving your head.", MOBILE).prohibited == ["head"]
+    g = ground("No worries \u2014 say hello anyway.", MOBILE)
+    assert g.prohibited == [] and g.speech == ["Hello!"]
+    assert ground("They left without saying goodbye. Wave to them.", MOBILE).prohibited == []
+    assert ground("Tell them it was fun (a happy sound will do if you can't talk).", MOBILE).prohibited == []

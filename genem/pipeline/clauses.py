@@ -15,17 +15,18 @@ DESCRIPTIVE = re.compile(r"^(?:a|an|the|someone|somebody|some|they|he|she|it|the
                          r"can't|can|need|must|know|see|hear|made|make))\b")
 SPLIT = re.compile(r"(?:,\s*(?:and\s+)?(?:then\s+)?|\s+and\s+then\s+|\s+then\s+|\s+before\s+|\s+(?=while\s)|"
                    r"\s+(?=with\s+(?:your|the|its)\s+(?:lights?|leds?|lamp|light\s+strip)\s+(?:\w+ing|on|off|lit|in)\b)|"
-                   r"\s+after\s+that\s+|\s+followed\s+by\s+)", re.IGNORECASE)
+                   r"\s+after\s+that\s+|\s+followed\s+by\s+|\s*[\u2014\u2013]\s*(?:and\s+)?(?:then\s+)?)", re.IGNORECASE)
 SENTENCE = re.compile(r"[.;!?:]+(?:\s+|$)")
 # a clause that starts like this modifies another one ("keeping your lights off", "one second apart")
 MODIFIER = re.compile(r"^(?:no|not|nothing|none|without|with|keeping|keep\s+\w+\s+off|"
                       r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still|facing|each|every|all|"
-                      r"for|in|on|but|so|until|twice|once|instead|starting|ending|finish(?:ing)?\s+where|like|"
+                      r"for|in|on|but|so|until|twice|once|(?:just|only|exactly)\s+(?:once|twice)|instead|starting|ending|"
+                      r"finish(?:ing)?\s+where|like|"
                       r"as\s+if|as\s+though|just\s+like|at\s+(?:\d|(?:\w+\s+){0,2}?(?:o'clock|noon|midnight)\b)|"
                       r"(?:and\s+)?(?:hold|keep)\s+(?:it|that|this|the\s+(?:pose|position|look))(?:\s+there)?\b|"
                       r"(?:about|around|roughly|some)\s+(?:a|one|\d+|two|three|four|five)\s+(?:\w+\s+)?(?:each|apart)\b|"
-                      r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten|half|a)\s+(?:\w+\s+)?"
-                      r"(?:apart|each|times|seconds?|metres?|meters?|degrees?)\b)\b")
+                      r"(?:(?:just|only|exactly)\s+)?(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten|half|a)\s+(?:\w+\s+)?"
+                      r"(?:apart|each|times|seconds?|metres?|meters?|degrees?|turns?)\b)\b")
 # words that only say where a step comes in the order ("First turn green, second yellow, last of all red")
 ORDINAL = re.compile(r"^(?:and\s+)?(?:first(?:ly)?|second(?:ly)?|third(?:ly)?|next|last(?:ly)?(?:\s+of\s+all)?|"
                      r"finally|after\s+that|afterwards|to\s+finish|to\s+start(?:\s+with)?|to\s+begin(?:\s+with)?|"
@@ -63,6 +64,7 @@ TURN_BACK = re.compile(r"(?:and\s+)?(?:turn|rotate|swivel)\s+(?:back|back\s+agai
                        r"to\s+(?:the\s+)?(?:front|start|centre|center|where\s+you\s+(?:were|started))))?", re.IGNORECASE)
 # a clause that forbids rather than asks ("don't follow them when they go"): the grounding reads it, it is no step
 NEGATED = re.compile(r"^(?:and\s+|but\s+)?(?:do\s+not|don't|never|no\s+(?!more\b|longer\b)|avoid(?:ing)?\b|refrain(?:ing)?\s+from|"
+                     r"(?:it\s+)?(?:doesn't|does\s+not)\s+matter|never\s+mind|"
                      r"(?:make|use|play|show|give|turn\s+on|switch\s+on)\s+(?:no|not\s+a|none\s+of)\b|say\s+nothing\b)"
                      r"\b(?!\s+forget\b)", re.IGNORECASE)
 # the person does something the robot answers ("waves hello at you", "waves to you"): it is answered once done
@@ -201,6 +203,8 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\bcalm\s+down\b", "calm"), (r"\bsee\s+(?:them|him|her|\w+)\s+off\b", "say goodbye farewell"),
            (r"\breturn\s+(?:the|their|his|her)\s+(?:greeting|wave|hello|hi)\b", "greet hello back"),
            (r"\bbob\s+(?:your\s+|its\s+|the\s+)?head\b", "nod"), (r"\bpeek\b", "glance"),
+           (r"\btilt\s+(?:your\s+|its\s+|the\s+)?head\b", "tilt head curious"),
+           (r"\b(?:scoot|shift|slide|shuffle|step)\s+(?:over|across|sideways|aside)\b", "sidestep sideways"),
            (r"\blook\s+away\b", "look away avert aside"), (r"\b(?:lower|drop|hang)\s+(?:your\s+)?head\b", "look down droop"),
            (r"\b(?:raise|lift)\s+(?:your\s+)?head\b", "look up"),
            (r"\bturn\s+(?:your\s+)?head\b", "glance look head"),

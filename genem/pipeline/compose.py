@@ -275,6 +275,12 @@ class Composer:
                     c, m, gs = steps[-1]
                     steps[-1] = (c, m, gs.model_copy(update={"distances_m": at}))
                 continue
+            if re.fullmatch(r"(?:(?:then|and)\s+)*(?:(?:the|your)\s+)?(?:lights?\s+)?off",
+                            low) and "lights_off_now" in allowed and any(self._uses_light(m) for _, m, _ in steps):
+                steps.append((clause, self._motif("lights_off_now"), Grounding()))  # "red light, 4 seconds, then off"
+                continue
+            if k + 1 < len(parts) and re.fullmatch(r"(?:hey|hi|hello|ok|okay|so|um|well|oh|right|morning)(?:\s+there)?", low):
+                continue  # "Hey, could you ...": an interjection before the order, no greeting
             if negated_before and not self._own_action(low) and not imperative_verb(low):
                 continue  # "don't ask them to move — no sounds, words or lights": the rest of the prohibition
             negated_before = False

@@ -65,7 +65,7 @@ GROUP_OF = {"speak": ["speech"], "speaking": ["speech"], "talk": ["speech"], "ta
             "distract": ["speech", "sound", "light"], "distracting": ["speech", "sound", "light"],
             "disturb": ["speech", "sound", "light"], "disturbing": ["speech", "sound", "light"]}
 NEGATIONS = {"not", "no", "never", "without", "cannot", "can't", "don't", "dont", "won't", "nor", "instead", "avoid",
-             "avoiding", "refrain", "refraining"}
+             "avoiding", "refrain", "refraining", "except"}
 SPEECH_VERBS = (r"(?:say|repeat|tell\s+(?:them|him|her|me|everyone|the\s+\w+)|announce|reply|answer|ask|shout|whisper|speak|"
                 r"call(?:\s+out)?|yell|cry\s+out|exclaim|greet\s+(?:them|him|her)\s+with)")
 PARTICIPLE = re.compile(r"\b(?:saying|says|said|asks|asked|tells|told)\b")
@@ -411,6 +411,9 @@ def _prepare_numbers(text: str) -> str:
     t = re.sub(r"\b(\w+)-(metres?|meters?|centimetres?|centimeters?|cm|degrees?|seconds?|minutes?)\b", r"\1 \2", t)
     t = re.sub(r"(\d+(?:\.\d+)?)\s*(?:\u00b0|deg\b)", r"\1 degrees", t)  # "45°", "45 deg"
     t = re.sub(r"(?<![\d.])(\d{1,3}(?:\.\d+)?)\s*(?:s|secs?)\b(?!')", r"\1 seconds", t)  # "1.5 s", "3s", "2 secs"
+    # "left 90, then right 180": a bare number after a side is an angle
+    t = re.sub(r"\b(left|right)\s+(\d{2,3})\b(?!\s*(?:%|percent|m\b|cm\b|metres?|meters?|centimet|seconds?|times|degrees?))",
+               r"\1 \2 degrees", t)
     t = re.sub(r"\b(\d+)\s*[x\u00d7](?=\s|[.,;!?]|$)", r"\1 times", t)  # "3x", "4 ×"
     t = re.sub(r"\btwice\b", "2 times", t)
     t = re.sub(r"\bthrice\b", "3 times", t)
@@ -579,8 +582,13 @@ def _prohibited(t: str) -> set[str]:
         and re.search(r"\bfor\s+(?:\d+(?:\.\d+)?\s+(?:seconds?|minutes?)|a\s+(?:moment|while|bit|second|minute))\b|"
                       r"\b(?:until|till|yet)\b|\bwhile\s+(?:they|he|she|the\s+\w+(?:\s+\w+){0,4}?)\s+(?:is|are)\s+\w+ing\b",
                       seg)))
+    # "if you can't talk, a happy noise will do": a condition, not a rule; "the person walked off without saying
+    # goodbye": what someone else did, not a rule for the robot
+    t = re.sub(r"\bif\s+you\s+(?:can't|cannot|can\s+not|aren't\s+able\s+to)\s+\w+", " ", t)
+    t = re.sub(r"(?:^|(?<=[.;!?]\s))(?:the|a|an|someone|somebody|he|she|they|your)\b[^.;!?]*?\bwithout\s+\w+ing\b[^,.;!?]*",
+               lambda m: re.sub(r"\bwithout\s+\w+ing\b.*$", " ", m.group(0)), t)
     out: set[str] = set()
-    words = re.findall(r"[a-z]+(?:'t)?|[.,;:!?]", t)
+    words = re.findall(r"[a-z]+(?:'t)?|[.,;:!?]", t.replace("\u2014", ";").replace("\u2013", ";"))  # a dash ends a scope
     for i, w in enumerate(words):
         if w in NEGATIONS or (w == "t" and i and words[i - 1] in ("don", "can", "won")):
             scope = []
