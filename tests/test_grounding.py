@@ -1057,3 +1057,12 @@ def test_terse_and_chatty_orders():
     assert g.prohibited == [] and g.speech == ["Hello!"]
     assert ground("They left without saying goodbye. Wave to them.", MOBILE).prohibited == []
     assert ground("Tell them it was fun (a happy sound will do if you can't talk).", MOBILE).prohibited == []
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_coloured_light_is_steady_unless_it_is_said_to_flash(robot):
+    composer, allowed = _composer(robot)
+    for text in ("Red light, 4 seconds.", "Show a red light."):
+        m = composer.plan(text, allowed)[0][1]
+        assert not re.search(r"blink|pulse|flash", m.name), (text, m.name)
+    assert composer.plan("Flash red twice.", allowed)[0][1].name == "blink_light"

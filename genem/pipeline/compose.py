@@ -188,6 +188,10 @@ class Composer:
             # "dim your light": the light is what the step changes
             lit = {m.name for m in self.motifs if self._light_only(m)}
             allowed = (allowed & lit) or allowed
+        if g.colours and g.light_pattern in ("", "solid") and not g.counts and not re.search(
+                r"\b(?:blink|flash|pulse|puls|strob|twinkl|flicker)", clause.lower()):
+            # "red light, 4 seconds": a steady light unless the clause says it flashes
+            allowed = {a for a in allowed if not re.search(r"blink|pulse|flash", a)} or allowed
         if AUDIBLE.search(clause):  # "with something she can hear": a step that makes a sound or says something
             allowed = {a for a in allowed if self._uses_group(self._motif(a), "sound")
                        or self._uses_group(self._motif(a), "speech")} or allowed
