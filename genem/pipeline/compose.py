@@ -20,7 +20,7 @@ from genem.pipeline.clauses import (AGAIN, ARRIVING, CONCURRENT, CONSTRAINT, ELL
                                     REPEAT_ALL, RESPOND, SAME_TIME, SET_OFF, STAY_POSED, STOP_AT, TALKING, TURN_BACK,
                                     STILLNESS, UNTIL_NEAR, WAVES_AT_YOU, WHEN_ARRIVED, WHEN_PASSED, WHEN_THEY, WITH_EACH,
                                     clauses, _from_gerund, imperative, unquoted)
-from genem.pipeline.grounding import REPORTED, Grounding, bind, ground, without_manner
+from genem.pipeline.grounding import REPORTED, Grounding, bind, ground, turns_in_place, without_manner
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import COLORS, SOUNDS
 from genem.robots.description import Param, RobotDescription, Skill
@@ -624,8 +624,6 @@ class Composer:
 
     def _travels(self, m: Skill) -> bool:
         """The step goes somewhere: a base skill (or a motif calling one) that does more than turn in place."""
-        from genem.pipeline.grounding import turns_in_place
-
         called = self.uses.get(m.name, set()) if m.group == "motif" else {m.name}
         return any(self.group_of.get(u) == "base" and not turns_in_place(self.robot.skill(u)) for u in called
                    if self.robot.skill(u) is not None)

@@ -198,9 +198,9 @@ def _speech(text: str) -> list[str]:
     if not out:  # reported speech: "tell them (that) the taxi has arrived", "announce that ...", "ask them to ..."
         plain = without_manner(text)
         for m in REPORTED.finditer(plain):  # each telling in turn
-            if PARTICIPLE.search(_same_sentence(plain.lower(), m.start())) or _purpose(plain.lower(), m.start()) or \
-                    re.search(r"\b(?:don't|do\s+not|never|without|mustn't|shouldn't)\s+(?:\w+\s+)?$",
-                              _same_sentence(plain.lower(), m.start())):
+            before = _same_sentence(plain.lower(), m.start())
+            if PARTICIPLE.search(before) or _purpose(plain.lower(), m.start()) or \
+                    re.search(r"\b(?:don't|do\s+not|never|without|mustn't|shouldn't)\s+(?:\w+\s+)?$", before):
                 continue  # ("don't ask them to move": no telling)
             # ("beep once to ask them to step aside": the beep asks, no words)
             # the words end at the next clause, not at a comma before when or where ("..., at four o'clock")
