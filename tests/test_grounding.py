@@ -1066,3 +1066,90 @@ def test_a_coloured_light_is_steady_unless_it_is_said_to_flash(robot):
         m = composer.plan(text, allowed)[0][1]
         assert not re.search(r"blink|pulse|flash", m.name), (text, m.name)
     assert composer.plan("Flash red twice.", allowed)[0][1].name == "blink_light"
+
+
+# --- spots, shares of the way, conditions on someone near, no chasing ----------------------------------------------
+
+@pytest.mark.parametrize("text,spot", [
+    ("Roll to a point two metres ahead and half a metre to the left.", [2.0, 0.5]),
+    ("Go 40 cm to your right and 1.5 m forward.", [1.5, -0.4]),
+    ("Move one metre behind you and one metre to the right.", [-1.0, -1.0]),
+    ("Drive forward two metres and turn left 90 degrees.", []),
+    ("Go forward 1 m, then back 1 m.", []),
+])
+def test_a_spot_given_by_two_legs_is_read_as_ahead_and_left(text, spot):
+    g = ground(text)
+    assert g.spot_m == spot
+    if spot:
+        assert g.distances_m == []  # the legs are not distances of steps of their own
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_going_to_a_spot_ends_there(robot):
+    from genem.bench.predicates import evaluate
+    from genem.execution import run_program
+
+    composer, allowed = _composer(robot)
+    source, *_ = composer.compose("Roll to a point two metres ahead and half a metre to the left.", allowed, "b")
+    assert "go_to_spot(" in source
+    result = run_program(source, robot, "empty", name="b", learned=motif_code(robot))
+    verdict = evaluate(result, [{"is": "ends_at", "forward": 2.0, "left": 0.5, "tol": 0.15}])
+    assert verdict.passed, verdict
+    # a single step sideways is still a sidestep, and the way to somewhere is no spot
+    names = [m.name for _, m, _ in composer.plan("Step half a metre to the right.", allowed)]
+    assert names != ["go_to_spot"]
+
+
+@pytest.mark.parametrize("text,share", [("Come about halfway over to me.", [0.5]),
+                                        ("Walk a third of the way towards the visitor.", [0.33]),
+                                        ("Head most of the way to her, then stop.", [0.75]),
+                                        ("Turn halfway round.", [])])
+def test_a_share_of_the_way_is_read(text, share):
+    assert ground(text).part_way == share
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_going_part_of_the_way_stops_short_of_the_person(robot):
+    from genem.bench.predicates import evaluate
+    from genem.execution import run_program
+
+    composer, allowed = _composer(robot)
+    source, *_ = composer.compose("The visitor asks you over. Go a third of the way towards the visitor.", allowed, "b")
+    assert "go_part_way(" in source
+    result = run_program(source, robot, "come_here", name="b", learned=motif_code(robot))
+    # come_here: they stand 3.2 m away; a third of the way leaves about 2.1 m
+    verdict = evaluate(result, [{"is": "ends_near_person", "min": 1.8, "max": 2.5}])
+    assert verdict.passed, verdict
+    assert ground("Turn halfway round.").angles_deg == [180.0]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_steps_that_wait_for_someone_to_come_near_run_only_if_someone_does(robot):
+    from genem.execution import run_program
+    from genem.pipeline.critic import critique
+
+    composer, allowed = _composer(robot)
+    text = "Keep dark, and only if somebody comes close, flash green three times. Otherwise just stay as you are."
+    plan = composer.plan(text, allowed)
+    assert [m.name for _, m, _ in plan] == ["blink_light"] and plan[0][2].only_if_near_m == 2.0
+    source, *_ = composer.compose(text, allowed, "b")
+    assert "wait_for_person(max_distance=near_m" in source and "await_person()" not in source
+    nobody = run_program(source, robot, "empty", name="b", learned=motif_code(robot))
+    assert not any(c["skill"] == "blink_light" for c in nobody.trace)
+    someone = run_program(source, robot, "stop_by", name="b", learned=motif_code(robot))
+    assert any(c["skill"] == "blink_light" for c in someone.trace)
+    # nobody came: the run did what was asked, and the critic says so only for a program with that condition
+    met, plain = critique(nobody, [], ground(text), ["blink_light"], conditional=True), critique(
+        nobody, [], ground(text), ["blink_light"])
+    assert met.score > plain.score and not met.unmet and plain.unmet
+    within = composer.plan("If anyone gets within half a metre of you, beep.", allowed)
+    assert within[0][2].only_if_near_m == 0.5
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_dont_chase_them_goes_to_where_they_are_and_no_further(robot):
+    composer, allowed = _composer(robot)
+    chasing = [m.name for _, m, _ in composer.plan("Go up to the man and say hi.", allowed)]
+    assert "go_to_person" not in chasing
+    plan = [m.name for _, m, _ in composer.plan("Go up to the man, but do not follow him if he leaves.", allowed)]
+    assert "go_to_person" in plan and not {"approach_person", "follow_person"} & set(plan)

@@ -20,7 +20,7 @@ from genem.pipeline.clauses import (AGAIN, ARRIVING, CONCURRENT, CONSTRAINT, ELL
                                     REPEAT_ALL, RESPOND, SAME_TIME, SET_OFF, STAY_POSED, STOP_AT, TALKING, TURN_BACK,
                                     STILLNESS, UNTIL_NEAR, WAVES_AT_YOU, WHEN_ARRIVED, WHEN_PASSED, WHEN_THEY, WITH_EACH,
                                     clauses, _from_gerund, imperative, unquoted)
-from genem.pipeline.grounding import REPORTED, Grounding, bind, ground, turns_in_place, without_manner
+from genem.pipeline.grounding import REPORTED, UNITS, Grounding, bind, ground, turns_in_place, without_manner
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import COLORS, SOUNDS
 from genem.robots.description import Param, RobotDescription, Skill
@@ -56,6 +56,22 @@ AUDIBLE = re.compile(r"\b(?:something|anything|a\s+way|a\s+signal|a\s+sound|one)
 WATCH_UNTIL_GONE_S = 10.0  # how long "watch them until they've gone" watches: a walk out of sight
 UNTIL_GONE = re.compile(r"\b(?:until|till)\s+(?:they|he|she|the\s+\w+)(?:'ve|'s|\s+(?:have|has|are|is))?\s+(?:gone|left|"
                         r"disappeared|vanished|out\s+of\s+(?:sight|view)|walked\s+(?:off|away))\b", re.IGNORECASE)
+# a condition on someone coming near: "only wake up if someone comes near you", "if anyone gets within a metre of you"
+NEAR_DEFAULT_M = 2.0  # "near", "close": someone who stops to talk (1.5-2 m away; proxemics' social zone starts at 1.2 m)
+NEAR_WAIT_S = 15.0  # how long the robot waits for someone to come near, when no time is said
+IF_NEAR = re.compile(r",?\s*(?:but\s+)?(?:only\s+)?(?:if|when|whenever|once|as\s+soon\s+as|in\s+case)\s+(?:someone|somebody|anyone|"
+                     r"anybody|a\s+person|people|a\s+visitor|a\s+guest|they|he|she)\s+(?:\w+\s+)?(?:comes?|gets?|walks?|"
+                     r"steps?|moves?|wanders?|is|are|approach(?:es)?)\s+(?:up\s+)?(?:(?:really\s+|very\s+)?(?:near|close|closer|"
+                     r"nearby)|within\s+(?P<n>\d+(?:\.\d+)?|an?|one|two|three|half\s+a)\s+(?P<unit>metres?|meters?|m|cm|centimetres?|steps?))?"
+                     r"(?:\s+(?:(?:to|by|of)\s+)?you)?(?:\s+first)?\b", re.IGNORECASE)
+# "otherwise stay asleep", "or else just keep still": the alternative is to stay as it is (nothing to do)
+OTHERWISE_AS_IS = re.compile(r"(?:or\s+)?(?:otherwise|else|if\s+not|if\s+nobody\s+(?:does|comes))\s*,?\s*(?:just\s+)?"
+                             r"(?:stay|keep|remain|carry\s+on|do\s+nothing|don't\s+(?:do|move|react)|sleep|rest|wait)\b",
+                             re.IGNORECASE)
+# "if they wander off, don't chase them": a step that goes to someone goes to where they are, and no further
+NO_CHASE = re.compile(r"\b(?:don't|do\s+not|never|without|no|not)\s+(?:\w+\s+)?(?:chas(?:e|ing)|follow(?:ing)?|go(?:ing)?\s+after|"
+                      r"run(?:ning)?\s+after|pursu(?:e|ing)|trail(?:ing)?)\b", re.IGNORECASE)
+CHASING = ("approach_person", "follow_person")  # the motifs that keep after a person who moves
 KIND_BONUS = 2.0  # per kind of stated value (colour, count, distance...) the motif has (or lacks) a parameter for
 
 
@@ -166,6 +182,9 @@ class Composer:
         # a stated value needs a home: a motif with a parameter for each kind of value the clause states ranks up
         scores = [r + KIND_BONUS * (len(kinds & _param_kinds(m)) - len(kinds - _param_kinds(m) - {"count"}))
                   if r > 0 else 0.0 for r, m in zip(raw, self.motifs)]
+        # the motifs a stated value or a rule calls for, never picked by their words alone
+        allowed = allowed - {name for name, needed in (("go_to_spot", g.spot_m), ("go_part_way", g.part_way),
+                                                       ("go_to_person", False)) if not needed}
         if not re.search(r"\b(?:wait|waits|waiting|until|till|await|once|for\s+(?:them|him|her|someone))\b", clause.lower()):
             allowed = {a for a in allowed if not a.startswith(("wait_", "await_"))}  # waiting is picked by its words
         if not re.search(r"\b(?:until|till|for)\s+(?:they|he|she|them|him|her|the\s+\w+|a|their|his)\s+(?:to\s+)?"
@@ -219,6 +238,8 @@ class Composer:
         pickable = allowed if PERSON.search(unquoted(instruction)) else {a for a in allowed if not self._for_someone(a)}
         skip: set[int] = set()  # later parts a step has already read
         negated_before = False  # the clause before was a prohibition
+        only_if_near = 0.0  # the steps from here on run only if someone comes this near (m)
+        first_guarded = None  # the index of the first step they wait for
         for k, (clause, acting) in enumerate(parts):
             if k in skip:
                 continue
@@ -231,6 +252,20 @@ class Composer:
                 waiter = "let_them_pass"  # "once they've gone past, play a chime"
             elif not waiter and WHEN_ARRIVED.match(clause.strip()) and not steps:
                 waiter = "await_person"  # "when the person walking up to you stops, nod": once they are there
+            near = IF_NEAR.search(clause)
+            if near and (near.group("n") or re.search(r"near|close|nearby", near.group(0), re.IGNORECASE)):
+                # "only wake up if someone comes near you": the steps from here on wait for someone to come near
+                n = near.group("n")
+                n = {"a": "1", "an": "1", "one": "1", "two": "2", "three": "3"}.get(n.lower(), n) if n else n
+                n = "0.5" if n and n.lower().startswith("half") else n
+                only_if_near = round(float(n) * UNITS[near.group("unit").lower()][1], 3) if n else NEAR_DEFAULT_M
+                first_guarded = len(steps) if first_guarded is None else first_guarded
+                clause = (clause[:near.start()] + " " + clause[near.end():]).strip(" ,")
+                clause = re.sub(r"^(?:only|just)\s+", "", clause, flags=re.IGNORECASE)
+                if not re.search(r"[a-z]", clause, re.IGNORECASE):
+                    continue
+            if OTHERWISE_AS_IS.match(clause.strip()) and only_if_near:
+                continue  # "otherwise stay asleep": nothing to do
             if waiter and waiter in allowed and (acting or k + 1 < len(parts)):
                 # "only when they ask whether you got it, nod": wait for their question, then the step ("stay still
                 # until they've finished": waiting without moving)
@@ -531,6 +566,11 @@ class Composer:
                     # "lie down for two seconds": the step has no time of its own, so the pose is held that long
                     steps.append((f"hold it for {g.durations_s[0]:g} s", self._motif("hold_still"),
                                   Grounding(durations_s=g.durations_s)))
+        if NO_CHASE.search(unquoted(instruction)) and "go_to_person" in allowed:
+            steps = [(c, self._motif("go_to_person"), gs) if m.name in CHASING else (c, m, gs) for c, m, gs in steps]
+        if first_guarded is not None and first_guarded < len(steps):
+            c, m, gs = steps[first_guarded]
+            steps[first_guarded] = (c, m, gs.model_copy(update={"only_if_near_m": only_if_near}))
         # "pivot left with your light pulsing green, only while you pivot": the light goes off when the step ends
         lit = [j for j, (_, m, _) in enumerate(steps) if self._light_only(m) and not m.blocking]
         if re.search(r"\bonly\s+(?:while|as\s+long\s+as|during|when)\b", unquoted(instruction).lower()) and lit and \
@@ -729,6 +769,15 @@ class Composer:
             pinned.update(fixed)
             choices.update(narrowed)
             text = re.sub(r'["\\]', "'", clause)
+            if g.only_if_near_m:  # it runs only if someone comes near: wait for them, and end here if nobody does
+                near_key, wait_key = _fresh("near_m", defaults), _fresh("near_wait_s", defaults)
+                defaults[near_key] = pinned[near_key] = float(g.only_if_near_m)
+                defaults[wait_key] = pinned[wait_key] = NEAR_WAIT_S
+                types[near_key] = types[wait_key] = "float"
+                body += [f"    # only if someone comes within {g.only_if_near_m:g} m",
+                         f"    someone = wait_for_person(max_distance={near_key}, timeout={wait_key})",
+                         "    if someone is None:", "        return"]
+                lines.append(f"{i}. Only if someone comes within {g.only_if_near_m:g} m (`wait_for_person`).")
             body.append(f"    # {i}. {text}")
             counted = any(p.name in ("times", "turns") for p in motif.params)
             if g.counts and not counted:  # "play the alert sound three times": the call, repeated
@@ -757,7 +806,8 @@ class Composer:
         situation = " ".join(c for c, acting in clauses(instruction) if not acting)
         someone = (self._addresses_someone(steps, instruction) or (
             ARRIVING.search(unquoted(situation)) is not None and steps[0][1].name in ("watch_person", "look_at_person"))
-        ) and not steps[0][2].still  # a first step done without moving: not even to face them
+        ) and not steps[0][2].still and not steps[0][2].only_if_near_m  # a first step done without moving: not even to
+        # face them; one that waits for someone to come near: the wait is its own
         if steps[0][2].still:
             pass  # a first step done without moving ("don't react to it"): no waiting on them, no facing them
         elif LEAVING_NOW.search(unquoted(situation)) and "wait_until_leaving" in allowed and all(
@@ -971,7 +1021,7 @@ def _stated_kinds(g: Grounding) -> set[str]:
     for kind, present in (("color", g.colours), ("count", g.counts), ("distance", g.distances_m),
                           ("angle", g.angles_deg), ("duration", g.durations_s), ("text", g.speech),
                           ("sound", g.sounds), ("side", [d for d in g.directions if d in ("left", "right")]),
-                          ("brightness", g.brightness), ("gap", g.gaps_s)):
+                          ("brightness", g.brightness), ("gap", g.gaps_s), ("spot", g.spot_m), ("fraction", g.part_way)):
         if present:
             kinds.add(kind)
     return kinds
@@ -1006,6 +1056,10 @@ def _param_kinds(m: Skill) -> set[str]:
             if n == "left":
                 kinds.add("side")
     names = {p.name for p in m.params}
+    if "fraction" in names:  # a share of the way
+        kinds.add("fraction")
+    if {"forward", "left"} <= names:  # a spot ahead and to one side
+        kinds.add("spot")
     if "times" in names and names & set(_CYCLE_TIMES):  # a repeated motif repeats for a stated time
         kinds.add("duration")
     return kinds

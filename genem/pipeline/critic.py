@@ -121,8 +121,13 @@ def _in_order(wanted: list[str], called: list[str]) -> tuple[list[str], list[str
     return matched, missing
 
 
+def _condition_unmet(result: RunResult) -> bool:
+    """The run ended waiting for someone who never came (its last call a ``wait_for_person`` that found nobody)."""
+    return bool(result.trace) and result.trace[-1]["skill"] == "wait_for_person" and result.trace[-1].get("result") is None
+
+
 def critique(result: RunResult | None, procedure_skills: list[str], grounding=None,
-             clause_skills: list[str] | None = None) -> Critique:
+             clause_skills: list[str] | None = None, conditional: bool = False) -> Critique:
     """Did the skills the procedure names run, in that order? (An ordered-subsequence match on the trace.) Did
     the actions the instruction's own clauses name (``clause_skills``: the motif each imperative clause reads as,
     genem.pipeline.compose) run, in that order? And do the run's calls carry what the instruction states (its
@@ -131,6 +136,10 @@ def critique(result: RunResult | None, procedure_skills: list[str], grounding=No
         why = result.error.message if result is not None and result.error else "did not run"
         return Critique(score=0.0, ran=False, matched=[], missing=procedure_skills, note=why)
     called = [c["skill"] for c in result.trace]
+    unmet_condition = conditional and _condition_unmet(result)
+    if unmet_condition:  # what comes after the condition was rightly not done
+        procedure_skills = [k for k in procedure_skills if k in called]
+        clause_skills = [k for k in (clause_skills or []) if k in called]
     matched, missing = _in_order(procedure_skills, called)
     parts = []
     if procedure_skills or not clause_skills:
@@ -142,10 +151,12 @@ def critique(result: RunResult | None, procedure_skills: list[str], grounding=No
         clause_note = f"; {len(done)}/{len(clause_skills)} of the instruction's actions" + (
             f" (not: {', '.join(not_done)})" if not_done else "")
     checks = value_checks(result, grounding) if grounding is not None else []
+    if unmet_condition:  # the stated values belong to what was rightly not done; the prohibitions still hold
+        checks = [(label, ok) for label, ok in checks if label.startswith("no ")]
     kept, stated = sum(ok for _, ok in checks), len(checks)
     if stated:
         parts.append(kept / stated)
-    acted = any(c["skill"] not in NOT_EXPRESSIVE for c in result.trace)
+    acted = unmet_condition or any(c["skill"] not in NOT_EXPRESSIVE for c in result.trace)
     breaches = norm_breaches(result)
     score = 0.5 + 0.45 * sum(parts) / len(parts) + (0.05 if acted else 0.0) - 0.1 * min(len(breaches), 3)
     note = "all procedure steps ran in order" if not missing else f"not run in order: {', '.join(missing)}"

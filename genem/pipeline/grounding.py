@@ -119,6 +119,11 @@ class Grounding(BaseModel):
     clearance_m: list[float] = Field(default_factory=list)
     # the time between repeats: "three chimes two seconds apart", "with a one-second pause between them"
     gaps_s: list[float] = Field(default_factory=list)
+    # a spot given by two legs from where the robot stands: (metres ahead, metres to the left); "a metre in front of
+    # you and a metre to your right" is (1, -1); empty when not said
+    spot_m: list[float] = Field(default_factory=list)
+    # the share of the way to go towards someone: "go about halfway towards them" 0.5, "a third of the way" 0.33
+    part_way: list[float] = Field(default_factory=list)
     prohibited: list[str] = Field(default_factory=list)  # capability groups ruled out
     unheard: bool = False  # "they are hard of hearing", "wearing headphones": a signal must be one they can see
     brief: bool = False  # "briefly", "a brief flash": as short as the step can be
@@ -126,7 +131,10 @@ class Grounding(BaseModel):
     still: bool = False  # "don't move a thing until they've hung up": the step (a wait) is done without moving
     pace: str = ""  # "slow" ("slowly", "gently") or "fast" ("quickly", "a quick glance"); "" when not said
     light_pattern: str = ""  # "pulse", "blink" or "solid", when the words say how the light shows
-    alongside: bool = Field(default=False, exclude=True)  # (a composed step) it starts without waiting, the next step running at once
+    alongside: bool = Field(default=False, exclude=True)
+    # (a composed step) it runs only if someone comes within this many metres first ("only wake up if someone
+    # comes near you"); 0: unconditional
+    only_if_near_m: float = Field(default=0.0, exclude=True)  # (a composed step) it starts without waiting, the next step running at once
 
     def empty(self) -> bool:
         return not any(self.model_dump().values())
@@ -152,7 +160,8 @@ class Grounding(BaseModel):
         for label, values, unit in (("colours", self.colours, ""), ("directions", self.directions, ""),
                                     ("distances", self.distances_m, " m"), ("angles", self.angles_deg, " deg"),
                                     ("durations", self.durations_s, " s"), ("clearance", self.clearance_m, " m"),
-                                    ("gaps", self.gaps_s, " s")):
+                                    ("gaps", self.gaps_s, " s"), ("spot (ahead, left)", self.spot_m, " m"),
+                                    ("share of the way", self.part_way, "")):
             if values:
                 parts.append(f"{label} " + ", ".join(f"{v:g}{unit}" if isinstance(v, float) else str(v)
                                                      for v in values))
@@ -508,7 +517,7 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                                                       "say", "beep", "flash", "blink", "greet", "talk", "reply", "it"):
                 continue  # "wave back": in return, not backwards
             g.directions.append(DIRECTIONS[w])
-    if re.search(r"\bturn\s+(?:a)?round\b", t) and not g.angles_deg:
+    if re.search(r"\bturn\s+(?:half\s*-?\s*way\s+)?(?:a)?round\b", t) and not g.angles_deg:
         g.angles_deg.append(180.0)
     if re.search(r"\bover\s+(?:your|its|the)\s+(?:left\s+|right\s+)?shoulder\b", t) and not g.angles_deg:
         g.angles_deg.append(OVER_SHOULDER_DEG)  # "look back over your left shoulder": a look well round to that side
@@ -549,6 +558,15 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
         g.gaps_s.append(value)
         if value in g.durations_s:
             g.durations_s.remove(value)
+    spot = _spot(t)
+    if spot:
+        g.spot_m = spot
+        for leg in (abs(spot[0]), abs(spot[1])):  # the legs of a spot are no distance of a step of their own
+            if leg in g.distances_m:
+                g.distances_m.remove(leg)
+    way = PART_WAY.search(plain.lower())
+    if way:
+        g.part_way = [PART_SHARES.get(re.sub(r"\s+", " ", way.group("share") or ""), 0.5)]
     g.prohibited = sorted(_prohibited(t))
     g.unheard = bool(re.search(r"\b(?:hard\s+of\s+hearing|deaf|can(?:no|')?t\s+hear|cannot\s+hear|wearing\s+(?:ear|head)phones|"
                                r"(?:ear|head)phones\s+on)\b", t))
@@ -567,6 +585,43 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
         if "base" in g.prohibited and TRAVEL in g.prohibited:
             g.prohibited.remove(TRAVEL)  # all of the base is ruled out already
     return g
+
+
+PART_SHARES = {"a third": 0.33, "one third": 0.33, "a quarter": 0.25, "one quarter": 0.25, "two thirds": 0.67,
+               "three quarters": 0.75, "most": 0.75}
+# "go about halfway towards them", "come a third of the way over", "most of the way to the door" (not "turn halfway
+# round": half a turn)
+PART_WAY = re.compile(r"\b(?:(?:half\s*-?\s*way|part\s*-?\s*way|half\s+the\s+(?:way|distance)|part\s+of\s+the\s+way)(?!\s+(?:a)?round)|"
+                      r"(?P<share>a\s+third|one\s+third|a\s+quarter|one\s+quarter|two\s+thirds|three\s+quarters|most)"
+                      r"\s+of\s+the\s+(?:way|distance))\b")
+_LEG_UNIT = r"(?:metres?|meters?|m|centimetres?|centimeters?|cm|steps?|paces?)"
+_AHEAD = r"(?:in\s+front(?:\s+of\s+(?:you|yourself|the\s+robot))?|ahead(?:\s+of\s+you)?|forwards?|straight\s+on)"
+_BEHIND = r"(?:behind(?:\s+you)?|back(?:wards?)?)"
+_SIDE = r"(?:(?:to|towards|on)\s+(?:your|the|its)\s+(?P<s{i}>left|right)(?:\s+side)?|(?P<t{i}>left|right)(?:wards)?(?:\s+of\s+you)?)"
+_LEG = (r"(?P<n{i}>\d+(?:\.\d+)?)\s+(?P<u{i}>" + _LEG_UNIT + r")\s+(?:(?P<a{i}>" + _AHEAD + r")|(?P<b{i}>" + _BEHIND
+        + r")|" + _SIDE + r")")
+SPOT = re.compile(r"\b" + _LEG.format(i=1) + r"\s*(?:,\s*)?(?:and|then|,|plus)\s+(?:then\s+)?" + _LEG.format(i=2) + r"\b")
+
+
+def _spot(t: str) -> list[float]:
+    """(ahead, left) in metres when ``t`` names a spot by two legs, one along the heading and one to a side
+    ("1 metre in front of you and 1 metre to your right", "50 cm left and 2 m ahead"); [] otherwise."""
+    m = SPOT.search(t)
+    if m is None:
+        return []
+    ahead = left = None
+    for i in (1, 2):
+        value = round(float(m.group(f"n{i}")) * UNITS[m.group(f"u{i}")][1], 4)
+        side = m.group(f"s{i}") or m.group(f"t{i}")
+        if side:
+            if left is not None:
+                return []
+            left = value if side == "left" else -value
+        else:
+            if ahead is not None:
+                return []
+            ahead = value if m.group(f"a{i}") else -value
+    return [ahead, left] if ahead is not None and left is not None else []
 
 
 def _prohibited(t: str) -> set[str]:
@@ -731,6 +786,11 @@ def bind(g: Grounding, tree, defaults: dict, choices: dict[str, list[str]],
                 and len(g.durations_s) == 1 and (set(args) & _SECONDS_ARGS or _SECONDS_NAMES.search(p)
                                                  or names & {"seconds"}):
             fixed[p] = float(g.durations_s[0])
+        elif isinstance(default, float) and g.part_way and (p == "fraction" or p.endswith("_fraction") or "fraction" in names):
+            fixed[p] = g.part_way[0]  # "go about halfway towards them"
+        elif isinstance(default, float) and g.spot_m and (names & {"left", "forward", "ahead"} or p in ("left", "forward", "ahead")):
+            # "a metre ahead and a metre to your right": each leg of the spot in its own parameter
+            fixed[p] = g.spot_m[1] if "left" in names | {p} else g.spot_m[0]
         elif isinstance(default, float) and names & {"left", "forward"} and len(g.distances_m) == 1 and (
                 ("left" in names and sides) or ("forward" in names and {"forward", "backward"} & set(g.directions))):
             # translate(forward=..., left=...): the stated distance along the stated direction, the other one 0
