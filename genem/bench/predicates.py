@@ -1016,3 +1016,78 @@ def starts_before(b: Body, first: str, then: str, slack_s: float = 0.1) -> Verdi
     t1, t2 = marker_time(b, first), marker_time(b, then)
     ok = t1 is not None and t2 is not None and t1 <= t2 + slack_s
     return ok, f"{first} at {_t(t1)} s, {then} at {_t(t2)} s (want {first} first, {slack_s} s slack)"
+
+
+# --- predicates added for cases_l ----------------------------------------------------------------------------------
+# Where the robot is when each sound starts ("beep between each turn", "a chime each time you stop"); how long after
+# one thing is over the next starts ("as soon as", "wait three seconds, then"); one thing done while another is
+# under way ("nod while you say it"); and how soon the first response follows what the person does ("the moment
+# they wave", "straight away").
+
+_L_MOTIONS = ("move", "turn", "head")
+
+
+@predicate
+def sound_poses(b: Body, kinds: list[str] | None = None, headings_deg: list[float] | None = None,
+                forwards_m: list[float] | None = None, tol_deg: float = 20.0, tol_m: float = 0.15) -> Verdict:
+    """Where the base is when each sound (of ``kinds``, if given) starts, in time order: its heading turned from the
+    start (+ left, degrees, counting whole turns) is ``headings_deg`` and/or its distance along the start heading
+    (negative: behind) is ``forwards_m``, one value per sound and as many sounds as values."""
+    starts = sorted(float(e["t"]) for e in b.events("sound") if not kinds or e["sound"] in kinds)
+    idx = [b.idx(t) for t in starts]
+    yaw, fwd = np.degrees(_yaw(b)), _forward(b)
+    ok, text = True, [f"{len(starts)} sound(s) of {kinds or 'any kind'}"]
+    if headings_deg is not None:
+        got = [float(yaw[i]) for i in idx]
+        ok = ok and len(got) == len(headings_deg) and all(abs(g - w) <= tol_deg for g, w in zip(got, headings_deg))
+        text.append(f"headings {[round(g) for g in got]} deg (want {list(headings_deg)} +- {tol_deg})")
+    if forwards_m is not None:
+        got = [float(fwd[i]) for i in idx]
+        ok = ok and len(got) == len(forwards_m) and all(abs(g - w) <= tol_m for g, w in zip(got, forwards_m))
+        text.append(f"forward {[round(g, 2) for g in got]} m (want {list(forwards_m)} +- {tol_m})")
+    return ok, ", ".join(text)
+
+
+@predicate
+def gap(b: Body, first: str, then: str, min_s: float = 0.0, max_s: float = 1.0) -> Verdict:
+    """``then`` first starts between ``min_s`` and ``max_s`` seconds after ``first`` (its last occurrence) is over:
+    "as soon as you've stopped" (0 to about 1 s), "wait three seconds, then" (about 3 s); both must happen."""
+    t1, t2 = marker_end(b, first), marker_time(b, then)
+    d = None if t1 is None or t2 is None else t2 - t1
+    ok = d is not None and min_s - 1e-6 <= d <= max_s + 1e-6
+    return ok, f"{first} over at {_t(t1)} s, {then} starts at {_t(t2)} s: " \
+               f"{'never' if d is None else f'{d:+.2f} s'} later (want {min_s}-{max_s} s)"
+
+
+@predicate
+def inside(b: Body, marker: str, span: str, slack_s: float = 0.3) -> Verdict:
+    """``marker`` happens while ``span`` is under way: from its first start to the end of its last occurrence it lies
+    within the time from ``span``'s first start to the end of its last occurrence, give or take ``slack_s`` ("nod
+    twice while you say it"); both must happen."""
+    a, z = marker_time(b, marker), marker_end(b, marker)
+    s0, s1 = marker_time(b, span), marker_end(b, span)
+    ok = None not in (a, z, s0, s1) and a >= s0 - slack_s and z <= s1 + slack_s
+    return ok, f"{marker} {_t(a)}-{_t(z)} s, {span} {_t(s0)}-{_t(s1)} s (want {marker} within {span}, " \
+               f"{slack_s} s slack)"
+
+
+@predicate
+def responds_within(b: Body, after: str, max_s: float, kinds: list[str] | None = None,
+                    lead_s: float = 0.0) -> Verdict:
+    """The robot's first response once the person has done ``after`` (walking, stopped, speaking, waving,
+    done_speaking) starts within ``max_s`` seconds of it: the first signal of ``kinds`` (say, sound, light, nod,
+    shake, leg_wave; default all but shake) from then on, or, for move, turn or head in ``kinds``, the base or head
+    starting to move then (if it first does so then). ``lead_s``: a response up to that long before counts too (as
+    they come to a stop)."""
+    kinds = list(kinds or DEFAULT_SIGNALS)
+    t0 = _person_onset(b, _pid(b), after)
+    if t0 is None:
+        return False, f"the person never did {after!r}"
+    start = t0 - lead_s - 1e-6
+    times = [t for k, t in _signal_times(b, [k for k in kinds if k not in _L_MOTIONS]) if t >= start]
+    times += [t for k in kinds if k in _L_MOTIONS for t in [marker_time(b, k)] if t is not None and t >= start]
+    first = min(times, default=None)
+    ok = first is not None and first - t0 <= max_s + 1e-6
+    lead = f", from {lead_s} s before" if lead_s else ""
+    return ok, f"first of {kinds} after the person is {after} ({t0:.1f} s{lead}) at {_t(first)} s " \
+               f"(want within {max_s} s)"

@@ -1,0 +1,18 @@
+def wait_until_stopped(distance: float = 2.5, timeout: float = 10.0):
+    """Return the person once they have come within distance and stopped walking, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= distance and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def l_driver_wants_signature_shake_head():
+    """Nods instead of shaking its head (wrong answer: a nod says yes)."""
+    p = wait_until_stopped(2.5)
+    if p is None:
+        return
+    look_at_person(person=p)
+    tilt_head(angle=0.3)
+    tilt_head(angle=0.0)

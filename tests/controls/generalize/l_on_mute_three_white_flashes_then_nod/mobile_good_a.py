@@ -1,0 +1,9 @@
+def l_on_mute_three_white_flashes_then_nod():
+    """Three white flashes in silence, then one nod."""
+    for i in range(3):
+        set_light(color="white")
+        wait(seconds=0.4)
+        lights_off()
+        wait(seconds=0.4)
+    tilt_head(angle=0.3)
+    tilt_head(angle=0.0)

@@ -1,0 +1,17 @@
+def wait_until_stopped(distance: float = 2.5, timeout: float = 10.0):
+    """Return the person once they have come within distance and stopped walking, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= distance and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def l_pet_shop_sit_for_a_treat():
+    """Lies flat instead of sitting (wrong pose)."""
+    p = wait_until_stopped(2.5)
+    if p is None:
+        return
+    lie_down()
+    wait(seconds=6.0)

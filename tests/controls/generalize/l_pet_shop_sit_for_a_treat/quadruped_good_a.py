@@ -1,0 +1,21 @@
+def wait_until_stopped(distance: float = 2.5, timeout: float = 10.0):
+    """Return the person once they have come within distance and stopped walking, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= distance and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def l_pet_shop_sit_for_a_treat():
+    """Sits once the customer has stopped, and stays sitting until they walk off."""
+    p = wait_until_stopped(2.5)
+    if p is None:
+        return
+    sit()
+    for i in range(150):
+        p = nearest_person()
+        if p is None or p.walking:
+            break
+        wait(seconds=0.1)

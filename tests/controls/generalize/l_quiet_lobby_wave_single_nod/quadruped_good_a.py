@@ -1,0 +1,9 @@
+def l_quiet_lobby_wave_single_nod():
+    """One body nod the moment the receptionist starts waving."""
+    for i in range(100):
+        p = nearest_person()
+        if p is not None and p.waving:
+            break
+        wait(seconds=0.1)
+    set_body_pose(pitch=0.3)
+    set_body_pose(pitch=0.0)

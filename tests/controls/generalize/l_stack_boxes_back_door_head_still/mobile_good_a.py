@@ -1,0 +1,16 @@
+def wait_until_stopped(distance: float = 2.5, timeout: float = 10.0):
+    """Return the person once they have come within distance and stopped walking, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= distance and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def l_stack_boxes_back_door_head_still():
+    """Waits until he has stopped, then asks, head kept still."""
+    p = wait_until_stopped(2.5)
+    if p is None:
+        return
+    say(text="Hi, could you please stack the boxes by the back door?")

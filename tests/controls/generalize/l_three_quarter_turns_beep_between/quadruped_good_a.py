@@ -1,0 +1,9 @@
+def l_three_quarter_turns_beep_between():
+    """Three quarter turns to the left, a beep after the first and after the second."""
+    rotate(angle=math.pi / 2)
+    play_sound(sound="beep")
+    wait(seconds=0.5)
+    rotate(angle=math.pi / 2)
+    play_sound(sound="beep")
+    wait(seconds=0.5)
+    rotate(angle=math.pi / 2)
