@@ -1016,3 +1016,109 @@ def starts_before(b: Body, first: str, then: str, slack_s: float = 0.1) -> Verdi
     t1, t2 = marker_time(b, first), marker_time(b, then)
     ok = t1 is not None and t2 is not None and t1 <= t2 + slack_s
     return ok, f"{first} at {_t(t1)} s, {then} at {_t(t2)} s (want {first} first, {slack_s} s slack)"
+
+
+# --- predicates added for cases_m ---------------------------------------------------------------------------------
+# How long and how deep each nod is (slow, quick, deep), having one's back to the person, and doing nothing at all
+# until the person does something.
+
+from genem.bench.checks import zigzag  # noqa: E402  (kept in this section, which only appends)
+
+STILL_UNTIL_MOVE = 0.03  # m or rad: a channel that changes by more than this before the person acts has moved
+
+
+def _nod_spans(b: Body) -> list[tuple[float, float, float]]:
+    """Each nod as ``(start, end, depth)``: from when the head (quadruped: body pitch) leaves its level, 10 % of
+    the way down, to when it is back up, within 10 % of the depth of where it comes back to; depth in rad."""
+    x, pts = b.nod, zigzag(b.nod, NOD_AMPLITUDE)
+    out = []
+    for k in range(len(pts) - 1):
+        (i0, k0, _), (i1, k1, _) = pts[k], pts[k + 1]
+        if not (k0 == -1 and k1 == +1):
+            continue
+        depth = float(x[i1] - x[i0])
+        down = np.flatnonzero(x[i0:i1 + 1] <= x[i0] + 0.1 * depth)
+        s = i0 + int(down[-1])
+        j = pts[k + 2][0] if k + 2 < len(pts) else len(x) - 1  # the next trough, or the end of the run
+        seg = x[i1:j + 1]
+        low = float(seg.min())
+        up = np.flatnonzero(seg <= low + 0.1 * (x[i1] - low))
+        e = i1 + int(up[0])
+        out.append((float(b.t[s]), float(b.t[e]), depth))
+    return out
+
+
+@predicate
+def nod_shape(b: Body, min_s: float | None = None, max_s: float | None = None,
+              min_deg: float | None = None) -> Verdict:
+    """Every nod (see ``nods``; at least one) takes between ``min_s`` and ``max_s`` seconds from leaving the
+    level to being back up (slow or quick nods; a hold at the bottom counts), and dips at least ``min_deg``
+    (deep nods, bows)."""
+    spans = _nod_spans(b)
+    if not spans:
+        return False, f"no nod of >= {NOD_AMPLITUDE} rad on {b.nod_name}"
+    ok = True
+    for s, e, d in spans:
+        ok &= (min_s is None or e - s >= min_s - 1e-6) and (max_s is None or e - s <= max_s + 1e-6)
+        ok &= min_deg is None or math.degrees(d) >= min_deg - 1e-6
+    seen = ", ".join(f"{e - s:.1f} s / {math.degrees(d):.0f} deg" for s, e, d in spans)
+    want = []
+    if min_s is not None or max_s is not None:
+        want.append(f"{min_s if min_s is not None else 0}-{max_s if max_s is not None else 'any'} s each")
+    if min_deg is not None:
+        want.append(f">= {min_deg} deg deep")
+    return bool(ok), f"nods {seen} (want {', '.join(want) or 'any'})"
+
+
+@predicate
+def back_to_person(b: Body, min_deg: float = 135.0, min_s: float = 1.0, within: float | None = None) -> Verdict:
+    """For at least ``min_s`` seconds in all, both the robot's front and its gaze point at least ``min_deg`` away
+    from the person (its back is turned to them and it is not looking round at them), counting only moments when
+    the person is within ``within`` m (if given)."""
+    pid = _pid(b)
+    away = (b.heading_error(pid) >= math.radians(min_deg)) & (b.gaze_error(pid) >= math.radians(min_deg))
+    where = ""
+    if within is not None:
+        away &= b.distance(pid) <= within + 1e-6
+        where = f" while they are within {within} m"
+    secs = float(away.sum() / b.traj.rate_hz)
+    return secs >= min_s, f"back (front and gaze >= {min_deg} deg away) to the person{where} for {secs:.1f} s " \
+                          f"(want >= {min_s})"
+
+
+@predicate
+def still_until(b: Body, after: str) -> Verdict:
+    """Until the person first does ``after`` (walking, stopped, speaking, waving, done_speaking) the robot does
+    nothing at all: no speech, sound or light, and neither the base nor any joint moves (by more than 0.03 m or
+    rad); the person must do it."""
+    t0 = _person_onset(b, _pid(b), after)
+    if t0 is None:
+        return False, f"the person never did {after!r}"
+    w = b.t < t0 - 1e-6
+    done = [f"{k}@{t:.1f}" for k, t in _signal_times(b, ["say", "sound", "light"]) if t < t0 - 1e-6]
+    if w.any():
+        if float(b.displacement()[w].max()) > STILL_UNTIL_MOVE:
+            done.append("base moved")
+        for name in b.traj.channels:
+            if name in ("base_x", "base_y", "light_r", "light_g", "light_b"):
+                continue
+            x = b.traj.channel(name)
+            x = np.unwrap(x) if name == "base_yaw" else x
+            if float(np.abs(x[w] - x[0]).max()) > STILL_UNTIL_MOVE:
+                done.append(f"{name} moved")
+    return not done, f"before the person is {after} ({t0:.1f} s): {', '.join(done) or 'nothing'} (want nothing)"
+
+
+@predicate
+def person_then_look(b: Body, side: str, min_deg: float = 20.0, within: float = 3.0) -> Verdict:
+    """The gaze is on the person (while they are within ``within`` m) before it first turns to ``side`` (left,
+    right, up, down) by at least ``min_deg`` from where it started ("look at them, then look away"); both
+    happen."""
+    pid = _pid(b)
+    on = np.flatnonzero((b.gaze_error(pid) <= GAZE_TOLERANCE) & (b.distance(pid) <= within + 1e-6))
+    off = np.flatnonzero(_reach(b, side) >= math.radians(min_deg))
+    t_on = float(b.t[on[0]]) if on.size else None
+    t_off = float(b.t[off[0]]) if off.size else None
+    ok = t_on is not None and t_off is not None and t_on < t_off
+    return ok, f"gaze on the person (within {within} m) from {_t(t_on)} s, looked {side} (>= {min_deg} deg) at " \
+               f"{_t(t_off)} s (want the person first)"

@@ -1,0 +1,17 @@
+def wait_until_aside(timeout: float = 10.0):
+    """Wait until the person has stepped to the side and stopped there."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is None or (abs(p.y) > 0.6 and not p.walking):
+            return
+        wait(seconds=0.1)
+
+
+def m_corridor_pupil_two_impatient_beeps():
+    """Two beeps, then a sidestep and a walk past once the pupil is aside."""
+    play_sound(sound="beep")
+    wait(seconds=0.6)
+    play_sound(sound="beep")
+    wait_until_aside()
+    translate(left=-0.3)
+    walk(distance=4.5, speed=0.6)

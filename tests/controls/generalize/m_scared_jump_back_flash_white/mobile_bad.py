@@ -1,0 +1,9 @@
+def m_scared_jump_back_flash_white():
+    """Jumps back with two white flashes but lets out the alert sound (wrong: completely silent)."""
+    play_sound(sound="alert")
+    move_forward(distance=-0.4, speed=0.8)
+    for i in range(2):
+        set_light(color="white")
+        wait(seconds=0.2)
+        lights_off()
+        wait(seconds=0.2)

@@ -1,0 +1,19 @@
+def wait_until_stopped(timeout: float = 15.0):
+    """Return the person once they have stopped within 2.5 m, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and not p.walking and p.distance < 2.5:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def m_shy_look_at_teacher_then_away_right():
+    """Looks at the teacher as they stop, then turns its whole base away to the right, then back to them."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    wait(seconds=1.0)
+    rotate(angle=-0.7, speed=1.2)
+    wait(seconds=1.5)
+    face_person(person=p, speed=1.2)
