@@ -1153,3 +1153,53 @@ def test_dont_chase_them_goes_to_where_they_are_and_no_further(robot):
     assert "go_to_person" not in chasing
     plan = [m.name for _, m, _ in composer.plan("Go up to the man, but do not follow him if he leaves.", allowed)]
     assert "go_to_person" in plan and not {"approach_person", "follow_person"} & set(plan)
+
+
+@pytest.mark.parametrize("text,meant", [
+    ("Beep twice, no, sorry, make that four times, then nod.", "Beep four times, then nod."),
+    ("Glow orange. Actually, forget that: purple instead of orange, but still for two seconds.", "Glow purple."),
+    ("Spin left, scratch that, make it 3 times.", None),
+    ("Turn right 30 degrees, or rather 60 degrees.", "Turn right 60 degrees."),
+    ('Say "two, no, three" and nod once.', 'Say "two, no, three" and nod once.'),
+    ("Nod once, wait 2 seconds, then nod again.", "Nod once, wait 2 seconds, then nod again."),
+])
+def test_an_instruction_that_corrects_itself_means_the_correction(text, meant):
+    from genem.pipeline.grounding import corrected
+
+    if meant is not None:
+        assert corrected(text) == meant
+    composer, allowed = _composer("mobile")
+    if text.startswith("Beep twice"):
+        plan = composer.plan(text, allowed)
+        assert plan[0][2].counts == [("beep", 4)]
+    if text.startswith("Glow orange"):
+        assert ground(text).colours == ["purple"]
+
+
+@pytest.mark.parametrize("text,counts", [("Give the guard a quick nod.", [("nod", 1)]),
+                                         ("Answer with one slow, reassuring bow.", [("bow", 1)]),
+                                         ("Give a small nod now and then while she talks.", []),
+                                         ("Nod three times.", [("nod", 3)])])
+def test_one_gesture_named_with_an_article_is_one(text, counts):
+    assert ground(text).counts == counts
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_count_beyond_a_motifs_range_repeats_the_step(robot):
+    from genem.execution import run_program
+
+    composer, allowed = _composer(robot)
+    source, *_ = composer.compose("Chime fifteen times.", allowed, "b")
+    result = run_program(source, robot, "empty", name="b", learned=motif_code(robot))
+    assert sum(c["skill"] == "play_sound" for c in result.trace) == 15
+
+
+def test_a_stated_time_per_nod_sets_its_speed():
+    from genem.bench.predicates import evaluate
+    from genem.execution import run_program
+
+    composer, allowed = _composer("mobile")
+    source, *_ = composer.compose("Do three nods, each lasting about two seconds.", allowed, "b")
+    result = run_program(source, "mobile", "empty", name="b", learned=motif_code("mobile"))
+    verdict = evaluate(result, [{"is": "nods", "count": 3}, {"is": "lasts", "min_s": 4.0, "max_s": 9.0}])
+    assert verdict.passed, verdict

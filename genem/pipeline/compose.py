@@ -20,7 +20,8 @@ from genem.pipeline.clauses import (AGAIN, ARRIVING, CONCURRENT, CONSTRAINT, ELL
                                     REPEAT_ALL, RESPOND, SAME_TIME, SET_OFF, STAY_POSED, STOP_AT, TALKING, TURN_BACK,
                                     STILLNESS, UNTIL_NEAR, WAVES_AT_YOU, WHEN_ARRIVED, WHEN_PASSED, WHEN_THEY, WITH_EACH,
                                     clauses, _from_gerund, imperative, unquoted)
-from genem.pipeline.grounding import REPORTED, UNITS, Grounding, bind, ground, turns_in_place, without_manner
+from genem.pipeline.grounding import (REPORTED, UNITS, Grounding, bind, corrected, ground, turns_in_place,
+                                      without_manner)
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import COLORS, SOUNDS
 from genem.robots.description import Param, RobotDescription, Skill
@@ -226,6 +227,7 @@ class Composer:
         """(clause, motif, the clause's grounding) for every imperative clause that names a motif. A clause that
         happens during the step before it and states a colour ("while glowing green", "keeping your light yellow
         the whole time") lights the light, without waiting, just before that step."""
+        instruction = corrected(instruction)  # "nod twice, no, make that three times": as corrected
         steps: list[tuple[str, Skill, Grounding]] = []
         verb = ""
         light = self._light_skill(allowed)
@@ -761,6 +763,7 @@ class Composer:
                 # a stated time is how long a repeated motif goes on, not each repeat's length ("one second apart" is)
                 fixed = {k: v for k, v in fixed.items() if params.get(k) is None or params[k].name not in _CYCLE_TIMES}
             fixed = {k: v for k, v in fixed.items() if _in_range(params.get(k), v)}  # no value the motif refuses
+            fixed.update(_speed_from_time(motif, g, keys, fixed, step_defaults))  # a stated time before "slow"
             fixed.update(_paced(motif, g, keys, fixed, step_defaults))
             fixed.update(_amounts(motif, g, keys, fixed, step_defaults))
             fixed.update(_distance_from_time(motif, g, keys, fixed, step_defaults))
@@ -780,6 +783,13 @@ class Composer:
                 lines.append(f"{i}. Only if someone comes within {g.only_if_near_m:g} m (`wait_for_person`).")
             body.append(f"    # {i}. {text}")
             counted = any(p.name in ("times", "turns") for p in motif.params)
+            times = next((p for p in motif.params if p.name == "times"), None)
+            stated = [n for _, n in g.counts]
+            if times is not None and "times" in keys and len(stated) == 1 and times.max is not None \
+                    and stated[0] > times.max and stated[0] <= 100:
+                # "beep a dozen times" with a motif that beeps at most ten: one at a time, that many times over
+                defaults[keys["times"]] = pinned[keys["times"]] = 1
+                counted = False
             if g.counts and not counted:  # "play the alert sound three times": the call, repeated
                 key = _fresh(f"{motif.name}_repeats", defaults)
                 defaults[key] = pinned[key] = int(g.counts[0][1])
@@ -951,6 +961,21 @@ def _paced(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defaul
     return out
 
 
+def _speed_from_time(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defaults: dict) -> dict:
+    """"Two slow nods, each taking about two seconds": a down-and-up motion with a stated time and no time
+    parameter of its own moves at the speed that takes that long (down and back up: twice its depth)."""
+    depth = next((p for p in motif.params if p.name == "depth" and p.unit == "rad"), None)
+    speed = next((p for p in motif.params if p.name == "speed" and p.unit == "rad/s"), None)
+    if depth is None or speed is None or len(g.durations_s) != 1 or "speed" not in keys or keys["speed"] in fixed \
+            or any(p.unit == "s" for p in motif.params) or g.durations_s[0] <= 0:
+        return {}
+    d = float(fixed.get(keys.get("depth", ""), defaults.get(keys.get("depth", ""), depth.default)))
+    value = 2 * d / g.durations_s[0]
+    lo = speed.min if speed.min is not None else value
+    hi = speed.max if speed.max is not None else value
+    return {keys["speed"]: round(min(hi, max(lo, value)), 3)}
+
+
 def _distance_from_time(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defaults: dict) -> dict:
     """"Move forward slowly for three seconds": a drive with a time and no distance goes speed x time."""
     dist = next((p for p in motif.params if p.name in ("metres", "distance") and p.type == "float"), None)
@@ -1056,6 +1081,8 @@ def _param_kinds(m: Skill) -> set[str]:
             if n == "left":
                 kinds.add("side")
     names = {p.name for p in m.params}
+    if {"depth", "speed"} <= names and not any(p.unit == "s" for p in m.params):  # how long a nod takes
+        kinds.add("duration")
     if "fraction" in names:  # a share of the way
         kinds.add("fraction")
     if {"forward", "left"} <= names:  # a spot ahead and to one side

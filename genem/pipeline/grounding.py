@@ -433,6 +433,7 @@ def _prepare_numbers(text: str) -> str:
     t = re.sub(r"\bhalf\s+(?:a\s+)?turn\b", "0.5 turn", t)
     t = re.sub(r"\b(?:a\s+)?full\s+(?:turn|circle)\b|\ball\s+the\s+way\s+(?:a)?round\b", "1 turn", t)
     t = re.sub(r"\bhalf\s+(?:a\s+)?(metre|meter|second|minute)\b", r"0.5 \1", t)
+    t = re.sub(r"\b(?:a\s+(?:good\s+)?|one\s+)(metre|meter|second|minute)\s+and\s+a\s+half\b", r"1.5 \1s", t)
     t = re.sub(r"\b(?:a|one|another|one\s+more)\s+(metre|meter|second|minute)\b", r"1 \1", t)
     t = re.sub(r"\ba\s+couple\s+(?:of\s+)?(?=(?:more\s+)?(?:times|seconds?|metres?|meters?|minutes?|nods|blinks|"
                r"beeps|flashes|steps)\b)", "2 ", t)
@@ -482,8 +483,65 @@ def _actions_before(words: list[str], i: int) -> str:
     return ""
 
 
+_COUNT_PHRASE = (r"(?:once|twice|thrice|(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten|a\s+dozen)\s+times|"
+                 r"(?:\d+(?:\.\d+)?|one|two|three|four|five|six|seven|eight|nine|ten|a|half\s+a)\s+(?:metres?|meters?|cm|"
+                 r"centimetres?|seconds?|secs|degrees?|deg))")
+_VALUE = rf"(?:{_COUNT_PHRASE}|{'|'.join(COLORS)})"
+# "nod twice, no, wait, make that three times": the value said last replaces the one it corrects
+CORRECTION = re.compile(rf"\b(?P<old>{_VALUE})\s*(?:[\u2014\u2013-]+|,|\.\.\.)?\s*(?:(?:wait|hmm|um|er)\b[\s,.!]*)*"
+                        rf"(?:(?:(?:no|sorry|oops|actually|or\s+rather|rather)\b[\s,.!]*)+(?:(?:wait|hmm|um)\b[\s,.!]*)*"
+                        rf"(?:make\s+(?:that|it)\s+|i\s+mean\s+|let's\s+say\s+|say\s+)?|make\s+(?:that|it)\s+|i\s+mean\s+)"
+                        rf"(?P<new>{_VALUE})\b\s*(?P<sep>[\u2014\u2013-]+|,)?", re.IGNORECASE)
+# "blink red four times. Actually, scratch that: blue instead of red, but still four blinks."
+SCRATCH = re.compile(rf"(?:^|(?<=[.;!?])|,)\s*(?:(?:actually|no|wait|sorry|oops|hmm|on\s+second\s+thoughts?)[\s,]+)*"
+                     rf"(?:scratch|forget|cancel|ignore|strike)\s+that\b[\s:,.\u2014\u2013-]*(?:make\s+it\s+|use\s+|go\s+with\s+)?"
+                     rf"(?P<new>{_VALUE})(?:\s+instead(?:\s+of\s+(?P<old>{_VALUE}))?)?\b(?:[,\s]+(?:but\s+)?(?:still|again)\b[^.;!?]*)?"
+                     r"(?P<end>\s*[.;!?])?", re.IGNORECASE)
+
+
+def corrected(instruction: str) -> str:
+    """The instruction with its own corrections made: "nod twice, no, make that three times" is "nod three times";
+    "blink red ... Actually, scratch that: blue instead of red" is "blink blue ..."."""
+    quoted = [(a, b) for a, b, _ in _quotes(instruction)]
+
+    def outside(m: re.Match) -> bool:  # words to say are said as written, corrections and all
+        return not any(a <= m.start() < b for a, b in quoted)
+
+    text = CORRECTION.sub(lambda m: m.group("new") + ("," if m.group("sep") == "," else "") + " " if outside(m)
+                          else m.group(0), instruction)
+    quoted = [(a, b) for a, b, _ in _quotes(text)]
+    m = SCRATCH.search(text)
+    if m and m.start() > 0 and outside(m):
+        before, new = text[:m.start()], m.group("new")
+        kind = "colour" if new.lower() in COLORS else "count"
+        old = m.group("old")
+        if old:
+            before = re.sub(rf"\b{re.escape(old)}\b", new, before, flags=re.IGNORECASE)
+        else:  # the last value of the same kind before it
+            pattern = rf"\b(?:{'|'.join(COLORS)})\b" if kind == "colour" else rf"\b{_COUNT_PHRASE}\b"
+            hits = list(re.finditer(pattern, before, re.IGNORECASE))
+            if hits:
+                h = hits[-1]
+                before = before[:h.start()] + new + before[h.end():]
+        before = before.rstrip()
+        if m.group("end"):  # the correction was a sentence of its own
+            before += "" if before.endswith((".", "!", "?", ";")) else m.group("end").strip()
+        text = before + " " + text[m.end():].lstrip()
+    return re.sub(r"\s+([.,;!?])", r"\1", re.sub(r"\s{2,}", " ", text)).strip()
+
+
+# one gesture named with an article ("a quick nod", "a single bow of your head", "one slow, reassuring nod")
+ONE_ACTION = re.compile(r"\b(?:a|an|1)\s+(?:(?:quick|slow|small|little|short|tiny|brief|single|gentle|deep|low|big|"
+                        r"polite|friendly|reassuring|respectful|curt|firm|happy|sad|soft|cheerful|slight|long|proper|"
+                        r"green|red|blue|yellow|white|orange|purple|pink|cyan),?\s+){0,3}"
+                        r"(?P<w>nod|bow|beep|chime|flash|blink|shake|spin)\b(?!\s+or\s+(?:two|so|more))(?!\s+of\s+(?:the|your)\s+"
+                        r"(?:lights?|leds?))(?![^.;!?]*\b(?:now|every|each|from\s+time\s+to\s+time|"
+                        r"occasionally|here\s+and\s+there|whenever|while|throughout|along|as\s+long\s+as|until|till)\b)")
+
+
 def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding:
     """Read ``instruction`` (see the module docstring)."""
+    instruction = corrected(instruction)
     g = Grounding()
     g.speech = _speech(instruction)
     plain = instruction
@@ -517,6 +575,12 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                                                       "say", "beep", "flash", "blink", "greet", "talk", "reply", "it"):
                 continue  # "wave back": in return, not backwards
             g.directions.append(DIRECTIONS[w])
+    counted = {a for a, _ in g.counts}
+    for m in ONE_ACTION.finditer(t):  # "give them a quick nod", "one slow, reassuring nod": one of it
+        action = _action(m.group("w"))
+        if action and action not in counted:
+            g.counts.append((action, 1))
+            counted.add(action)
     if re.search(r"\bturn\s+(?:half\s*-?\s*way\s+)?(?:a)?round\b", t) and not g.angles_deg:
         g.angles_deg.append(180.0)
     if re.search(r"\bover\s+(?:your|its|the)\s+(?:left\s+|right\s+)?shoulder\b", t) and not g.angles_deg:

@@ -3,7 +3,7 @@ def nod(times: int = 2, depth: float = 0.3, speed: float = 2.0):
 
     times: 1..10
     depth: 0.15..0.8 rad
-    speed: 0.5..3.0 rad/s
+    speed: 0.2..3.0 rad/s
     """
     tilt_head(angle=0.0, speed=speed)
     for i in range(times):
