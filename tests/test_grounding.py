@@ -1203,3 +1203,31 @@ def test_a_stated_time_per_nod_sets_its_speed():
     result = run_program(source, "mobile", "empty", name="b", learned=motif_code("mobile"))
     verdict = evaluate(result, [{"is": "nods", "count": 3}, {"is": "lasts", "min_s": 4.0, "max_s": 9.0}])
     assert verdict.passed, verdict
+
+
+def test_an_order_after_so_in_a_sentence_that_describes_is_a_step():
+    assert clauses("It is raining, so wave at the bus driver.")[-1] == ("wave at the bus driver", True)
+    assert clauses("It is late, so the lights are low.")[-1][1] is False
+
+
+@pytest.mark.parametrize("text", ["Beep, and stay right where you are.", "Nod, but don't leave your spot.",
+                                  "Stay behind the desk and wave."])
+def test_ways_of_saying_stay_where_you_are_rule_out_travel(text):
+    assert "travel" in ground(text).prohibited
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_afterwards_back_up_is_reversing_and_straight_away_is_no_direction(robot):
+    composer, allowed = _composer(robot)
+    plan = composer.plan("Look up for two seconds, afterwards back up 30 cm.", allowed)
+    assert plan[-1][1].name == "drive_backward" and plan[-1][2].distances_m == [0.3]
+    assert ground("Beep straight away.").directions == []
+    call = composer.plan("The postman walks off. Call after him.", allowed)
+    assert call and not composer._travels(call[-1][1])
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_response_to_someone_named_by_their_role_waits_for_them(robot):
+    composer, allowed = _composer(robot)
+    source, *_ = composer.compose("The nurse walks up and stops in front of you. Nod.", allowed, "b")
+    assert "await_person()" in source.split("nod(")[0]

@@ -74,13 +74,15 @@ WAVES_AT_YOU = re.compile(r"\b(?:wav(?:es|ing)|beckons?|beckoning)\b(?:\s+\w+){0
 CONCURRENT = re.compile(r"^(?:while|keeping|keep|with|in|glowing|lit|shining)\b")
 # a clause that starts like this has lost its verb ("look down, then up at the ceiling"): it takes the verb of
 # the clause before it
-ELLIPTIC = re.compile(r"^(?:up|down|left|right|forward|back|backwards|ahead|around|at|to|into|a|an|the|one|two|"
-                      r"three|four|five|another)\b")
+ELLIPTIC = re.compile(r"^(?:up|down|left|right|forward|back(?!\s+(?:up|off|away|out)\b)|backwards|ahead|around|at|to|into|"
+                      r"a|an|the|one|two|three|four|five|another)\b")  # ("back up 40 cm": a verb of its own)
 # a clause that only states a constraint, which the grounding already applies to the whole behaviour
 CONSTRAINT = re.compile(r"(?:and\s+)?(?:(?:stay|remain|keep|be|stand|sit|staying|remaining|keeping|being|standing|"
                         r"sitting)\s+(?:where\s+you\s+are|put|in\s+(?:your\s+)?place|"
                         r"on\s+the\s+spot|(?:perfectly\s+|completely\s+)?(?:quiet|silent|still|calm|relaxed|dark)"
-                        r"(?:\s+and\s+(?:quiet|silent|still|calm|dark))?|(?:exactly|right|just)\s+where\s+you\s+are)|"
+                        r"(?:\s+and\s+(?:quiet|silent|still|calm|dark))?|(?:exactly|right|just)\s+where\s+you\s+are|"
+                        r"(?:behind|at|by)\s+(?:the|your)\s+(?:counter|desk|till|post|station|stand|spot|table)|"
+                        r"on\s+your\s+spot)|(?:do\s+not|don't|never)\s+leave\s+(?:your|this|the)\s+(?:spot|place|post|station)|"
                         r"(?:do\s+not|don't|never)\s+(?:move|budge|speak|talk|make\s+a\s+sound)|"
                         r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still|"
                         r"(?:keep|leave|have)\s+(?:your\s+|the\s+|all\s+(?:your\s+|the\s+)?)?(?:lights?|light\s+strip|leds?)"
@@ -195,6 +197,8 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
             r"\b(?:exit|leave|leaves|leaving)\s+(?:sleep|standby)(?:\s+mode)?\b", "wake up"),
            (r"\b(?:make|find|squeeze|edge|work)\s+(?:your|its)\s+way\s+(?:past|by|through|round|around)\b", "get past"),
            (r"\bback\s+up\b", "reverse drive backward"), (r"\bback\s+off\b", "back away"),
+           # "call after them", "shout out to her": a call they hear
+           (r"\b(?:call|shout|yell|holler)(?:s|ing)?\s+(?:out\s+)?(?:after|to)\s+(?=them|him|her|the\b)", "call out say get attention "),
            (r"\b(?:get|getting|gets)\s+up\b", "wake up stand up"),
            (r"\blet\s+(?:them|him|her|the\s+\w+)\s+(?:cross|pass|go\s+by|go\s+past|through|go(?!\s+(?:of|first)\b))\b",
             "let them pass"),
@@ -308,9 +312,18 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
         if opening and wait and len(parts) > 1:  # "After three seconds, turn it off": a wait, then the step
             parts[0], opening = f"wait {wait.group('time')}", False
         acting = imperative(parts[1]) if opening and len(parts) > 1 else imperative(parts[0])
+        # "You're not allowed to sign for it, so shake your head": the order after "so" in a sentence that
+        # describes the situation
+        since = 0
+        if not acting:
+            for i in range(1, len(parts)):
+                so = re.match(r"(?:and\s+)?so\s+(?!that\b|much\b|many\b|far\b|long\b)", parts[i], re.IGNORECASE)
+                if so and imperative(parts[i][so.end():]):
+                    parts[i], since, acting = parts[i][so.end():], i, True
+                    break
         # "let them know before they get too far away": a later part with a subject of its own describes
         out += [(re.sub(r"QUOTED(\d+)X", lambda m: protected[int(m.group(1))], p),
-                 acting and not (opening and i == 0) and not (i > 0 and OTHER_SUBJECT.match(p.lower())))
+                 acting and i >= since and not (opening and i == 0) and not (i > 0 and OTHER_SUBJECT.match(p.lower())))
                 for i, p in enumerate(parts)]
     return out
 

@@ -45,7 +45,8 @@ POINTED = re.compile(r"\b(?:look|turn|glance|see)\b.*\b(?:where|what|at\s+what)\
 # a purpose after the step ("so you don't wake them", "so that they know you're friendly")
 PURPOSE = re.compile(r",?\s+(?:so\s+(?:that\s+)?|in\s+order\s+that\s+)(?:you|they|he|she|it|nobody|no\s+one|everyone|people|"
                      r"the\s+\w+)\s+(?:don't|do\s+not|doesn't|won't|will\s+not|can't|cannot|can|could|know|knows|see|sees|"
-                     r"feel|feels|hear|hears|notice|understand|realise|realize|aren't|are\s+not|isn't)\b.*$", re.IGNORECASE)
+                     r"feel|feels|hear|hears|notice|understand|realise|realize|aren't|are\s+not|isn't|come|comes|turn|turns|stop|"
+                     r"stops|remember|remembers|look|looks|wait|waits|go|goes)\b.*$", re.IGNORECASE)
 # the instruction says not to answer the situation at all
 NO_REACTION = re.compile(r"\b(?:don't|do\s+not|never|mustn't|shouldn't)\s+(?:\w+\s+)?(?:react|respond|reply|answer|"
                          r"acknowledge|reciprocate)\b|\bignore\s+(?:it|them|him|her|that|this|the\s+\w+)\b|"
@@ -719,8 +720,7 @@ class Composer:
                      "let_them_finish", "await_person"):
             return False
         text = " ".join([instruction, *(clause for clause, _, _ in steps)]).lower()
-        return bool(re.search(r"\b(?:them|him|her|person|someone|somebody|everyone|visitor|child|they|man|woman|"
-                              r"guest|people)\b", unquoted(text)))
+        return bool(re.search(rf"\b(?:{PEOPLE_WORDS})s?\b", unquoted(text)))
 
     def compose(self, instruction: str, allowed: set[str], name: str, steps=None
                 ) -> tuple[str, dict, dict[str, list[str]], dict, list[str]] | None:
@@ -899,9 +899,14 @@ def _count_from_duration(motif: Skill, g: Grounding, keys: dict[str, str], fixed
     return {keys["times"]: min(n, int(times.max)) if times.max is not None else n}
 
 
-PERSON = re.compile(r"\b(?:them|him|her|person|someone|somebody|everyone|visitor|child|they|man|woman|guest|people|"
-                    r"me|you're\s+being|anyone|anybody|kids?|customer|friend|stranger|user|lady|gentleman|boy|girl)\b",
-                    re.IGNORECASE)
+# the people an instruction can name: pronouns and everyday roles ("a delivery driver", "the nurse", "grandma")
+PEOPLE_WORDS = (r"them|him|her|person|someone|somebody|everyone|visitor|child|children|they|man|woman|guest|people|"
+                r"anyone|anybody|kids?|customer|friend|stranger|user|lady|gentleman|boy|girl|driver|courier|shopper|"
+                r"pupil|student|teacher|nurse|doctor|patient|receptionist|colleague|coworker|boss|manager|neighbou?r|"
+                r"grandma|grandpa|granny|mum|mom|dad|parent|baby|toddler|client|passer-?by|passenger|cleaner|guard|"
+                r"postman|postwoman|waiter|waitress|chef|cook|owner|tourist|traveller|traveler|"
+                r"volunteer|worker|staff|employee|resident|partner|husband|wife|son|daughter|sister|brother")
+PERSON = re.compile(rf"\b(?:{PEOPLE_WORDS}|me|you're\s+being)s?\b", re.IGNORECASE)
 LIGHT_TO = re.compile(rf"(?:and\s+)?(?:turn|make|set|switch|change|light)\s+(?:it|them|(?:the|your)\s+(?:lights?|leds?|"
                       rf"light\s+strip|lamp))(?:\s+(?:to|into))?\s+(?:a\s+)?(?:{'|'.join(COLORS)})(?:\s+(?:again|now|next))?")
 _COLOUR_ONLY = re.compile(rf"(?:and\s+)?(?:in\s+|to\s+)?(?:{'|'.join(COLORS)})(?:\s+(?:again|too|next|now))?")

@@ -72,8 +72,11 @@ PARTICIPLE = re.compile(r"\b(?:saying|says|said|asks|asked|tells|told)\b")
 # body-part nouns: after a negation or in "keep your head still", they say which part is meant
 PARTS = {"head", "body", "base", "wheels", "legs", "feet", "light", "lights", "led", "leds", "lamp"}
 MOVE_VERBS = {"move", "moving", "moves", "budge"}
-STAY_PUT = re.compile(r"\b(?:stay|remain|staying|remaining)\s+(?:where\s+you\s+are|put|in\s+(?:your\s+)?place|"
-                      r"on\s+the\s+spot|right\s+there|right\s+here)\b")
+STAY_PUT = re.compile(r"\b(?:stay|remain|staying|remaining)\s+(?:(?:right\s+|exactly\s+|just\s+)?where\s+you\s+are|put|"
+                      r"in\s+(?:your\s+)?place|on\s+(?:the|your)\s+spot|right\s+there|right\s+here|"
+                      r"(?:behind|at|by)\s+(?:the|your)\s+(?:counter|desk|till|post|station|stand|spot|table))\b|"
+                      r"\b(?:don't|do\s+not|never|without)\s+(?:leave|leaving|move\s+(?:from|off)|moving\s+(?:from|off))\s+"
+                      r"(?:your|this|the)\s+(?:spot|place|post|station|position|counter|desk)\b")
 # "keep your base where it is", "leaving your legs planted": that part stays as it is
 PART_KEPT = re.compile(r"\b(?:keep|keeping|leave|leaving)\s+(?:your|the|its)\s+(?P<part>base|wheels|legs|feet)\s+"
                        r"(?:where\s+(?:it\s+is|they\s+are)|still|in\s+place|put|planted|fixed)\b")
@@ -569,6 +572,8 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                 g.counts.append((_action(words[i + 2]), int(n)))
         elif w in DIRECTIONS and DIRECTIONS[w] not in g.directions and not (
                 w == "up" and i and words[i - 1] in UP_PARTICLE):
+            if w == "away" and i and words[i - 1] in ("straight", "right"):
+                continue  # "straight away": at once, not a direction
             if w == "back" and nxt not in ("up", "to", "away", ",", ".", "") and nxt not in UNITS:
                 continue  # "come back to", "back up": handled as words, not a direction of travel
             if w == "back" and i and words[i - 1] in ("wave", "waves", "nod", "nods", "smile", "smiles", "wink", "call",
