@@ -1231,3 +1231,26 @@ def test_a_response_to_someone_named_by_their_role_waits_for_them(robot):
     composer, allowed = _composer(robot)
     source, *_ = composer.compose("The nurse walks up and stops in front of you. Nod.", allowed, "b")
     assert "await_person()" in source.split("nod(")[0]
+
+
+def test_a_setting_or_a_possessive_subject_opens_a_description():
+    assert clauses("In the library, a reader walks up to you. Nod.")[0][1] is False
+    assert clauses("Dad's taxi is here. Beep twice.") == [("Dad's taxi is here", False), ("Beep twice", True)]
+    assert clauses("At the same time, flash blue.")[0] == ("At the same time", True)
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_glow_with_a_step_lights_alongside_and_the_one_colour_reaches_unnamed_flashes(robot):
+    composer, allowed = _composer(robot)
+    plan = composer.plan("Look up for two seconds with a soft blue glow.", allowed)
+    assert [m.name for _, m, _ in plan][-1] == "look_up" and plan[0][2].colours == ["blue"]
+    flashes = composer.plan("Something in purple: three quick flashes, then go dark.", allowed)
+    assert flashes[0][1].name == "blink_light" and flashes[0][2].colours == ["purple"]
+    assert flashes[-1][1].name == "lights_off_now"
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_come_closer_but_stop_short_approaches_to_that_distance(robot):
+    composer, allowed = _composer(robot)
+    plan = composer.plan("Come closer, but stop a metre and a half short of them.", allowed)
+    assert plan[0][1].name == "approach_person" and plan[0][2].distances_m == [1.5]

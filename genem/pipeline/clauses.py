@@ -6,7 +6,8 @@ from __future__ import annotations
 import re
 
 # a clause that starts like this describes the situation rather than asking for an action
-DESCRIPTIVE = re.compile(r"^(?:a|an|the|someone|somebody|some|they|he|she|it|there|this|that|these|those|your|my|"
+DESCRIPTIVE = re.compile(r"^(?:[a-z]+'s\s+[a-z]+\s+(?:is|are|was|were|has|had)|[a-z]+\s+(?:is|are|was|were)\s+(?!\w+ed\b)|"
+                         r"a|an|the|someone|somebody|some|they|he|she|it|there|this|that|these|those|your|my|"
                          r"we|we're|we've|i|i'm|here's|there's|it's|"
                          r"(?:two|three|four|several|many|a\s+couple\s+of|both|one\s+of)\s+(?:the\s+)?(?:\w+\s+)?"
                          r"(?:people|persons|men|women|children|kids|visitors|guests|friends|students|colleagues|"
@@ -15,8 +16,14 @@ DESCRIPTIVE = re.compile(r"^(?:a|an|the|someone|somebody|some|they|he|she|it|the
                          r"can't|can|need|must|know|see|hear|made|make))\b")
 SPLIT = re.compile(r"(?:,\s*(?:and\s+)?(?:then\s+)?|\s+and\s+then\s+|\s+then\s+|\s+before\s+|\s+(?=while\s)|"
                    r"\s+(?=with\s+(?:your|the|its)\s+(?:lights?|leds?|lamp|light\s+strip)\s+(?:\w+ing|on|off|lit|in)\b)|"
+                   r"\s+(?=with\s+(?:a|an)\s+(?:(?:steady|soft|gentle|dim|bright|faint|warm|pale|slow|pulsing|flashing)\s+)?"
+                   r"(?:(?:red|green|blue|yellow|orange|purple|pink|cyan|white)\s+)(?:glow|light)\b)|"
                    r"\s+after\s+that\s+|\s+followed\s+by\s+|\s*[\u2014\u2013]\s*(?:and\s+)?(?:then\s+)?)", re.IGNORECASE)
 SENTENCE = re.compile(r"[.;!?:]+(?:\s+|$)")
+# where the situation takes place, opening a sentence ("At school,", "In the pet shop,", "On the hospital ward,")
+SETTING = re.compile(r"^(?:at|in|on|inside|outside|during)\s+(?!(?:the\s+)?(?:same|once|turn|end|a\s+row|the\s+end|first|last|"
+                     r"spot|place|total|all|between|particular|short|general|return|case|fact)\b)(?:the\s+|a\s+|an\s+|your\s+|my\s+|"
+                     r"our\s+)?[\w'-]+(?:\s+[\w'-]+){0,2}\s*,\s*(?=\S)", re.IGNORECASE)
 # a clause that starts like this modifies another one ("keeping your lights off", "one second apart")
 MODIFIER = re.compile(r"^(?:no|not|nothing|none|without|with|keeping|keep\s+\w+\s+off|"
                       r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still|facing|each|every|all|"
@@ -197,6 +204,9 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
             r"\b(?:exit|leave|leaves|leaving)\s+(?:sleep|standby)(?:\s+mode)?\b", "wake up"),
            (r"\b(?:make|find|squeeze|edge|work)\s+(?:your|its)\s+way\s+(?:past|by|through|round|around)\b", "get past"),
            (r"\bback\s+up\b", "reverse drive backward"), (r"\bback\s+off\b", "back away"),
+           (r"\b(?:go|goes|going|turn|fall)\s+dark\b", "lights off"),
+           (r"\b(?:come|get|move|go|edge|creep)\s+(?:a\s+(?:bit|little)\s+)?closer\b(?!\s+to\s+(?:the|a)\s+(?!person)\w+)",
+            "approach the person"),
            # "call after them", "shout out to her": a call they hear
            (r"\b(?:call|shout|yell|holler)(?:s|ing)?\s+(?:out\s+)?(?:after|to)\s+(?=them|him|her|the\b)", "call out say get attention "),
            (r"\b(?:get|getting|gets)\s+up\b", "wake up stand up"),
@@ -270,6 +280,7 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
     text = re.sub(r"\bgive\s+([a-z]+ing)\b", lambda m: _from_gerund(m.group(1).lower()), text)
     out = []
     for sentence in SENTENCE.split(text):
+        sentence = SETTING.sub("", sentence.strip())  # "At school, a pupil stops ...": where it happens is no step
         # "stay silent and don't move a thing until they've hung up": the stillness, then the wait it lasts for
         sentence = re.sub(r"^((?:(?:stay|keep|remain|be)\s+\w+\s+(?:and\s+)?)?(?:don't|do\s+not|never)\s+(?:move|budge|stir)\b[^,;]*?|"
                           r"(?:stay|keep|remain|be)\s+(?:perfectly\s+|completely\s+)?(?:still|silent|quiet)(?:\s+and\s+\w+)?)"

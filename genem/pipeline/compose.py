@@ -216,6 +216,8 @@ class Composer:
         if AUDIBLE.search(clause):  # "with something she can hear": a step that makes a sound or says something
             allowed = {a for a in allowed if self._uses_group(self._motif(a), "sound")
                        or self._uses_group(self._motif(a), "speech")} or allowed
+        if any(a == "blink" for a, _ in g.counts) and not g.sounds:  # "two short flashes": of the light
+            allowed = {a for a in allowed if self._light_only(self._motif(a))} or allowed
         speaking = [i for i, m in enumerate(self.motifs) if m.name in allowed and any(p.name == "text" for p in m.params)]
         if g.speech and speaking:  # words to say need a step that says them
             allowed = {self.motifs[i].name for i in speaking}
@@ -580,8 +582,9 @@ class Composer:
                 lit[-1] + 1 < len(steps) and "lights_off_now" in allowed and not any(
                 self._uses_light(m) for _, m, _ in steps[lit[-1] + 1:]):
             steps.insert(lit[-1] + 2, ("the light off as that step ends", self._motif("lights_off_now"), Grounding()))
-        # "glow a steady cyan, then let it pulse": a light step that names no colour keeps the one before
-        shown = ""
+        # "glow a steady cyan, then let it pulse": a light step that names no colour keeps the one before ("double
+        # blink in green: two short flashes": the instruction's one colour, where no step names it)
+        shown = whole.colours[0] if len(set(whole.colours)) == 1 and not any(gs.colours for _, _, gs in steps) else ""
         for j, (c, m, gs) in enumerate(steps):
             if gs.colours:
                 shown = gs.colours[-1]
