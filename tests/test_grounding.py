@@ -1254,3 +1254,19 @@ def test_come_closer_but_stop_short_approaches_to_that_distance(robot):
     composer, allowed = _composer(robot)
     plan = composer.plan("Come closer, but stop a metre and a half short of them.", allowed)
     assert plan[0][1].name == "approach_person" and plan[0][2].distances_m == [1.5]
+
+
+@pytest.mark.parametrize("text,kinds", [
+    ("After you turn, play a chime.", ["insert"]),
+    ("Could you add a beep at the end?", ["insert"]),
+    ("Look at them first and only then wave.", ["order"]),
+    ("Do it the other way round.", ["order"]),
+    ("Wave three times.", ["repeat"]),
+    ("No sounds, please.", ["remove"]),
+    ("Make it friendlier.", ["insert", "order", "repeat", "remove"]),
+])
+def test_the_kind_of_edit_feedback_asks_for_narrows_the_edit_grammar(text, kinds):
+    from genem.pipeline.edits import EDIT_KINDS, edit_kinds
+
+    assert edit_kinds(text) == kinds
+    assert list(EDIT_KINDS) == ["insert", "order", "repeat", "remove"]

@@ -475,6 +475,38 @@ def closest(names: list[str], texts: list[str], feedback: str, at_most: int) -> 
     return [names[i] for i in order if scores[i] >= best / 2][:at_most]
 
 
+# what kind of change a person's words ask for, read before the model chooses the edit (a 135M model confuses
+# "before you say it, blink" with removing the light): each kind's alternatives in the edit grammar
+_ORDER = re.compile(r"\bfirst\b[^.]*\b(?:then|before|after)\b|\bswap\b|\bswitch\s+(?:the\s+)?order\b|"
+                    r"\b(?:the\s+)?other\s+way\s+(?:a)?round\b|\breverse\s+the\s+order\b|\bin\s+the\s+opposite\s+order\b",
+                    re.IGNORECASE)
+_INSERT = re.compile(r"\b(?:before|after|afterwards|beforehand|at\s+the\s+(?:start|end|beginning)|add|also|as\s+well|"
+                     r"then\s+(?:also|add))\b", re.IGNORECASE)
+_REPEAT = re.compile(r"\b(?:twice|thrice|(?:\d+|two|three|four|five|six|seven|eight|nine)\s+times|again|repeat|more\s+times)\b",
+                     re.IGNORECASE)
+EDIT_KINDS = {"insert": r'"insert " newcall " " where', "order": r'"first " action " then " action | "swap " action " and " action',
+              "repeat": r'"repeat " action " " count " times"', "remove": r'"remove " capability'}
+
+
+def edit_kinds(feedback: str | None) -> list[str]:
+    """The kinds of edit the feedback's words call for ("Do not use your light": remove; "say it twice": repeat;
+    "first say it, then look": order; "before you speak, blink yellow": insert); all kinds when they say none."""
+    if not feedback:
+        return list(EDIT_KINDS)
+    from genem.pipeline.grounding import ground
+
+    text = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d', " ", feedback)
+    if ground(text).prohibited:
+        return ["remove"]
+    if _ORDER.search(text):
+        return ["order"]
+    if _INSERT.search(text):
+        return ["insert"]
+    if _REPEAT.search(text):
+        return ["repeat"]
+    return list(EDIT_KINDS)
+
+
 def edit_grammar(outline: Outline, robot: RobotDescription, learned: list[Skill] | None = None,
                  refused: set[str] | frozenset[str] = frozenset(), feedback: str | None = None) -> str:
     """Edits that name only this program's actions and the robot's capabilities, with typed inserted calls.
@@ -482,6 +514,7 @@ def edit_grammar(outline: Outline, robot: RobotDescription, learned: list[Skill]
     actions = outline.actions()
     if not actions:
         raise EditError("the behaviour performs no actions to edit")
+    kinds = edit_kinds(feedback)
     caps = outline.capabilities() or sorted({s.group for s in robot.skills})
     skills = [s for s in list(robot.skills) + list(learned or []) if s.name not in refused]
     helpers = [n for n in outline.functions if n != outline.entry_name]
@@ -509,8 +542,7 @@ def edit_grammar(outline: Outline, robot: RobotDescription, learned: list[Skill]
     skills = skills + [helper_skill(outline.functions[h]) for h in helpers]  # helpers are called typed too
     rules = [
         r'root ::= edit',  # one edit per round: a small model adds a second, made-up one when it may
-        r'edit ::= "keep" | "insert " newcall " " where | "first " action " then " action | '
-        r'"swap " action " and " action | "repeat " action " " count " times" | "remove " capability',
+        "edit ::= " + " | ".join((['"keep"'] if kinds == list(EDIT_KINDS) else []) + [EDIT_KINDS[k] for k in kinds]),
         r'where ::= "before " action | "after " action | "at start" | "at end"',
         r'count ::= [2-9]',
         f"action ::= {alts(actions)}",
