@@ -484,6 +484,9 @@ _INSERT = re.compile(r"\b(?:before|after|afterwards|beforehand|at\s+the\s+(?:sta
                      r"then\s+(?:also|add))\b", re.IGNORECASE)
 _REPEAT = re.compile(r"\b(?:twice|thrice|(?:\d+|two|three|four|five|six|seven|eight|nine)\s+times|again|repeat|more\s+times)\b",
                      re.IGNORECASE)
+# where an inserted action goes, said beside it: "before you say excuse me", "after the nod", "at the end"
+_ANCHOR = re.compile(r"\b(?:before|after|once|when|as\s+soon\s+as)\s+(?:you(?:'ve|\s+have)?\s+|the\s+|your\s+)?[^,.;!?]*|"
+                     r"\bat\s+the\s+(?:start|end|beginning)\b", re.IGNORECASE)
 EDIT_KINDS = {"insert": r'"insert " newcall " " where', "order": r'"first " action " then " action | "swap " action " and " action',
               "repeat": r'"repeat " action " " count " times"', "remove": r'"remove " capability'}
 
@@ -530,7 +533,13 @@ def edit_grammar(outline: Outline, robot: RobotDescription, learned: list[Skill]
         caps = named if groups and named != groups else closest(
             caps, [group_text.get(c) or f"{_words(c)} {docs.get(c, '')}" for c in caps], feedback, 3)
         callable_ = [s.name for s in skills] + helpers
-        wanted = closest(callable_, [f"{_words(n)} {docs.get(n, '')}" for n in callable_], feedback, 3)
+        # what to insert is what the feedback asks for beside where it goes ("before you say excuse me, blink
+        # your lights yellow": the blinking)
+        new = _ANCHOR.sub(" ", feedback) if kinds == ["insert"] else feedback
+        said = new if new.strip(" ,.?!") else feedback
+        # (an insertion said beside its place is one thing: the skill that reads as it, alone)
+        wanted = closest(callable_, [f"{_words(n)} {docs.get(n, '')}" for n in callable_], said,
+                         1 if said is not feedback else 3)
         skills = [s for s in skills if s.name in wanted]
         helpers = [h for h in helpers if h in wanted]
         if not skills:  # the grammar needs a skillcall rule; offer the closest robot skill
