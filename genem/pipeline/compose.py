@@ -20,7 +20,7 @@ from genem.pipeline.clauses import (AGAIN, ARRIVING, CONCURRENT, CONSTRAINT, ELL
                                     REPEAT_ALL, RESPOND, SAME_TIME, SET_OFF, STAY_POSED, STOP_AT, TALKING, TURN_BACK,
                                     STILLNESS, UNTIL_NEAR, WAVES_AT_YOU, WHEN_ARRIVED, WHEN_PASSED, WHEN_THEY, WITH_EACH,
                                     clauses, _from_gerund, imperative, unquoted)
-from genem.pipeline.grounding import (REPORTED, UNITS, Grounding, bind, corrected, ground, turns_in_place,
+from genem.pipeline.grounding import (REPORTED, Grounding, bind, corrected, ground, turns_in_place,
                                       without_manner)
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import COLORS, SOUNDS
@@ -260,10 +260,8 @@ class Composer:
             near = IF_NEAR.search(clause)
             if near and (near.group("n") or re.search(r"near|close|nearby", near.group(0), re.IGNORECASE)):
                 # "only wake up if someone comes near you": the steps from here on wait for someone to come near
-                n = near.group("n")
-                n = {"a": "1", "an": "1", "one": "1", "two": "2", "three": "3"}.get(n.lower(), n) if n else n
-                n = "0.5" if n and n.lower().startswith("half") else n
-                only_if_near = round(float(n) * UNITS[near.group("unit").lower()][1], 3) if n else NEAR_DEFAULT_M
+                stated = ground(near.group(0), self.robot).clearance_m if near.group("n") else []  # "within a metre"
+                only_if_near = stated[0] if stated else NEAR_DEFAULT_M
                 first_guarded = len(steps) if first_guarded is None else first_guarded
                 clause = (clause[:near.start()] + " " + clause[near.end():]).strip(" ,")
                 clause = re.sub(r"^(?:only|just)\s+", "", clause, flags=re.IGNORECASE)

@@ -496,9 +496,10 @@ def edit_kinds(feedback: str | None) -> list[str]:
     "first say it, then look": order; "before you speak, blink yellow": insert); all kinds when they say none."""
     if not feedback:
         return list(EDIT_KINDS)
+    from genem.pipeline.clauses import unquoted
     from genem.pipeline.grounding import ground
 
-    text = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d', " ", feedback)
+    text = unquoted(feedback)
     if ground(text).prohibited:
         return ["remove"]
     if _ORDER.search(text):
@@ -535,11 +536,11 @@ def edit_grammar(outline: Outline, robot: RobotDescription, learned: list[Skill]
         callable_ = [s.name for s in skills] + helpers
         # what to insert is what the feedback asks for beside where it goes ("before you say excuse me, blink
         # your lights yellow": the blinking)
-        new = _ANCHOR.sub(" ", feedback) if kinds == ["insert"] else feedback
-        said = new if new.strip(" ,.?!") else feedback
+        beside = _ANCHOR.sub(" ", feedback) if kinds == ["insert"] else ""
         # (an insertion said beside its place is one thing: the skill that reads as it, alone)
-        wanted = closest(callable_, [f"{_words(n)} {docs.get(n, '')}" for n in callable_], said,
-                         1 if said is not feedback else 3)
+        one = bool(beside.strip(" ,.?!"))
+        wanted = closest(callable_, [f"{_words(n)} {docs.get(n, '')}" for n in callable_], beside if one else feedback,
+                         1 if one else 3)
         skills = [s for s in skills if s.name in wanted]
         helpers = [h for h in helpers if h in wanted]
         if not skills:  # the grammar needs a skillcall rule; offer the closest robot skill
