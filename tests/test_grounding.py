@@ -1270,3 +1270,46 @@ def test_the_kind_of_edit_feedback_asks_for_narrows_the_edit_grammar(text, kinds
 
     assert edit_kinds(text) == kinds
     assert list(EDIT_KINDS) == ["insert", "order", "repeat", "remove"]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_step_between_or_after_each_repeat_is_interleaved(robot):
+    """"with a chirp in between each glance": the chirp goes between the repeats, none after the last; "each time
+    you stop" / "after each one": one after every repeat; "one after another" is how they follow, no step."""
+    composer, allowed = _composer(robot)
+    between = [m.name for _, m, _ in composer.plan("Glance left four times, back to back, with a beep in between each "
+                                                  "glance.", allowed)]
+    assert between == ["glance", "beep"] * 3 + ["glance"], between
+    after = [m.name for _, m, _ in composer.plan("Back up a little, twice over, and chime every time you stop.", allowed)]
+    assert after == ["drive_backward", "chime"] * 2, after
+    ones = composer.plan("Blink green three times, beeping after each one.", allowed)
+    assert [m.name for _, m, _ in ones] == ["blink_light", "beep"] * 3
+    assert all(g.counts == [("", 1)] for _, _, g in ones)
+    plain = [m.name for _, m, _ in composer.plan("Alternate your light between red and white twice.", allowed)]
+    assert "beep" not in plain and len(plain) >= 1
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_condition_on_the_scene_branches_the_program(robot):
+    """"If no one is near you, glow blue; if someone is, chime instead": one branch or the other runs, by what the
+    robot perceives; a prohibition in one branch ("stay where you are") holds there only; "either way" is after."""
+    from genem.pipeline.clauses import branch_labels, clauses
+
+    text = "If no one is near you, drive forward 40 cm; if someone is, stay where you are and chime instead. Either way, glow blue."
+    assert ground(text, load_robot(robot)).prohibited == []
+    assert branch_labels(clauses(text)) == ["!there", "!there", "there", "there", "", ""]
+    composer, allowed = _composer(robot)
+    plan = composer.plan(text, allowed)
+    assert [(m.name, g.when) for _, m, g in plan] == [("drive_forward", "!there"), ("chime", "there"), ("glow", "")]
+    source = composer.compose(text, allowed, "b", plan)[0]
+    assert "someone_there = sees_person(" in source and "    if not someone_there:" in source and "    else:" in source
+    from genem.execution import run_program
+
+    for scenario, moved in (("empty", True), ("talking", False)):
+        result = run_program(source, robot, scenario, learned=motif_code(robot))
+        called = [c["skill"] for c in result.trace]
+        assert result.ok and ("drive_forward" in called) == moved and ("chime" in called) != moved, (scenario, called)
+    waved = composer.plan("If anybody waves to you, bow; otherwise stay as you are.", allowed)
+    assert [(m.name, g.when) for _, m, g in waved] == [("bow", "waves"), ("hold_still", "!waves")]
+    assert "someone_waves = sees_wave(" in composer.compose("If anybody waves to you, bow.", allowed, "b")[0]
+    assert all(g.when == "" for _, _, g in composer.plan("If you can, nod twice.", allowed))

@@ -148,6 +148,17 @@ STOP_AT = re.compile(r"(?:and\s+)?(?:stop|halt|come\s+to\s+a\s+(?:stop|halt))\s+
                      r"(?:\s+of\s+(?:them|him|her|the\s+\w+))?", re.IGNORECASE)
 # "flash green once with every nod": one of this with each of the step before
 WITH_EACH = re.compile(r"\b(?:with|after|on|at|for)\s+(?:every|each)\s+(?:single\s+)?(?P<what>[a-z]+?)(?:s)?\b", re.IGNORECASE)
+# "with a beep in between each turn", "a pause between the nods": one of this between the repeats of the step before
+BETWEEN_EACH = re.compile(r"\b(?:in\s+)?between\s+(?:each|every|all|the|your|those|these)\s+(?:of\s+(?:the|those|these|your)\s+)?"
+                          r"(?:single\s+)?(?P<what>[a-z]+?)(?:e?s)?\b|\b(?:in\s+)?between\s+(?:them|each\s+one|each|every\s+one)\b|"
+                          r"\bin\s+between\b", re.IGNORECASE)
+# "play a chime each time you stop", "every time you finish one", "after each one": after every repeat of the step before
+EACH_TIME = re.compile(r"\b(?:each|every)\s+time\s+(?:you|it)\s+(?:stop|finish|arrive|get\s+there|end|halt|"
+                       r"(?:come\s+to\s+a\s+)?(?:stop|halt)|are\s+done|do\s+(?:it|one|that)|complete\s+(?:one|it))(?:s)?"
+                       r"(?:\s+(?:one|it|moving|turning))?\b|\b(?:after|following)\s+each\s+(?:one|of\s+them)\b", re.IGNORECASE)
+# "do three quarter turns, one after another": the repeats follow each other, no step of their own
+IN_A_ROW = re.compile(r",?\s*\b(?:one\s+after\s+(?:the\s+)?(?:another|other)|in\s+a\s+row|back\s+to\s+back|in\s+succession|"
+                      r"consecutively)\b,?", re.IGNORECASE)
 # "drive forward until you are one metre from the person": going up to them, to that distance
 UNTIL_NEAR = re.compile(r"\b(?:until|till)\s+you(?:'re|\s+are)\s+(?:(?:about\s+|only\s+)?\S+\s+\S+\s+(?:away\s+)?from|"
                         r"(?:close|near|next)\s+to|near|beside|in\s+front\s+of|right\s+by)\s+"
@@ -377,3 +388,65 @@ def imperative(clause: str) -> bool:
 
 def unquoted(text: str) -> str:
     return re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', " ", text)
+
+
+# --- conditions the scene decides --------------------------------------------------------------------------------
+# "if nobody's standing in front of you", "if anyone waves at you", "if somebody is": a clause that is only a
+# condition on who is there or what they do (a condition on coming near is IF_NEAR's, genem.pipeline.compose)
+SCENE_IF = re.compile(r"^(?:but\s+|and\s+|or\s+)?(?:only\s+)?(?:if|in\s+case|should)\s+(?:there\s+(?:is|are|'s)\s+)?"
+                      r"(?P<who>nobody|no\s*-?\s*one|no\s+person|no\s+people|someone|somebody|anyone|anybody|a\s+person|"
+                      r"people|they|he|she)(?P<rest>(?:'s|'re)?\b.*)$", re.IGNORECASE)
+# "otherwise keep still", "if not, beep", "or else just wait": the other branch of the condition before
+OTHERWISE = re.compile(r"^(?:and\s+|but\s+)?(?:or\s+)?(?:otherwise|else|if\s+not|failing\s+that|in\s+any\s+other\s+case)\b[\s,]*",
+                       re.IGNORECASE)
+# "either way, ...", "whatever happens, ...", "afterwards, ...": the steps after a branch run in both
+AFTER_BRANCH = re.compile(r"^(?:and\s+)?(?:either\s+way|whatever\s+happens|in\s+(?:both|either|any)\s+cases?|"
+                          r"afterwards|after\s+that|finally|then\s+in\s+any\s+case)\b[\s,]*", re.IGNORECASE)
+_WAVES = re.compile(r"\bwav(?:e|es|ing|ed)\b")
+_AHEAD = re.compile(r"\bin\s+front\b|\bin\s+(?:your|the)\s+(?:way|path)\b|\bahead\b|\bblock(?:s|ing)?\b")
+_THERE = re.compile(r"^(?:'s|'re|\s+is|\s+are)?\s*(?:(?:standing|sitting|waiting|anywhere)\s+)?(?:there|around|about|"
+                    r"nearby|close\s+by|near\s+(?:you|by)|here|present|in\s+(?:the\s+)?(?:room|sight|view))\b")
+_ELLIPTIC = re.compile(r"^(?:'s|'re)?\s*(?:is|are|does|do|did|has|have|'s|'re|is\s+there|are\s+there)?\s*"
+                       r"(?:n't|not)?\s*(?:there|so)?\s*[,.;]?\s*$")
+_NOT = re.compile(r"\b(?:not|never)\b|n't\b")
+
+
+def scene_condition(clause: str, before: str = "") -> tuple[str, bool] | None:
+    """(what the scene is asked, whether it must be so) for a clause that is only such a condition: ``waves``
+    (someone waves at the robot), ``ahead`` (someone stands in front of it) or ``there`` (someone is near); an
+    elliptic one ("if somebody is") asks what ``before`` asked. None for any other clause."""
+    m = SCENE_IF.match(clause.strip().rstrip(" ,.;"))
+    if m is None:
+        return None
+    who, rest = m.group("who").lower(), m.group("rest").lower()
+    negated = who.startswith("no") != bool(_NOT.search(rest))  # "if nobody is", "if they don't wave"
+    if _WAVES.search(rest):
+        kind = "waves"
+    elif _AHEAD.search(rest):
+        kind = "ahead"
+    elif _THERE.match(rest):
+        kind = "there"
+    elif _ELLIPTIC.match(rest) and before:
+        kind = before
+    else:
+        return None
+    return kind, not negated
+
+
+def branch_labels(parts: list[tuple[str, bool]]) -> list[str]:
+    """For each clause, the branch it is in: "" (always done), ``kind`` (done if the scene shows it) or
+    ``!kind`` (done if not): "If nobody is in front of you, roll forward; if somebody is, beep" puts the roll
+    under ``!ahead`` and the beep under ``ahead``; "otherwise" takes the other branch; "either way" ends them."""
+    labels, current, kind = [], "", ""
+    for clause, _ in parts:
+        c = clause.strip()
+        cond = scene_condition(c, kind)
+        if cond is not None:
+            kind, wanted = cond
+            current = kind if wanted else "!" + kind
+        elif OTHERWISE.match(c) and current:
+            current = current[1:] if current.startswith("!") else "!" + current
+        elif AFTER_BRANCH.match(c):
+            current = ""
+        labels.append(current)
+    return labels

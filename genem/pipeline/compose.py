@@ -19,7 +19,9 @@ from genem.pipeline.clauses import (AGAIN, ARRIVING, CONCURRENT, CONSTRAINT, ELL
                                     LEAVING, LEAVING_NOW, MEANS, MODIFIER, NEGATED, ORDINAL, PASSING, PAUSE, PHRASAL,
                                     REPEAT_ALL, RESPOND, SAME_TIME, SET_OFF, STAY_POSED, STOP_AT, TALKING, TURN_BACK,
                                     STILLNESS, UNTIL_NEAR, WAVES_AT_YOU, WHEN_ARRIVED, WHEN_PASSED, WHEN_THEY, WITH_EACH,
-                                    clauses, _from_gerund, imperative, unquoted)
+                                    BETWEEN_EACH, EACH_TIME, IN_A_ROW,
+                                    AFTER_BRANCH, OTHERWISE, branch_labels, clauses, _from_gerund, imperative, scene_condition,
+                                    unquoted)
 from genem.pipeline.grounding import (REPORTED, Grounding, bind, corrected, ground, turns_in_place,
                                       without_manner)
 from genem.pipeline.retrieval import TextIndex
@@ -186,7 +188,8 @@ class Composer:
                   if r > 0 else 0.0 for r, m in zip(raw, self.motifs)]
         # the motifs a stated value or a rule calls for, never picked by their words alone
         allowed = allowed - {name for name, needed in (("go_to_spot", g.spot_m), ("go_part_way", g.part_way),
-                                                       ("go_to_person", False)) if not needed}
+                                                       ("go_to_person", False), ("sees_person", False),
+                                                       ("sees_wave", False)) if not needed}
         if not re.search(r"\b(?:wait|waits|waiting|until|till|await|once|for\s+(?:them|him|her|someone))\b", clause.lower()):
             allowed = {a for a in allowed if not a.startswith(("wait_", "await_"))}  # waiting is picked by its words
         if not re.search(r"\b(?:until|till|for)\s+(?:they|he|she|them|him|her|the\s+\w+|a|their|his)\s+(?:to\s+)?"
@@ -237,8 +240,14 @@ class Composer:
         whole = ground(instruction, self.robot)
         said = whole.speech
         alongside = False
-        parts = [(part, acting) for clause, acting in clauses(instruction)
+        split = clauses(instruction)
+        parts = [(part, acting) for clause, acting in split
                  for part in (self._and_verb.split(clause) if self._and_verb else [clause])]
+        # "if nobody is in front of you, roll forward; if somebody is, beep": the branch each part's steps run in
+        probes = {"ahead": "sees_person", "there": "sees_person", "waves": "sees_wave"}
+        labels = [b if probes.get(b.lstrip("!")) in allowed else "" for (clause, _), b in zip(split, branch_labels(split))
+                  for _ in (self._and_verb.split(clause) if self._and_verb else [clause])]
+        marked, branch, branch_start = 0, "", 0  # the steps from ``marked`` on were made by a part in ``branch``
         # an instruction that names nobody ("go another 50 cm") is not done to a person: no motif for one
         pickable = allowed if PERSON.search(unquoted(instruction)) else {a for a in allowed if not self._for_someone(a)}
         skip: set[int] = set()  # later parts a step has already read
@@ -246,8 +255,21 @@ class Composer:
         only_if_near = 0.0  # the steps from here on run only if someone comes this near (m)
         first_guarded = None  # the index of the first step they wait for
         for k, (clause, acting) in enumerate(parts):
+            if branch:
+                steps[marked:] = [(c, m, gs.model_copy(update={"when": branch})) for c, m, gs in steps[marked:]]
+            if labels[k] != branch:
+                branch_start = len(steps)  # the first step of this branch is made from here
+            marked, branch = len(steps), labels[k]
             if k in skip:
                 continue
+            if branch and scene_condition(clause, branch.lstrip("!")) is not None:
+                continue  # "if somebody is in your way": the condition of the steps after it, no step
+            if branch and OTHERWISE.match(clause.strip()):
+                clause = OTHERWISE.sub("", clause.strip()) or clause  # "otherwise keep perfectly still"
+            if not branch and any(labels[:k]) and AFTER_BRANCH.match(clause.strip()):
+                clause = AFTER_BRANCH.sub("", clause.strip())  # "either way, beep": after the branches
+                if not clause:
+                    continue
             on_words = WHEN_THEY.match(clause.strip())
             waiter = ("wait_for_question" if on_words and on_words.group("ask") else "let_them_finish") if on_words else ""
             leaving = LEAVING.match(clause.strip().lower())
@@ -278,6 +300,9 @@ class Composer:
             if not acting:
                 continue
             clause = ORDINAL.sub("", clause.strip()).strip()  # "second, make it yellow": the order is the plan's
+            clause = IN_A_ROW.sub("", clause).strip(" ,")  # "three turns, one after another": how they follow
+            if not clause:
+                continue
             # "stay put so you don't wake them": the purpose is no step of its own
             clause = PURPOSE.sub("", clause).strip() or clause
             if not clause:
@@ -330,18 +355,27 @@ class Composer:
             if ((STAY_POSED.match(low) and steps) or IDLE.fullmatch(low)) and "hold_still" in allowed:
                 steps.append((clause, self._motif("hold_still"), ground(clause, self.robot)))
                 continue
-            each = WITH_EACH.search(low)
-            if each and steps and each.group("what") in steps[-1][1].name:
-                # "nod four times, and flash green once with every nod": one flash with each nod
+            each, between = WITH_EACH.search(low), BETWEEN_EACH.search(low)
+            each = each if each and steps and each.group("what") in steps[-1][1].name else EACH_TIME.search(low)
+            if between and not (steps and (between.groupdict().get("what") is None
+                                           or between.group("what") in steps[-1][1].name)):
+                between = None
+            if (each or between) and steps:
+                # "nod four times, and flash green once with every nod": one flash with each nod; "with a beep in
+                # between each turn": a beep between the turns, not after the last
                 prev_clause, prev, prev_g = steps.pop()
-                n = prev_g.count_for(each.group("what")) or (prev_g.counts[0][1] if prev_g.counts else 2)
-                bare = WITH_EACH.sub("", clause)
+                what = (each or between).groupdict().get("what") or ""
+                n = (prev_g.count_for(what) if what else None) or (prev_g.counts[0][1] if prev_g.counts else 2)
+                bare = (WITH_EACH if each and each.re is WITH_EACH else EACH_TIME if each else BETWEEN_EACH).sub("", clause)
+                bare = re.sub(r"^\s*(?:do|and|then)\b[\s,]*|[\s,]+$", "", bare, flags=re.IGNORECASE) or bare
                 this_g = ground(bare, self.robot)
                 this = self.pick(bare, pickable, this_g)
                 one = [("", 1)]
                 dark = "lights_off_now" if "lights_off_now" in allowed else None
-                for _ in range(min(n, 10)):
+                for r in range(min(n, 10)):
                     steps.append((prev_clause, prev, prev_g.model_copy(update={"counts": one})))
+                    if not each and r == min(n, 10) - 1:
+                        break  # between the repeats: none after the last
                     if this_g.colours and light is not None and dark:  # the light on during each one, then off
                         self._alongside(steps, clause, this_g.model_copy(update={"counts": [], "light_pattern": "solid"}),
                                         allowed)
@@ -436,7 +470,8 @@ class Composer:
             if repeat:
                 clause, low = f"{verb} {clause}", f"{verb} {clause}".lower()
                 g = ground(clause, self.robot)
-            elif MODIFIER.match(low) or during or manner:  # "one second apart": it qualifies the step before
+            elif (MODIFIER.match(low) or during or manner) and not (branch and len(steps) == branch_start):
+                # "one second apart": it qualifies the step before (in the same branch)
                 each = ground(clause, self.robot)
                 if steps and re.search(r"\beach\b", low) and each.durations_s:
                     # "green, then yellow, then red, about a second each": every step of the run takes the time
@@ -569,6 +604,8 @@ class Composer:
                     # "lie down for two seconds": the step has no time of its own, so the pose is held that long
                     steps.append((f"hold it for {g.durations_s[0]:g} s", self._motif("hold_still"),
                                   Grounding(durations_s=g.durations_s)))
+        if branch:
+            steps[marked:] = [(c, m, gs.model_copy(update={"when": branch})) for c, m, gs in steps[marked:]]
         if NO_CHASE.search(unquoted(instruction)) and "go_to_person" in allowed:
             steps = [(c, self._motif("go_to_person"), gs) if m.name in CHASING else (c, m, gs) for c, m, gs in steps]
         if first_guarded is not None and first_guarded < len(steps):
@@ -735,7 +772,9 @@ class Composer:
         pinned: dict = {}
         types: dict[str, str] = {}
         body, lines = [], []
+        probed: dict[str, str] = {}  # a branch's condition -> the variable its probe set
         for i, (clause, motif, g) in enumerate(steps, start=1):
+            start = len(body)
             keys = {}
             for p in motif.params:
                 if p.type == "person" or (motif.group != "motif" and not p.required
@@ -808,6 +847,9 @@ class Composer:
                 types[key] = "float"
                 body.append(f"    wait(seconds={key})")
             lines.append(f"{i}. {clause} (`{motif.name}`).")
+            if g.when:  # "if somebody is, beep": the step's lines run under its branch
+                body[start:] = self._branch(g.when, steps[i - 2][2].when if i > 1 else "", probed, defaults, pinned,
+                                            types, lines) + ["    " + line for line in body[start:]]
         defaults.update(pinned)
         if TALKING.search(unquoted(instruction)) and not URGENT.search(instruction) and "let_them_finish" in allowed and all(
                 m.name != "let_them_finish" for _, m, _ in steps):
@@ -815,6 +857,8 @@ class Composer:
             body[:0] = ["    # 0. let the person finish talking first", "    let_them_finish()"]
             lines.insert(0, "0. Let the person finish talking (`let_them_finish`).")
         situation = " ".join(c for c, acting in clauses(instruction) if not acting)
+        if steps[0][2].when:  # the first step waits on what the scene shows: its probe is all the waiting there is
+            return self._source(name, instruction, defaults, types, body), defaults, choices, pinned, lines
         someone = (self._addresses_someone(steps, instruction) or (
             ARRIVING.search(unquoted(situation)) is not None and steps[0][1].name in ("watch_person", "look_at_person"))
         ) and not steps[0][2].still and not steps[0][2].only_if_near_m  # a first step done without moving: not even to
@@ -847,11 +891,42 @@ class Composer:
                         "    wait_for_person(max_distance=3.0, timeout=10.0)", "    turn_to_person()"]
             lines.insert(0, "0. Wait for the person to come near and face them (`wait_for_person`, "
                             "`turn_to_person`).")
+        return self._source(name, instruction, defaults, types, body), defaults, choices, pinned, lines
+
+    @staticmethod
+    def _source(name: str, instruction: str, defaults: dict, types: dict[str, str], body: list[str]) -> str:
         signature = ", ".join(f"{k}: {types[k]} = {v!r}" for k, v in defaults.items())
         doc = re.sub(r'["\\]', "'", instruction.strip().splitlines()[0])[:150]
-        source = "\n".join([f"def {name}({signature}):", f'    """{doc}"""', *body, ""])
-        return source, defaults, choices, pinned, lines
+        return "\n".join([f"def {name}({signature}):", f'    """{doc}"""', *body, ""])
 
+    @staticmethod
+    def _branch(when: str, before: str, probed: dict[str, str], defaults: dict, pinned: dict,
+                types: dict[str, str], lines: list[str]) -> list[str]:
+        """The lines that open a step's branch: none if the step before is in it too; ``else:`` after the other
+        branch of the same condition; else the probe (once per condition) and ``if``."""
+        if when == before:
+            return []
+        kind = when.lstrip("!")
+        if before and before.lstrip("!") == kind:
+            lines.insert(len(lines) - 1, f"Otherwise ({when}):")
+            return ["    else:"]
+        out = []
+        if kind not in probed:
+            var, (probe, arg, value, extra) = f"someone_{kind}", BRANCH_PROBES[kind]
+            key = _fresh(f"{probe}_{arg}", defaults)
+            defaults[key] = pinned[key] = value
+            types[key] = "float"
+            out = [f"    # is {BRANCH_WORDS[kind]}?", f"    {var} = {probe}({arg}={key}{extra})"]
+            probed[kind] = var
+        lines.insert(len(lines) - 1, f"If {'not ' if when.startswith('!') else ''}{BRANCH_WORDS[kind]} (`{BRANCH_PROBES[kind][0]}`):")
+        return out + [f"    if {'not ' if when.startswith('!') else ''}{probed[kind]}:"]
+
+
+# what a branch's condition asks the scene, and the probe motif that answers it: (motif, argument, value, the rest)
+BRANCH_PROBES = {"ahead": ("sees_person", "max_distance", 3.0, ", ahead_only=True"),
+                 "there": ("sees_person", "max_distance", 4.0, ""),
+                 "waves": ("sees_wave", "timeout", 10.0, "")}
+BRANCH_WORDS = {"ahead": "someone in front", "there": "someone near", "waves": "someone waving"}
 
 # "finally turn to face the front again", "look straight ahead again"
 FACE_FRONT = re.compile(r"(?:and\s+)?(?:(?:(?:turn|come)\s+(?:back\s+)?(?:round\s+)?to\s+|(?:end|finish)(?:\s+up)?\s+|"

@@ -127,16 +127,19 @@ def _condition_unmet(result: RunResult) -> bool:
 
 
 def critique(result: RunResult | None, procedure_skills: list[str], grounding=None,
-             clause_skills: list[str] | None = None, conditional: bool = False) -> Critique:
+             clause_skills: list[str] | None = None, conditional: bool = False, branched: bool = False) -> Critique:
     """Did the skills the procedure names run, in that order? (An ordered-subsequence match on the trace.) Did
     the actions the instruction's own clauses name (``clause_skills``: the motif each imperative clause reads as,
     genem.pipeline.compose) run, in that order? And do the run's calls carry what the instruction states (its
-    grounding)? Each part present weighs the same; a run that did something beats one that only waited."""
+    grounding)? Each part present weighs the same; a run that did something beats one that only waited.
+    ``conditional``: the program ends if nobody comes near; ``branched``: it does one thing or another by what the
+    scene shows ("if nobody is in front of you, roll forward; if somebody is, beep"), so what the branch not taken
+    names is rightly not in the run."""
     if result is None or not result.ok:
         why = result.error.message if result is not None and result.error else "did not run"
         return Critique(score=0.0, ran=False, matched=[], missing=procedure_skills, note=why)
     called = [c["skill"] for c in result.trace]
-    unmet_condition = conditional and _condition_unmet(result)
+    unmet_condition = (conditional and _condition_unmet(result)) or branched
     if unmet_condition:  # what comes after the condition was rightly not done
         procedure_skills = [k for k in procedure_skills if k in called]
         clause_skills = [k for k in (clause_skills or []) if k in called]

@@ -17,6 +17,7 @@ import re
 
 from pydantic import BaseModel, Field
 
+from genem.pipeline.clauses import branch_labels, clauses
 from genem.robots.common import COLORS, SOUNDS
 from genem.robots.description import RobotDescription
 
@@ -137,6 +138,9 @@ class Grounding(BaseModel):
     alongside: bool = Field(default=False, exclude=True)
     # (a composed step) it runs only if someone comes within this many metres first ("only wake up if someone
     # comes near you"); 0: unconditional
+    # (a composed step) the branch it runs in: "" always, "ahead" / "there" / "waves" only if someone stands in front /
+    # is near / waves, "!ahead"... only if not (genem.pipeline.clauses.branch_labels)
+    when: str = Field(default="", exclude=True)
     only_if_near_m: float = Field(default=0.0, exclude=True)  # (a composed step) it starts without waiting, the next step running at once
 
     def empty(self) -> bool:
@@ -636,7 +640,11 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
     way = PART_WAY.search(plain.lower())
     if way:
         g.part_way = [PART_SHARES.get(re.sub(r"\s+", " ", way.group("share") or ""), 0.5)]
-    g.prohibited = sorted(_prohibited(t))
+    # a prohibition inside a branch ("if somebody is, stay where you are and beep") holds in that branch only
+    parts = clauses(plain)
+    labels = branch_labels(parts)
+    always = t if not any(labels) else _prepare_numbers(" ".join(c for (c, _), b in zip(parts, labels) if not b))
+    g.prohibited = sorted(_prohibited(always))
     g.unheard = bool(re.search(r"\b(?:hard\s+of\s+hearing|deaf|can(?:no|')?t\s+hear|cannot\s+hear|wearing\s+(?:ear|head)phones|"
                                r"(?:ear|head)phones\s+on)\b", t))
     g.brief = bool(re.search(r"\b(?:briefly|brief|momentarily|fleeting(?:ly)?)\b", t))

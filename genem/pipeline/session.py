@@ -479,7 +479,8 @@ class Session:
                 cand.ok, result = False, None
             cand.assembled, cand.composed = assembled, kind == "composed"
             cand.critique = critique(result, wanted, grounding, clause_skills,
-                                     conditional=kind == "composed" and any(g.only_if_near_m for _, _, g in steps))
+                                     conditional=kind == "composed" and any(g.only_if_near_m for _, _, g in steps),
+                                     branched=kind == "composed" and any(g.when for _, _, g in steps))
             rnd.candidates.append(cand)
             # on a tie the composed candidate wins: it is built from the instruction's own clauses, not a copy
             if best is None or cand.critique.score > best[0] or (cand.critique.score == best[0] and cand.composed):
