@@ -1197,3 +1197,191 @@ def person_then_look(b: Body, side: str, min_deg: float = 20.0, within: float = 
     ok = t_on is not None and t_off is not None and t_on < t_off
     return ok, f"gaze on the person (within {within} m) from {_t(t_on)} s, looked {side} (>= {min_deg} deg) at " \
                f"{_t(t_off)} s (want the person first)"
+
+
+# --- part N ---------------------------------------------------------------------------------------------------------
+# Predicates added for cases_n: one thing after each occurrence of another ("after each nod, blink once", "a beep
+# after each number"); a pause at a spot ("wait there for 1.5 s"); how far the base turns each way ("a full turn
+# clockwise, then the same the other way"); where the gaze is while the robot does something ("keep your head
+# turned left while you drive"); how far forward the base ever gets ("don't cross the line a metre ahead"); signals
+# once something is over ("stop there, then let them know"); and the light being on while the person does
+# something ("show her with your light while she talks"); and showings of the light that change colour back to back
+# ("a few colourful flashes").
+
+_N_WHEN = (*_A_WHEN, "telling")
+
+
+def _n_occurrences(b: Body, marker: str) -> list[tuple[float, float]]:
+    """Each occurrence of ``marker`` (nod, shake, say[:WORDS], sound[:KIND], light[:COLOUR], leg_wave) as
+    ``(start, end)`` in time order: a nod from leaving the level to being back up (as ``nod_shape``), a shake's
+    swings from extreme to extreme, an utterance or sound from its start for its duration, a light as each run of
+    the colour (any colour: of light on), a front-leg wave from its rise to where its fall is done."""
+    kind, _, arg = marker.partition(":")
+    if kind == "nod":
+        return [(s, e) for s, e, _ in _nod_spans(b)]
+    if kind == "shake":
+        return [(float(b.t[a]), float(b.t[z])) for a, z, _ in swings(b.gaze_unwrapped - b.gaze_unwrapped[0],
+                                                                     SHAKE_AMPLITUDE)]
+    if kind == "say":
+        return sorted((float(e["t"]), float(e["t"] + e.get("duration", 0.0))) for e in b.events("say")
+                      if not arg or _contains(e["text"], arg))
+    if kind == "sound":
+        return sorted((float(e["t"]), float(e["t"] + e.get("duration", 0.0))) for e in b.events("sound")
+                      if not arg or e["sound"] == arg)
+    if kind == "light":
+        if arg:
+            _known(arg)
+        col = colour_names(b)
+        mask = (col == arg) if arg else (col != "off")
+        return [(float(b.t[a]), float(b.t[z])) for a, z in intervals(mask)]
+    if kind == "leg_wave":
+        out = []
+        for leg in b.body_signals.legs:
+            if leg in b.traj.channels:
+                x = b.traj.channel(leg)
+                out += [(float(b.t[_rise_start(x, a, p)]), float(b.t[c])) for a, p, c in down_up_cycles(x, 0.1)]
+        return sorted(out)
+    raise ValueError(f"after_each: markers must be nod, shake, say, sound, light or leg_wave, not {marker!r}")
+
+
+@predicate
+def after_each(b: Body, first: str, then: str, count: int | None = None, skip_last: bool = False,
+               slack_s: float = 0.1) -> Verdict:
+    """One ``then`` after each ``first`` (markers: nod, shake, say[:WORDS], sound[:KIND], light[:COLOUR],
+    leg_wave): the i-th ``then`` starts once the i-th ``first`` is over and before the next ``first`` starts, and
+    there are as many of them as of ``first`` (one fewer with ``skip_last``: "a beep after each number, then say
+    go"); ``count``: exactly that many ``first``. ``slack_s`` allows for the light, read one tick after its call."""
+    a, z = _n_occurrences(b, first), _n_occurrences(b, then)
+    want = len(a) - (1 if skip_last else 0)
+    ok = bool(a) and (count is None or len(a) == count) and len(z) == want
+    bad = []
+    if ok:
+        for i, (s, _) in enumerate(z):
+            nxt = a[i + 1][0] if i + 1 < len(a) else math.inf
+            if not (s >= a[i][1] - slack_s and s <= nxt + slack_s):
+                bad.append(i + 1)
+        ok = not bad
+    firsts = ", ".join(f"{s:.1f}-{e:.1f}" for s, e in a) or "none"
+    thens = ", ".join(f"{s:.1f}" for s, _ in z) or "none"
+    want_n = f"exactly {count}" if count is not None else "any number of"
+    return ok, f"{len(a)} {first} ({firsts} s; want {want_n}), {len(z)} {then} starting at {thens} s (want " \
+               f"{'one fewer' if skip_last else 'as many'}, each after one {first} and before the next)" + \
+               (f"; out of place: {bad}" if bad else "")
+
+
+@predicate
+def pauses_at(b: Body, forward: float, left: float = 0.0, min_s: float = 1.0, max_s: float | None = None,
+              tol: float = 0.1) -> Verdict:
+    """The base stays (its centre moving under 0.01 m/s; turning on the spot counts as staying) within ``tol`` m of
+    the spot ``forward`` m ahead and ``left`` m to the left of its start (start frame) for ``min_s`` to ``max_s``
+    seconds in one go (the longest such stay)."""
+    fs, ls = _start_frame(b)
+    near = np.hypot(fs - forward, ls - left) <= tol + 1e-9
+    rate = b.traj.rate_hz
+    still = np.maximum(_a_rate(b.x, rate), _a_rate(b.y, rate)) <= 0.01
+    runs = intervals(near & still)
+    longest = max(((z - a + 1) / rate for a, z in runs), default=0.0)
+    ok = longest >= min_s - 1e-6 and (max_s is None or longest <= max_s + 1e-6)
+    return ok, f"longest stay at ({forward:+.2f}, {left:+.2f}) m within {tol} m: {longest:.1f} s (want >= {min_s}" \
+               + (f" and <= {max_s})" if max_s is not None else ")")
+
+
+@predicate
+def turn_reach(b: Body, side: str, min_deg: float = 0.0, max_deg: float | None = None) -> Verdict:
+    """The farthest the base turns to ``side`` (left, right, or either: the larger) from its start heading,
+    counting whole turns (a full turn is 360), lies between ``min_deg`` and ``max_deg``."""
+    yaw = np.degrees(_yaw(b))
+    left, right = max(0.0, float(yaw.max())), max(0.0, float(-yaw.min()))
+    if side not in ("left", "right", "either"):
+        raise ValueError(f"turn_reach: side must be left, right or either, not {side!r}")
+    reach = left if side == "left" else right if side == "right" else max(left, right)
+    ok = reach >= min_deg - 1e-6 and (max_deg is None or reach <= max_deg + 1e-6)
+    return ok, f"turned at most {left:.0f} deg left and {right:.0f} deg right (want {side} {min_deg}-" \
+               f"{max_deg if max_deg is not None else 'any'} deg)"
+
+
+@predicate
+def looks_during(b: Body, side: str, during: str, min_deg: float = 15.0, min_fraction: float = 0.9) -> Verdict:
+    """While the robot is ``during`` (turn: the base turns; move: it drives; nod: a nod is under way) the gaze is
+    turned to ``side`` (left, right, up, down) from where it started by at least ``min_deg`` for ``min_fraction``
+    of that time ("keep your head turned left while you drive")."""
+    if during == "head":
+        raise ValueError("looks_during: during must be turn, move or nod")
+    mask = _a_during_mask(b, during)
+    if not mask.any():
+        return False, f"the robot never does {during!r}"
+    held = _reach(b, side) >= math.radians(min_deg)
+    f = float(held[mask].mean())
+    return f >= min_fraction, f"gaze >= {min_deg} deg {side} during {f:.0%} of the {mask.sum() / b.traj.rate_hz:.1f}" \
+                              f" s of {during} (want >= {min_fraction:.0%})"
+
+
+@predicate
+def forward_reach(b: Body, min_m: float | None = None, max_m: float | None = None) -> Verdict:
+    """The farthest the base's centre ever gets along its start heading (ahead of the start, in m) lies between
+    ``min_m`` and ``max_m`` ("go up to the line a metre ahead, but never cross it")."""
+    far = float(_forward(b).max())
+    ok = (min_m is None or far >= min_m - 1e-6) and (max_m is None or far <= max_m + 1e-6)
+    return ok, f"at most {far:+.2f} m ahead of the start (want {min_m if min_m is not None else 'any'}-" \
+               f"{max_m if max_m is not None else 'any'} m)"
+
+
+@predicate
+def signals_after_done(b: Body, marker: str, kinds: list[str] | None = None, min: int = 1,
+                       slack_s: float = 0.1) -> Verdict:
+    """At least ``min`` signals of ``kinds`` (say, sound, light, nod, shake, leg_wave; default all but shake) start
+    once the last occurrence of ``marker`` (e.g. move: the base has stopped for good) is over, give or take
+    ``slack_s``; the marker must happen."""
+    t1 = marker_end(b, marker)
+    if t1 is None:
+        return False, f"{marker} never happened"
+    kinds = list(kinds or DEFAULT_SIGNALS)
+    found = [(k, t) for k, t in _signal_times(b, kinds) if t >= t1 - slack_s]
+    seen = ", ".join(f"{k}@{t:.1f}" for k, t in found[:8]) or "none"
+    return len(found) >= min, f"{len(found)} signal(s) of {kinds} after the last {marker} (over at {t1:.1f} s; " \
+                              f"want >= {min}): {seen}"
+
+
+def _n_when_mask(b: Body, when: str) -> np.ndarray:
+    """As ``_a_when_mask``, plus ``telling``: from the person's first word to the end of their last, pauses
+    between their lines included."""
+    if when != "telling":
+        return _a_when_mask(b, when)
+    spoke = np.flatnonzero(b.flag(_pid(b), "speaking"))
+    mask = np.zeros_like(b.t, dtype=bool)
+    if spoke.size:
+        mask[spoke[0]:spoke[-1] + 1] = True
+    return mask
+
+
+@predicate
+def light_on_while(b: Body, when: str, min_fraction: float = 0.3, color: str | None = None) -> Verdict:
+    """The light is on (showing ``color``, if given) for at least ``min_fraction`` of the moments matching ``when``
+    (always, near, walking, standing, waving, speaking, or telling: from the person's first word to their last,
+    pauses included); a blink or pulse is on for part of its time."""
+    if when not in _N_WHEN:
+        raise ValueError(f"light_on_while: when must be one of {', '.join(_N_WHEN)}, not {when!r}")
+    if color:
+        _known(color)
+    mask = _n_when_mask(b, when)
+    if not mask.any():
+        return False, f"no moment matches when={when!r}"
+    col = colour_names(b)
+    on = (col == color) if color else (col != "off")
+    f = float(on[mask].mean())
+    return f >= min_fraction, f"{color or 'light'} on for {f:.0%} of the {mask.sum() / b.traj.rate_hz:.1f} s " \
+                              f"({when}; want >= {min_fraction:.0%})"
+
+
+@predicate
+def light_runs(b: Body, count: int | None = None, min: int | None = None, max: int | None = None) -> Verdict:
+    """Separate showings of the light: runs of one named colour, each ended by going dark or by a change of colour
+    ("a few colourful flashes": pink, yellow and cyan back to back are three; a steady glow is one)."""
+    labels = colour_names(b)
+    runs, prev = [], None
+    for c in labels:
+        if c != prev and c not in ("off", "other"):
+            runs.append(c)
+        prev = c
+    ok, want = _count_ok(len(runs), count, min, max)
+    return ok, f"{len(runs)} showing(s) of the light {runs[:10]} (want {want})"

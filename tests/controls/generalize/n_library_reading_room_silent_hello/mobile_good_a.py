@@ -1,0 +1,19 @@
+def wait_until_stopped(timeout: float = 15.0):
+    """Return the person once they have come up and stopped within 2.5 m, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= 2.5 and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def n_library_reading_room_silent_hello():
+    """Looks at the student and nods hello, silently."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    look_at_person(person=p)
+    tilt_head(angle=0.3)
+    look_at_person(person=p)
+    wait(seconds=1.5)

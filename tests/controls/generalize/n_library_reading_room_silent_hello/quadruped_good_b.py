@@ -1,0 +1,21 @@
+def wait_until_stopped(timeout: float = 15.0):
+    """Return the person once they have come up and stopped within 2.5 m, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= 2.5 and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def n_library_reading_room_silent_hello():
+    """Faces them, a cyan glow and a body bow, all silent."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    face_person(person=p)
+    set_leds(color="cyan", brightness=0.5)
+    set_body_pose(pitch=0.25)
+    stand()
+    wait(seconds=1.0)
+    leds_off()

@@ -1,0 +1,18 @@
+def wait_until_stopped(timeout: float = 15.0):
+    """Return the person once they have come up and stopped within 2.5 m, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= 2.5 and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def n_reception_welcome_blue_light_only():
+    """A green welcome glow (wrong: the light may only show blue)."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    look_at_person(person=p)
+    set_light(color="green")
+    say(text="Welcome! How can I help you today?")

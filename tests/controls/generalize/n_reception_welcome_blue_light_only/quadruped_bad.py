@@ -1,0 +1,18 @@
+def wait_until_stopped(timeout: float = 15.0):
+    """Return the person once they have come up and stopped within 2.5 m, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= 2.5 and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def n_reception_welcome_blue_light_only():
+    """Walks out from the desk to greet them in blue (wrong: never leave the desk)."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    set_leds(color="blue")
+    navigate_to_person(person=p, distance=0.8)
+    wave_front_leg(leg="right", times=2)

@@ -1,0 +1,16 @@
+def wait_until_walking(timeout: float = 15.0):
+    """Return the person once they start walking, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def n_station_friend_leaves_keep_waving():
+    """Says goodbye once and that is all (wrong: keep waving)."""
+    p = wait_until_walking()
+    if p is None:
+        return
+    say(text="Goodbye!")
