@@ -1313,3 +1313,19 @@ def test_a_condition_on_the_scene_branches_the_program(robot):
     assert [(m.name, g.when) for _, m, g in waved] == [("bow", "waves"), ("hold_still", "!waves")]
     assert "someone_waves = sees_wave(" in composer.compose("If anybody waves to you, bow.", allowed, "b")[0]
     assert all(g.when == "" for _, _, g in composer.plan("If you can, nod twice.", allowed))
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_equal_steps_mirrors_things_of_the_situation_and_after_each_as_its_own_part(robot):
+    composer, allowed = _composer(robot)
+    split = composer.plan("Drive forward 90 cm in three equal steps, with a beep after each step.", allowed)
+    assert [m.name for _, m, _ in split] == ["drive_forward", "beep"] * 3
+    assert all(g.distances_m == [0.3] for _, m, g in split if m.name == "drive_forward")
+    mirrored = composer.plan("Turn 45 degrees to the left, then do the same again the other way.", allowed)
+    assert [(m.name, g.directions) for _, m, g in mirrored] == [("turn", ["left"]), ("turn", ["right"])]
+    window = composer.plan("The window is to your left. Back up 20 cm and finish facing the window.", allowed)
+    assert (window[-1][1].name, window[-1][2].directions, window[-1][2].angles_deg) == ("turn", ["left"], [90.0])
+    after = composer.plan("Shake your head twice and, after each shake, play a chime.", allowed)
+    assert [m.name for _, m, _ in after] == ["shake_head", "chime"] * 2
+    manner = composer.plan("Drive back 40 cm, still facing the same way.", allowed)
+    assert [m.name for _, m, _ in manner] == ["drive_backward"]

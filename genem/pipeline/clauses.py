@@ -156,6 +156,23 @@ BETWEEN_EACH = re.compile(r"\b(?:in\s+)?between\s+(?:each|every|all|the|your|tho
 EACH_TIME = re.compile(r"\b(?:each|every)\s+time\s+(?:you|it)\s+(?:stop|finish|arrive|get\s+there|end|halt|"
                        r"(?:come\s+to\s+a\s+)?(?:stop|halt)|are\s+done|do\s+(?:it|one|that)|complete\s+(?:one|it))(?:s)?"
                        r"(?:\s+(?:one|it|moving|turning))?\b|\b(?:after|following)\s+each\s+(?:one|of\s+them)\b", re.IGNORECASE)
+# "a chime after each step", "one after each": words that stand for whatever the step before is
+EACH_GENERIC = frozenset({"step", "one", "move", "movement", "repeat", "go", "stage", "part", "time", "bit"})
+# "turn 120 degrees in two equal steps": the amount, split into that many repeats
+IN_STEPS = re.compile(r",?\s*\bin\s+(?P<n>two|three|four|five|six|\d+)\s+(?:(?:equal|even|same-sized|separate|smaller)\s+)?"
+                      r"(?:steps|stages|parts|goes|moves|bits|increments|chunks)\b", re.IGNORECASE)
+# ", with a chime after each step": a step of its own, after each repeat of the one it follows
+COMPANION_TAIL = re.compile(r",\s*(?:and\s+)?(?:with\s+)?(?P<tail>(?:a|an|one)\s+(?:\w+\s+)?\w+\s+(?:after|between|in\s+between|with|on)"
+                            r"\s+(?:each|every)\s+\w+)\s*$", re.IGNORECASE)
+# "then do exactly the same in the opposite direction", "and the same again the other way": the step before, mirrored
+MIRRORED = re.compile(r"^(?:and\s+|then\s+)*(?:(?:do|repeat|make)\s+)?(?:it|that|this|(?:exactly\s+)?the\s+same(?:\s+(?:thing|again))?)?\s*"
+                      r"(?:again\s+)?(?:but\s+)?(?:in\s+)?(?:the\s+)?(?:opposite|other|reverse)\s+(?:direction|way)(?:\s+(?:round|around))?$|"
+                      r"^(?:and\s+|then\s+)*(?:do|repeat)\s+(?:it|that|the\s+same)\s+in\s+reverse$", re.IGNORECASE)
+OPPOSITE = {"left": "right", "right": "left", "forward": "backward", "backward": "forward", "up": "down", "down": "up"}
+# "the door is on your right": where a thing of the situation is, for "end up facing the door"
+THING_SIDE = r"\b{thing}s?\s+(?:is|are|'s)\s+(?:(?:just|right|over)\s+)?(?:on|to)\s+(?:your|the)\s+(?P<side>left|right)\b"
+FACE_THING = re.compile(r"^(?:and\s+|then\s+)*(?:end\s+(?:up\s+)?|finish\s+(?:up\s+)?)?(?:fac(?:e|ing)|turn(?:ing)?\s+(?:to\s+face|to(?:wards)?|toward))"
+                        r"\s+(?:the|your)\s+(?P<thing>[a-z]+)$", re.IGNORECASE)
 # "do three quarter turns, one after another": the repeats follow each other, no step of their own
 IN_A_ROW = re.compile(r",?\s*\b(?:one\s+after\s+(?:the\s+)?(?:another|other)|in\s+a\s+row|back\s+to\s+back|in\s+succession|"
                       r"consecutively)\b,?", re.IGNORECASE)

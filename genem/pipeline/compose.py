@@ -19,7 +19,8 @@ from genem.pipeline.clauses import (AGAIN, ARRIVING, CONCURRENT, CONSTRAINT, ELL
                                     LEAVING, LEAVING_NOW, MEANS, MODIFIER, NEGATED, ORDINAL, PASSING, PAUSE, PHRASAL,
                                     REPEAT_ALL, RESPOND, SAME_TIME, SET_OFF, STAY_POSED, STOP_AT, TALKING, TURN_BACK,
                                     STILLNESS, UNTIL_NEAR, WAVES_AT_YOU, WHEN_ARRIVED, WHEN_PASSED, WHEN_THEY, WITH_EACH,
-                                    BETWEEN_EACH, EACH_TIME, IN_A_ROW,
+                                    BETWEEN_EACH, COMPANION_TAIL, EACH_GENERIC, EACH_TIME, FACE_THING, IN_A_ROW,
+                                    IN_STEPS, MIRRORED, OPPOSITE, THING_SIDE,
                                     AFTER_BRANCH, OTHERWISE, branch_labels, clauses, _from_gerund, imperative, scene_condition,
                                     unquoted)
 from genem.pipeline.grounding import (REPORTED, Grounding, bind, corrected, ground, turns_in_place,
@@ -240,7 +241,7 @@ class Composer:
         whole = ground(instruction, self.robot)
         said = whole.speech
         alongside = False
-        split = clauses(instruction)
+        split = [(part, acting) for clause, acting in clauses(instruction) for part in _companion_split(clause)]
         parts = [(part, acting) for clause, acting in split
                  for part in (self._and_verb.split(clause) if self._and_verb else [clause])]
         # "if nobody is in front of you, roll forward; if somebody is, beep": the branch each part's steps run in
@@ -356,9 +357,11 @@ class Composer:
                 steps.append((clause, self._motif("hold_still"), ground(clause, self.robot)))
                 continue
             each, between = WITH_EACH.search(low), BETWEEN_EACH.search(low)
-            each = each if each and steps and each.group("what") in steps[-1][1].name else EACH_TIME.search(low)
+            each = each if each and steps and (each.group("what") in steps[-1][1].name
+                                                 or each.group("what") in EACH_GENERIC) else EACH_TIME.search(low)
             if between and not (steps and (between.groupdict().get("what") is None
-                                           or between.group("what") in steps[-1][1].name)):
+                                           or between.group("what") in steps[-1][1].name
+                                           or between.group("what") in EACH_GENERIC)):
                 between = None
             if (each or between) and steps:
                 # "nod four times, and flash green once with every nod": one flash with each nod; "with a beep in
@@ -367,7 +370,12 @@ class Composer:
                 what = (each or between).groupdict().get("what") or ""
                 n = (prev_g.count_for(what) if what else None) or (prev_g.counts[0][1] if prev_g.counts else 2)
                 bare = (WITH_EACH if each and each.re is WITH_EACH else EACH_TIME if each else BETWEEN_EACH).sub("", clause)
-                bare = re.sub(r"^\s*(?:do|and|then)\b[\s,]*|[\s,]+$", "", bare, flags=re.IGNORECASE) or bare
+                bare = re.sub(r"^\s*(?:do|and|then)\b[\s,]*|[\s,]+$", "", bare, flags=re.IGNORECASE)
+                if not re.search(r"[a-z]", bare, re.IGNORECASE) and k + 1 < len(parts) and parts[k + 1][1]:
+                    # "and after each nod, blink your light white once": what goes after each is the next part
+                    skip.add(k + 1)
+                    clause = bare = parts[k + 1][0]
+                bare = bare or clause
                 this_g = ground(bare, self.robot)
                 this = self.pick(bare, pickable, this_g)
                 one = [("", 1)]
@@ -376,7 +384,9 @@ class Composer:
                     steps.append((prev_clause, prev, prev_g.model_copy(update={"counts": one})))
                     if not each and r == min(n, 10) - 1:
                         break  # between the repeats: none after the last
-                    if this_g.colours and light is not None and dark:  # the light on during each one, then off
+                    alongside_each = each is not None and each.re is WITH_EACH and not re.match(
+                        r"(?:after|following)\b", each.group(0), re.IGNORECASE)  # "with every nod"; not "after each"
+                    if this_g.colours and light is not None and dark and alongside_each:  # the light on during each one
                         self._alongside(steps, clause, this_g.model_copy(update={"counts": [], "light_pattern": "solid"}),
                                         allowed)
                         steps.append((clause, self._motif(dark), Grounding()))
@@ -396,6 +406,22 @@ class Composer:
                 extra = _times(again.group("n")) if again.group("n") else 1
                 steps[:] = steps * min(1 + (extra or 1), 10)
                 continue
+            if MIRRORED.match(low) and steps:  # "then do exactly the same in the opposite direction"
+                c, m, gs = steps[-1]
+                sides = [d for d in gs.directions if d in OPPOSITE] or (
+                    [_side_default(m)] if any(_sided(p) for p in m.params) else [])
+                if sides:
+                    steps.append((clause, m, gs.model_copy(update={
+                        "directions": [OPPOSITE.get(d, d) for d in gs.directions] or [OPPOSITE[sides[0]]]})))
+                    continue
+            facing_thing = FACE_THING.match(low)
+            if facing_thing and "turn" in pickable:  # "the door is on your right ... end up facing the door"
+                situation = " ".join(c for c, a in parts if not a)
+                where = re.search(THING_SIDE.format(thing=re.escape(facing_thing.group("thing"))), situation, re.IGNORECASE)
+                if where:
+                    steps.append((clause, self._motif("turn"), Grounding(directions=[where.group("side").lower()],
+                                                                         angles_deg=[90.0])))
+                    continue
             turned = [st for st in steps if {"angle", "side"} <= _param_kinds(st[1]) and self._uses_group(st[1], "base")]
             front = FACE_FRONT.match(low)
             if front and not turned:  # "look over your shoulder, then face the front again": the gaze comes back
@@ -453,7 +479,7 @@ class Composer:
                     steps.append((clause, light, g))
                 continue
             # "turning left at each corner", "facing the same way": a participle tells how the step before is done
-            manner = bool(steps) and bool(re.match(r"^[a-z]{3,}ing\b", low)) and not low.startswith("bring")
+            manner = bool(steps) and bool(re.match(r"^(?:still\s+|all\s+the\s+while\s+)?[a-z]{3,}ing\b", low)) and not low.startswith("bring")
             # "politely", "slowly and quietly": an adverb alone says how the step before is done
             manner = manner or (bool(steps) and bool(re.fullmatch(r"(?:[a-z]{3,}ly\b\s*(?:and\s+)?)+", low))
                                 and low.split()[0] not in ("only", "early", "family", "reply", "apply", "fly"))
@@ -598,6 +624,12 @@ class Composer:
                         "colours": [g.colours[j % len(g.colours)]], "counts": [(g.counts[0][0] if g.counts else "", 1)]}))
                         for j in range(n)]
                     continue
+                split_in = IN_STEPS.search(low)
+                if split_in and (g.angles_deg or g.distances_m):  # "turn 120 degrees in two equal steps"
+                    n = min(_times(split_in.group("n")) or 1, 10)
+                    g = g.model_copy(update={"angles_deg": [round(a / n, 3) for a in g.angles_deg],
+                                             "distances_m": [round(d / n, 3) for d in g.distances_m],
+                                             "counts": [("", n)]})
                 steps.append((clause, motif, g))
                 if len(g.durations_s) == 1 and "hold_still" in allowed and motif.name != "hold_still" and not (
                         _param_kinds(motif) & {"duration", "distance"}) and not any(p.unit == "s" for p in motif.params):
@@ -950,6 +982,15 @@ def _without_reported(clause: str, instead: str = "") -> str:
     clause = without_manner(clause)
     reported = REPORTED.search(clause)
     return clause[:reported.start("words")] + instead if reported else clause
+
+
+def _companion_split(clause: str) -> list[str]:
+    """"turn 120 degrees in two steps, with a chime after each step": the turn, and the chime after each."""
+    tail = COMPANION_TAIL.search(clause)
+    if tail and tail.start() > 0:
+        return [clause[:tail.start()], tail.group("tail")]
+    ending = re.search(r"\s+and\s+(?=(?:end|finish)\s+(?:up\s+)?facing\b)", clause, re.IGNORECASE)  # "... and finish facing it"
+    return [clause[:ending.start()], clause[ending.end():]] if ending else [clause]
 
 
 def summary(m: Skill) -> str:
