@@ -1329,3 +1329,17 @@ def test_equal_steps_mirrors_things_of_the_situation_and_after_each_as_its_own_p
     assert [m.name for _, m, _ in after] == ["shake_head", "chime"] * 2
     manner = composer.plan("Drive back 40 cm, still facing the same way.", allowed)
     assert [m.name for _, m, _ in manner] == ["drive_backward"]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_wait_said_after_its_step_adjectives_before_a_comma_and_answering_with_a_means(robot):
+    composer, allowed = _composer(robot)
+    names = [m.name for _, m, _ in composer.plan("Your guest is on his way out. Two quick bows as he goes.", allowed)]
+    assert names == ["wait_until_leaving", "bow"], names
+    slow = composer.plan("Give one long, gentle nod, then chime.", allowed)
+    assert [m.name for _, m, _ in slow] == ["nod", "chime"]
+    assert [c for c, _ in clauses("Give one long, gentle nod, then chime.")][0] == "Give one long, gentle nod"
+    answered = composer.plan("Someone waves at you. Return the wave as soon as you notice it with one nod.", allowed)
+    assert [(m.name, g.counts) for _, m, g in answered] == [("nod", [("nod", 1)])]
+    back = composer.plan("A friend walks up to you. Turn your back on them for three seconds.", allowed)
+    assert back[-1][1].name == "turn_away_from_person" and back[-1][2].durations_s == [3.0]

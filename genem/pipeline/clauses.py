@@ -54,7 +54,9 @@ SET_OFF = re.compile(r"(?:and\s+)?(?:(?:you\s+)?(?:set\s+off|start\s+(?:off|out|
                      r"move\s+off|head\s+off)|you\s+(?:go|leave|start))", re.IGNORECASE)
 # "let them know with a quick nod that you've seen them", "show them by waving": the gesture says it, no words
 MEANS = re.compile(r"(?:and\s+)?(?:let\s+(?:them|him|her|everyone|the\s+\w+)\s+know|tell\s+(?:them|him|her|everyone|the\s+\w+)|"
-                   r"show\s+(?:them|him|her|everyone|the\s+\w+)|signal(?:\s+to\s+(?:them|him|her))?|answer|reply|respond)"
+                   r"show\s+(?:them|him|her|everyone|the\s+\w+)|signal(?:\s+to\s+(?:them|him|her))?|answer|reply|respond|"
+                   # "answer the wave the moment you see it with a single nod"
+                   r"(?:answer|return|acknowledge|respond\s+to|reply\s+to)\s+(?:the|their|his|her|that|this)\s+\w+[^,;]*?)"
                    r"\s+(?:with|by|using)\s+(?P<means>(?:(?:a|an|one|two|your|some)\s+)?(?:\w+\s+){0,2}?\w+)"
                    r"(?:\s+(?:that|to\s+say|so)\b.*)?$", re.IGNORECASE)
 # "greet them with two nods and a green glow", "let them know, with a red light and the sad sound, that you can't
@@ -257,6 +259,13 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\b(?:go|come|walk|drive|head|move|roll)\s+(?:over\s+|up\s+)?(?:to|behind|towards)\s+(?:them|him|her|the\s+(?:\w+\s+)?"
             r"(?:person|man|woman|child|visitor|guest|people))\b", "approach the person")]
 
+# "one slow," "a quick,": a determiner and a manner word whose noun comes after the comma
+_OPEN_ADJECTIVE = re.compile(r"\b(?:a|an|one|two|three|four|five|single|some|few)\s+(?:slow|quick|short|long|gentle|soft|small|big|"
+                             r"deep|low|little|tiny|warm|firm|friendly|brief|happy|sad|calm|proper|polite|cheerful|bright|"
+                             r"dim|faint|steady|reassuring|respectful|clear|loud|quiet|slight|careful|graceful|tender|"
+                             r"sharp|lively|light|heavy|broad|wide|sweet|kind|encouraging|sympathetic)$", re.IGNORECASE)
+
+
 def clauses(instruction: str) -> list[tuple[str, bool]]:
     """The instruction's clauses, in order, quoted words kept whole, each with whether its sentence asks for
     an action (a sentence that opens by describing the situation does not)."""
@@ -316,6 +325,9 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
         parts = [p.strip(" ,.") for p in SPLIT.split(sentence) if p and p.strip(" ,.")]
         if not parts:
             continue
+        for i in range(len(parts) - 2, -1, -1):  # "give one slow, reassuring nod": a list of adjectives, one step
+            if _OPEN_ADJECTIVE.search(parts[i]) and re.match(r"[a-z]", parts[i + 1]):
+                parts[i:i + 2] = [f"{parts[i]}, {parts[i + 1]}"]
         for i in range(len(parts) - 1, 0, -1):  # "Ask them, in a friendly way, whether they need directions"
             asking = [j for j in range(i) if re.match(r"(?:\w+ly\s+)?(?:ask|tell|find\s+out|check)\b", parts[j],
                                                        re.IGNORECASE)]

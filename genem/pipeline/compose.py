@@ -23,7 +23,7 @@ from genem.pipeline.clauses import (AGAIN, ARRIVING, CONCURRENT, CONSTRAINT, ELL
                                     IN_STEPS, MIRRORED, OPPOSITE, THING_SIDE,
                                     AFTER_BRANCH, OTHERWISE, branch_labels, clauses, _from_gerund, imperative, scene_condition,
                                     unquoted)
-from genem.pipeline.grounding import (REPORTED, Grounding, bind, corrected, ground, turns_in_place,
+from genem.pipeline.grounding import (REPORTED, TRAVEL, Grounding, bind, corrected, ground, turns_in_place,
                                       without_manner)
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import COLORS, SOUNDS
@@ -249,6 +249,7 @@ class Composer:
         labels = [b if probes.get(b.lstrip("!")) in allowed else "" for (clause, _), b in zip(split, branch_labels(split))
                   for _ in (self._and_verb.split(clause) if self._and_verb else [clause])]
         marked, branch, branch_start = 0, "", 0  # the steps from ``marked`` on were made by a part in ``branch``
+        made_from = 0
         # an instruction that names nobody ("go another 50 cm") is not done to a person: no motif for one
         pickable = allowed if PERSON.search(unquoted(instruction)) else {a for a in allowed if not self._for_someone(a)}
         skip: set[int] = set()  # later parts a step has already read
@@ -260,6 +261,8 @@ class Composer:
                 steps[marked:] = [(c, m, gs.model_copy(update={"when": branch})) for c, m, gs in steps[marked:]]
             if labels[k] != branch:
                 branch_start = len(steps)  # the first step of this branch is made from here
+            if len(steps) > marked:
+                made_from = marked  # where the last part that made steps began
             marked, branch = len(steps), labels[k]
             if k in skip:
                 continue
@@ -292,6 +295,11 @@ class Composer:
                     continue
             if OTHERWISE_AS_IS.match(clause.strip()) and only_if_near:
                 continue  # "otherwise stay asleep": nothing to do
+            if waiter == "wait_until_leaving" and "wait_until_leaving" in allowed and made_from < len(steps) and \
+                    re.match(r"(?:just\s+)?as\s+", clause.strip(), re.IGNORECASE):
+                # "three slow nods as she goes": the steps before it are done once they set off
+                steps.insert(made_from, (clause, self._motif(waiter), Grounding()))
+                continue
             if waiter and waiter in allowed and (acting or k + 1 < len(parts)):
                 # "only when they ask whether you got it, nod": wait for their question, then the step ("stay still
                 # until they've finished": waiting without moving)
@@ -908,7 +916,9 @@ class Composer:
                 "wait_for_wave" in allowed and steps[0][1].name not in (
                 "wait_for_wave", "await_person"):
             # they wave at the robot: it answers the wave once it is made, watching them until then
-            first = ["    turn_to_person()"] if someone and "turn_to_person" in allowed else []
+            # (facing them turns the base: not when told to stay put, the wait looks at them already)
+            first = ["    turn_to_person()"] if someone and "turn_to_person" in allowed and \
+                TRAVEL not in ground(instruction, self.robot).prohibited else []
             body[:0] = ["    # 0. watch the person until they wave, then face them", "    wait_for_wave()", *first]
             lines.insert(0, "0. Wait for the person's wave and face them (`wait_for_wave`).")
         elif someone and PASSING_BY.search(unquoted(situation)) and self._travels(steps[0][1]):
