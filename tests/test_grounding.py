@@ -1343,3 +1343,32 @@ def test_a_wait_said_after_its_step_adjectives_before_a_comma_and_answering_with
     assert [(m.name, g.counts) for _, m, g in answered] == [("nod", [("nod", 1)])]
     back = composer.plan("A friend walks up to you. Turn your back on them for three seconds.", allowed)
     assert back[-1][1].name == "turn_away_from_person" and back[-1][2].durations_s == [3.0]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_quoted_lists_with_a_step_after_each_word_and_a_wait_after_a_prohibition(robot):
+    composer, allowed = _composer(robot)
+    if robot == "mobile":  # (a robot without a voice has no words to read out)
+        plan = composer.plan('Read out "north", "south", "east", with a chime after each word.', allowed)
+        names = [m.name for _, m, _ in plan]
+        assert names[1::2] == ["chime"] * 3 and len(names) == 6, names
+        assert [g.speech for _, m, g in plan[::2]] == [["north"], ["south"], ["east"]]
+    waited = [m.name for _, m, _ in composer.plan('A man is dictating. Don\'t talk over him; once he has finished, confirm '
+                                                  'with the word "Done".', allowed)]
+    assert waited[0] == "let_them_finish" and len(waited) == 2, waited
+    head = composer.pick("move your head", allowed)
+    assert composer._moves_gaze(head) and not composer._uses_group(head, "base"), head.name
+
+
+def test_a_side_for_a_signed_head_angle_and_the_head_comes_back_to_the_front():
+    composer, allowed = _composer("mobile")
+    text = "Keep your head turned to the right as you roll back half a metre, then face the front again."
+    plan = composer.plan(text, allowed)
+    assert [m.name for _, m, _ in plan][1:] == ["drive_backward", "look_forward"]
+    assert not composer._uses_group(plan[0][1], "base") and plan[0][2].directions == ["right"]
+    from genem.pipeline.grounding import Grounding
+
+    pan = [("head to the right", composer._motif("pan_head"), Grounding(directions=["right"]))]
+    assert composer.compose("head to the right", allowed, "b", pan)[1]["pan_head_angle"] < -0.5
+    tilt = [("head down", composer._motif("tilt_head"), Grounding(directions=["down"]))]
+    assert composer.compose("head down", allowed, "b", tilt)[1]["tilt_head_angle"] > 0.2  # (+ is down)

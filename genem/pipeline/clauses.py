@@ -159,7 +159,8 @@ EACH_TIME = re.compile(r"\b(?:each|every)\s+time\s+(?:you|it)\s+(?:stop|finish|a
                        r"(?:come\s+to\s+a\s+)?(?:stop|halt)|are\s+done|do\s+(?:it|one|that)|complete\s+(?:one|it))(?:s)?"
                        r"(?:\s+(?:one|it|moving|turning))?\b|\b(?:after|following)\s+each\s+(?:one|of\s+them)\b", re.IGNORECASE)
 # "a chime after each step", "one after each": words that stand for whatever the step before is
-EACH_GENERIC = frozenset({"step", "one", "move", "movement", "repeat", "go", "stage", "part", "time", "bit"})
+EACH_GENERIC = frozenset({"step", "one", "move", "movement", "repeat", "go", "stage", "part", "time", "bit", "number", "word",
+                          "name", "colour", "color", "line", "phrase", "count"})
 # "turn 120 degrees in two equal steps": the amount, split into that many repeats
 IN_STEPS = re.compile(r",?\s*\bin\s+(?P<n>two|three|four|five|six|\d+)\s+(?:(?:equal|even|same-sized|separate|smaller)\s+)?"
                       r"(?:steps|stages|parts|goes|moves|bits|increments|chunks)\b", re.IGNORECASE)

@@ -208,6 +208,12 @@ class Composer:
                 allowed = {a for a in allowed if vertical[0] in a.split("_")} or allowed
             if len({"left", "right"} & set(g.directions)) == 1 and not re.search(r"\b(?:a)?round\b", clause.lower()):
                 allowed = {a for a in allowed if "around" not in a.split("_")} or allowed  # one side, not both
+        if re.search(r"\b(?:your|the|its)\s+head\b", clause.lower()) and not re.search(
+                r"\b(?:base|wheels|whole\s+body|whole\s+self|drive|walk|roll|legs)\b", clause.lower()):
+            # "move your head": the head moves (the body, on a robot that looks with it), the base stays
+            heads = {m.name for m in self.motifs if self._moves_gaze(m) and not self._uses_group(m, "base")}
+            moving = {m.name for m in self.motifs if m.group == "motif"} if re.search(r"\bmove\b", clause.lower()) else heads
+            allowed = (allowed & heads & moving) or (allowed & heads) or allowed  # ("move": a motif that moves it)
         if re.match(r"(?:\w+ly\s+)?(?:dim|brighten|switch|turn|make|set|change|put)\s+(?:on\s+|off\s+|up\s+|down\s+)?"
                     r"(?:your|the|its|my)?\s*(?:lights?|leds?|lamp|light\s+strip)\b", clause.strip().lower()):
             # "dim your light": the light is what the step changes
@@ -305,6 +311,7 @@ class Composer:
                 # until they've finished": waiting without moving)
                 still = k > 0 and bool(STILLNESS.search(parts[k - 1][0]))
                 steps.append((clause, self._motif(waiter), Grounding(still=still)))
+                negated_before = False  # "don't interrupt her; once she has finished, confirm ...": a new order
                 continue
             if not acting:
                 continue
@@ -374,6 +381,21 @@ class Composer:
             if (each or between) and steps:
                 # "nod four times, and flash green once with every nod": one flash with each nod; "with a beep in
                 # between each turn": a beep between the turns, not after the last
+                run = len(steps) - 1  # '"three", "two", "one", with a beep after each number': a run of the same step
+                while run > 0 and steps[run - 1][1].name == steps[-1][1].name and not steps[-1][2].counts:
+                    run -= 1
+                if len(steps) - run > 1:
+                    bare = (WITH_EACH if each and each.re is WITH_EACH else EACH_TIME if each else BETWEEN_EACH).sub("", clause)
+                    this_g = ground(bare, self.robot)
+                    this = self.pick(bare, pickable, this_g)
+                    if this is not None:
+                        ran = steps[run:]
+                        del steps[run:]
+                        for r, st in enumerate(ran):
+                            steps.append(st)
+                            if each or r < len(ran) - 1:
+                                steps.append((clause, this, this_g.model_copy(update={"counts": [("", 1)]})))
+                        continue
                 prev_clause, prev, prev_g = steps.pop()
                 what = (each or between).groupdict().get("what") or ""
                 n = (prev_g.count_for(what) if what else None) or (prev_g.counts[0][1] if prev_g.counts else 2)
@@ -434,7 +456,9 @@ class Composer:
             front = FACE_FRONT.match(low)
             if front and not turned:  # "look over your shoulder, then face the front again": the gaze comes back
                 # (and "go back to facing forward" after facing someone: the base turns back to where it faced)
-                facing = re.search(r"\b(?:fac(?:e|ing)|turn)\b", low) and "face_start_heading" in allowed
+                oriented = [m for _, m, gs in steps if self._moves_gaze(m) and {"left", "right"} & set(gs.directions)]
+                head_only = bool(oriented) and not self._uses_group(oriented[-1], "base")  # "head left ... face the front"
+                facing = re.search(r"\b(?:fac(?:e|ing)|turn)\b", low) and "face_start_heading" in allowed and not head_only
                 ahead = next((n for n in (("face_start_heading",) if facing else ()) + ("look_ahead", "look_forward")
                               if n in allowed), None)
                 if ahead:
@@ -646,6 +670,11 @@ class Composer:
                                   Grounding(durations_s=g.durations_s)))
         if branch:
             steps[marked:] = [(c, m, gs.model_copy(update={"when": branch})) for c, m, gs in steps[marked:]]
+        # "count down out loud: 'three', 'two', 'one'": a telling without words of its own, the quoted words after it
+        # are what it says
+        steps = [st for j, st in enumerate(steps) if not (
+            j + 1 < len(steps) and not st[2].speech and _speaks(st[1]) and _speaks(steps[j + 1][1])
+            and steps[j + 1][2].speech and re.search(r"[\"\u201c']", steps[j + 1][0]))]
         if NO_CHASE.search(unquoted(instruction)) and "go_to_person" in allowed:
             steps = [(c, self._motif("go_to_person"), gs) if m.name in CHASING else (c, m, gs) for c, m, gs in steps]
         if first_guarded is not None and first_guarded < len(steps):
@@ -846,6 +875,7 @@ class Composer:
             fixed.update(_speed_from_time(motif, g, keys, fixed, step_defaults))  # a stated time before "slow"
             fixed.update(_paced(motif, g, keys, fixed, step_defaults))
             fixed.update(_amounts(motif, g, keys, fixed, step_defaults))
+            fixed.update(_toward(motif, g, keys, fixed, step_defaults))
             fixed.update(_distance_from_time(motif, g, keys, fixed, step_defaults))
             fixed.update(_count_from_duration(motif, g, keys, fixed, {**step_defaults, **fixed}))
             fixed = {k: v for k, v in fixed.items() if _in_range(params.get(k), v)}
@@ -992,6 +1022,10 @@ def _without_reported(clause: str, instead: str = "") -> str:
     clause = without_manner(clause)
     reported = REPORTED.search(clause)
     return clause[:reported.start("words")] + instead if reported else clause
+
+
+def _speaks(m: Skill) -> bool:
+    return any(p.name == "text" for p in m.params)
 
 
 def _companion_split(clause: str) -> list[str]:
@@ -1162,6 +1196,26 @@ def _amounts(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defa
 
 
 LITTLE, BRIEF, BRIEF_S = 0.4, 0.6, 0.5  # "a little": this part of the default amount; "briefly": of the default time
+TOWARD_SHARE = 0.35  # "turn your head to the left": this share of a signed angle's range that way (pan: 52 deg)
+
+
+def _toward(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defaults: dict) -> dict:
+    """"Keep your head turned to the left" with a robot skill that takes a signed angle ("+ is left"): the angle
+    that way, when the instruction says the side but not how far."""
+    sides = [d for d in g.directions if d in ("left", "right", "up", "down")]
+    if not sides or g.angles_deg or motif.group == "motif":
+        return {}
+    out = {}
+    for p in motif.params:
+        key = keys.get(p.name)
+        if key is None or key in fixed or p.type != "float" or p.unit != "rad" or p.min is None or p.max is None \
+                or not p.min < 0 < p.max:
+            continue
+        plus = re.search(r"\+\s+is\s+(left|right|up|down)\b", motif.doc + " " + (p.doc or ""))
+        if plus is None or {sides[0], plus.group(1)} not in ({"left", "right"}, {"up", "down"}, {sides[0]}):
+            continue
+        out[key] = round(TOWARD_SHARE * (p.max if sides[0] == plus.group(1) else p.min), 3)
+    return out
 
 
 @cache

@@ -68,7 +68,8 @@ GROUP_OF = {"speak": ["speech"], "speaking": ["speech"], "talk": ["speech"], "ta
 NEGATIONS = {"not", "no", "never", "without", "cannot", "can't", "don't", "dont", "won't", "nor", "instead", "avoid",
              "avoiding", "refrain", "refraining", "except"}
 SPEECH_VERBS = (r"(?:say|repeat|tell\s+(?:them|him|her|me|everyone|the\s+\w+)|announce|reply|answer|ask|shout|whisper|speak|"
-                r"call(?:\s+out)?|yell|cry\s+out|exclaim|greet\s+(?:them|him|her)\s+with)")
+                r"call(?:\s+out)?|yell|cry\s+out|exclaim|greet\s+(?:them|him|her)\s+with|count(?:\s+down|\s+up)?|out\s+loud|"
+                r"aloud|read(?:\s+out)?|(?:the\s+)?(?:single\s+|one\s+)?words?)")
 PARTICIPLE = re.compile(r"\b(?:saying|says|said|asks|asked|tells|told)\b")
 # body-part nouns: after a negation or in "keep your head still", they say which part is meant
 PARTS = {"head", "body", "base", "wheels", "legs", "feet", "light", "lights", "led", "leds", "lamp"}
