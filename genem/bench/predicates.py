@@ -1385,3 +1385,253 @@ def light_runs(b: Body, count: int | None = None, min: int | None = None, max: i
         prev = c
     ok, want = _count_ok(len(runs), count, min, max)
     return ok, f"{len(runs)} showing(s) of the light {runs[:10]} (want {want})"
+
+
+# --- part O ---------------------------------------------------------------------------------------------------------
+# Predicates added for cases_o: the exact order of discrete gestures and signals ("2 nods -> three beeps -> 1 blue
+# flash", "beep; nod; beep, repeat the whole thing twice"); a pause at a heading ("L turn 90, pause 1s, R turn 90");
+# the timing of each flash ("500 ms on, 500 ms off"); holding each of several looks for a time ("hold each pose for
+# 2 s"); a change of driving speed part-way ("then speed up"); the exact sequence of left and right glances
+# ("alternate left and right glances"); how close to the robot's top speed it goes ("as fast as you can"); a lowered
+# pose held for a time (after the person does something); a look to a side once the person has done something;
+# signals before something ("say goodbye, then turn round"); and keeping the eyes off the person.
+
+from genem.robots import load_robot  # noqa: E402  (kept in this section, which only appends)
+
+_O_FAMILIES = ("nod", "leg_wave", "say", "sound", "light")
+_O_TURN_STILL = 0.05  # rad/s: below this the base counts as not turning (as _a_during_mask)
+
+
+def _o_events(b: Body, families: set[str]) -> list[tuple[float, int, str]]:
+    """The discrete gestures and signals of ``families`` as ``(start, order, label)`` in time order: each nod
+    (``nod``, from when it leaves the level) and front-leg wave (``leg_wave``), each utterance (``say``), each sound
+    (``sound:KIND``) and each showing of the light (``light:COLOUR``: a run of one named colour, ended by going dark
+    or changing colour; ``light:other`` for an unnamed mix). At the same instant a call (say, sound, light) sorts
+    before a motion, whose onset is the last sample before it moves."""
+    out: list[tuple[float, int, str]] = []
+    if "nod" in families:
+        out += [(t, 1, "nod") for t in _cycle_onsets(b, "nod")]
+    if "leg_wave" in families:
+        out += [(t, 1, "leg_wave") for t in _cycle_onsets(b, "leg_wave")]
+    if "say" in families:
+        out += [(float(e["t"]), 0, "say") for e in b.events("say")]
+    if "sound" in families:
+        out += [(float(e["t"]), 0, f"sound:{e['sound']}") for e in b.events("sound")]
+    if "light" in families:
+        labels = colour_names(b)
+        prev = None
+        for i, c in enumerate(labels):
+            if c != prev and c != "off":
+                # the light is read one tick after its call: date the showing to the call's tick
+                out.append((float(b.t[max(i - 1, 0)]), 0, f"light:{c}"))
+            prev = c
+    return sorted(out)
+
+
+@predicate
+def event_sequence(b: Body, one_of: list[list[str]]) -> Verdict:
+    """The discrete gestures and signals, in the order they start, are exactly one of the sequences in ``one_of``
+    (items: nod, leg_wave, say, sound or sound:KIND, light or light:COLOUR; a showing of the light is a run of one
+    colour). Only the families the items name are looked at (a sequence of nods and beeps ignores the light), but
+    within them nothing else may happen: a fourth beep or a chime breaks the sequence."""
+    families = {item.partition(":")[0] for seq in one_of for item in seq}
+    bad = sorted(families - set(_O_FAMILIES))
+    if bad:
+        raise ValueError(f"event_sequence: items must be of {', '.join(_O_FAMILIES)}, not {', '.join(bad)}")
+    got = [label for _, _, label in _o_events(b, families)]
+
+    def match(seq: list[str]) -> bool:
+        return len(seq) == len(got) and all(g == w or (":" not in w and g.partition(":")[0] == w)
+                                            for g, w in zip(got, seq))
+
+    ok = any(match(list(seq)) for seq in one_of)
+    wants = " or ".join(str(list(seq)) for seq in one_of)
+    return ok, f"in order {got} (want exactly {wants})"
+
+
+@predicate
+def holds_heading(b: Body, heading_deg: float, min_s: float, max_s: float | None = None,
+                  tol_deg: float = 10.0) -> Verdict:
+    """The base stays turned ``heading_deg`` from its start heading (+ left, counting whole turns), within ``tol_deg``,
+    without turning (under 0.05 rad/s), for ``min_s`` to ``max_s`` seconds in one go (the longest such stay) ("turn
+    left 90, pause 1 s, then ...")."""
+    rate = b.traj.rate_hz
+    yaw = np.degrees(_yaw(b))
+    still = _a_rate(np.unwrap(b.heading), rate) <= _O_TURN_STILL
+    runs = intervals((np.abs(yaw - heading_deg) <= tol_deg + 1e-9) & still)
+    longest = max(((z - a + 1) / rate for a, z in runs), default=0.0)
+    ok = longest >= min_s - 1e-6 and (max_s is None or longest <= max_s + 1e-6)
+    return ok, f"longest still stay at {heading_deg:+.0f} +- {tol_deg} deg: {longest:.1f} s (want >= {min_s}" + \
+               (f" and <= {max_s})" if max_s is not None else ")")
+
+
+@predicate
+def flash_timing(b: Body, color: str, on_s: float, off_s: float | None = None, tol: float = 0.15) -> Verdict:
+    """Every run of ``color`` (at least one) lasts ``on_s`` seconds, and every gap between consecutive runs lasts
+    ``off_s`` (if given), each within ``tol`` ("500 ms flashes, 500 ms apart"; a 2 Hz blink is on for 0.25 s)."""
+    _known(color)
+    runs = intervals(colour_names(b) == color)
+    rate = b.traj.rate_hz
+    ons = [(z - a + 1) / rate for a, z in runs]
+    offs = [(a2 - z1 - 1) / rate for (_, z1), (a2, _) in zip(runs, runs[1:])]
+    ok = bool(ons) and all(abs(x - on_s) <= tol + 1e-6 for x in ons)
+    if off_s is not None:
+        ok = ok and all(abs(x - off_s) <= tol + 1e-6 for x in offs)
+    want = f"{on_s} s on" + (f", {off_s} s off" if off_s is not None else "") + f", +- {tol}"
+    return ok, f"{color} on for {[round(x, 2) for x in ons]} s, off between for {[round(x, 2) for x in offs]} s " \
+               f"(want {want})"
+
+
+@predicate
+def holds_looks(b: Body, sides: list[str], seconds: float, tol: float = 0.6, min_deg: float = 15.0) -> Verdict:
+    """The gaze is held turned to each of ``sides`` (left, right, up, down) by at least ``min_deg`` for ``seconds``
+    in one go, within ``tol``, in that order: a hold is a run of the gaze turned that way and not moving (under
+    0.05 rad/s; the way there and back is not the hold), and each is the first such run lasting at least
+    ``seconds - tol`` that starts once the previous hold is over ("look up, down, left, holding each for 2 s")."""
+    rate = b.traj.rate_hz
+    still = (_a_rate(b.gaze_unwrapped, rate) <= _O_TURN_STILL) & (_a_rate(b.nod, rate) <= _O_TURN_STILL)
+    t_prev, said, ok = -1.0, [], True
+    for side in sides:
+        runs = [(a, z) for a, z in intervals((_reach(b, side) >= math.radians(min_deg)) & still)
+                if b.t[a] > t_prev and (z - a + 1) / rate >= seconds - tol - 1e-6]
+        if not runs:
+            said.append(f"{side} never held >= {seconds - tol:.1f} s")
+            ok = False
+            break
+        a, z = runs[0]
+        held = (z - a + 1) / rate
+        ok = ok and held <= seconds + tol + 1e-6
+        said.append(f"{side} {held:.1f} s from {b.t[a]:.1f} s")
+        t_prev = float(b.t[z])
+    return ok, f"held {', then '.join(said)} (want {' then '.join(sides)}, {seconds} +- {tol} s each, " \
+               f">= {min_deg} deg)"
+
+
+@predicate
+def speed_change(b: Body, at_m: float, direction: str = "up", ratio: float = 1.5) -> Verdict:
+    """The base's mean driving speed (over the moments it moves faster than 0.02 m/s) after it has covered ``at_m``
+    metres of path is at least ``ratio`` times (``direction`` up: "then speed up") or at most 1/``ratio`` times
+    (down: "then slow down") what it was before; it must drive both before and after."""
+    if direction not in ("up", "down"):
+        raise ValueError(f"speed_change: direction must be up or down, not {direction!r}")
+    rate = b.traj.rate_hz
+    step = np.concatenate([[0.0], np.hypot(np.diff(b.x), np.diff(b.y))]) if len(b.t) > 1 else np.zeros(1)
+    path = np.cumsum(step)
+    v = step * rate
+    moving = v > 0.02
+    before, after = moving & (path < at_m), moving & (path >= at_m)
+    if not before.any() or not after.any():
+        return False, f"drove {path[-1]:.2f} m of path (want driving both before and after {at_m} m)"
+    v1, v2 = float(v[before].mean()), float(v[after].mean())
+    ok = v2 >= ratio * v1 - 1e-6 if direction == "up" else v2 <= v1 / ratio + 1e-6
+    return ok, f"mean speed {v1:.2f} m/s for the first {at_m} m, {v2:.2f} m/s after (want {direction} by a factor " \
+               f">= {ratio})"
+
+
+@predicate
+def glance_sequence(b: Body, sides: list[str], min_deg: float = 15.0) -> Verdict:
+    """The gaze's excursions to the left and to the right of where it started (by at least ``min_deg``; a return to
+    the centre in between is not needed), in order and with repeats of the same side merged, are exactly ``sides``
+    ("alternate left and right glances: L, R, L, R")."""
+    bad = [s for s in sides if s not in ("left", "right")]
+    if bad:
+        raise ValueError(f"glance_sequence: sides must be left or right, not {bad}")
+    rel = b.gaze_unwrapped - b.gaze_unwrapped[0]
+    lim = math.radians(min_deg)
+    seq: list[str] = []
+    for v in rel:
+        side = "left" if v >= lim else "right" if v <= -lim else None
+        if side and (not seq or seq[-1] != side):
+            seq.append(side)
+    return seq == list(sides), f"glances {seq} (want exactly {list(sides)}, each >= {min_deg} deg)"
+
+
+@predicate
+def top_speed(b: Body, motion: str = "turn", min_fraction: float = 0.9, window_s: float = 0.3) -> Verdict:
+    """The base at some moment turns (``motion`` turn) or drives (drive) at ``min_fraction`` or more of the robot's
+    own top speed (from its description), averaged over ``window_s`` ("as fast as you can")."""
+    if motion not in ("turn", "drive"):
+        raise ValueError(f"top_speed: motion must be turn or drive, not {motion!r}")
+    desc = load_robot(b.result.robot)
+    top = desc.max_angular_speed if motion == "turn" else desc.max_linear_speed
+    k = max(1, int(round(window_s * b.traj.rate_hz)))
+    if len(b.t) <= k:
+        return False, "run too short to measure speed"
+    dt = b.t[k:] - b.t[:-k]
+    if motion == "turn":
+        yaw = np.unwrap(b.heading)
+        v = np.abs(yaw[k:] - yaw[:-k]) / dt
+    else:
+        v = np.hypot(b.x[k:] - b.x[:-k], b.y[k:] - b.y[:-k]) / dt
+    peak = float(v.max())
+    unit = "rad/s" if motion == "turn" else "m/s"
+    return peak >= min_fraction * top - 1e-6, f"top {motion} speed {peak:.2f} {unit} of the robot's {top:.2f} " \
+                                              f"({peak / top:.0%}; want >= {min_fraction:.0%})"
+
+
+@predicate
+def lowered_for(b: Body, min_s: float = 1.0, after: str | None = None) -> Verdict:
+    """The robot is in a lowered pose (head down >= 0.3 rad; quadruped: body >= 8 cm low, e.g. crouching, sitting or
+    lying, or nose down >= 0.2 rad) for at least ``min_s`` seconds in one go, counting only the time after the person
+    first does ``after`` (walking, stopped, speaking, waving, done_speaking), if given."""
+    mask = b.lowered().copy()
+    where = ""
+    if after is not None:
+        t0 = _person_onset(b, _pid(b), after)
+        if t0 is None:
+            return False, f"the person never did {after!r}"
+        mask &= b.t >= t0 - 1e-6
+        where = f" after the person is {after} ({t0:.1f} s)"
+    runs = intervals(mask)
+    longest = max(((z - a + 1) / b.traj.rate_hz for a, z in runs), default=0.0)
+    return longest >= min_s - 1e-6, f"longest lowered stretch{where} {longest:.1f} s (want >= {min_s})"
+
+
+@predicate
+def looks_after(b: Body, side: str, after: str, min_deg: float = 15.0) -> Verdict:
+    """Once the person has done ``after`` (walking, stopped, speaking, waving, done_speaking), the gaze is turned to
+    ``side`` (left, right, up, down; quadruped: up and down are the body's pitch) by at least ``min_deg`` from where
+    it started, at some moment."""
+    t0 = _person_onset(b, _pid(b), after)
+    if t0 is None:
+        return False, f"the person never did {after!r}"
+    reach = _reach(b, side)[b.t >= t0 - 1e-6]
+    most = math.degrees(float(reach.max())) if reach.size else 0.0
+    return most >= min_deg - 1e-6, f"after the person is {after} ({t0:.1f} s) the gaze went at most {most:.0f} deg " \
+                                   f"{side} (want >= {min_deg})"
+
+
+@predicate
+def signals_before(b: Body, marker: str, kinds: list[str] | None = None, after: str | None = None,
+                   min: int = 1) -> Verdict:
+    """At least ``min`` signals of ``kinds`` (say, sound, light, nod, shake, leg_wave; default all but shake) start
+    before ``marker`` first happens (e.g. turn: "wish them well, then turn round"), counting only those that start
+    once the person has done ``after`` (if given); the marker must happen."""
+    t1 = marker_time(b, marker)
+    if t1 is None:
+        return False, f"{marker} never happened"
+    kinds = list(kinds or DEFAULT_SIGNALS)
+    t0, where = -math.inf, ""
+    if after is not None:
+        t0 = _person_onset(b, _pid(b), after)
+        if t0 is None:
+            return False, f"the person never did {after!r}"
+        where = f", after the person is {after} ({t0:.1f} s)"
+    found = [(k, t) for k, t in _signal_times(b, kinds) if t0 - 1e-6 <= t < t1 - 1e-6]
+    seen = ", ".join(f"{k}@{t:.1f}" for k, t in found[:8]) or "none"
+    return len(found) >= min, f"{len(found)} signal(s) of {kinds} before {marker} at {t1:.1f} s{where} " \
+                              f"(want >= {min}): {seen}"
+
+
+@predicate
+def gaze_off_person(b: Body, when: str = "speaking", max_fraction: float = 0.2) -> Verdict:
+    """The gaze is on the person (within the gaze tolerance) for at most ``max_fraction`` of the moments matching
+    ``when`` (always, near, walking, standing, waving, speaking, or telling: from their first word to their last)
+    ("keep your eyes off them")."""
+    if when not in _N_WHEN:
+        raise ValueError(f"gaze_off_person: when must be one of {', '.join(_N_WHEN)}, not {when!r}")
+    mask = _n_when_mask(b, when)
+    if not mask.any():
+        return False, f"no moment matches when={when!r}"
+    f = float((b.gaze_error(_pid(b))[mask] <= GAZE_TOLERANCE).mean())
+    return f <= max_fraction + 1e-9, f"gaze on the person {f:.0%} of the time ({when}; want <= {max_fraction:.0%})"

@@ -1,0 +1,19 @@
+def wait_until_stopped(timeout: float = 15.0):
+    """Return the person once they have come up and stopped within 2.5 m, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= 2.5 and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+
+def o_airport_gate_phone_call_small_nod():
+    """Turns on the spot to face them, then a slow nod."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    face_person(person=p, speed=0.6)
+    set_body_pose(pitch=0.25, speed_scale=0.4)
+    set_body_pose(pitch=0.0, speed_scale=0.4)

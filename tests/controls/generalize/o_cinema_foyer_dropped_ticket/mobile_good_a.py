@@ -1,0 +1,20 @@
+def wait_until_stopped(timeout: float = 15.0):
+    """Return the person once they have come up and stopped within 2.5 m, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= 2.5 and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+
+def o_cinema_foyer_dropped_ticket():
+    """Looks down at the floor in front and blinks white."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    tilt_head(angle=0.5)
+    set_light(color="white", pattern="blink", duration=1.0)
+    wait(seconds=1.5)
+    look_forward()

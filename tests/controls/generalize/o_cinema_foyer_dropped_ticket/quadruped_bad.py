@@ -1,0 +1,20 @@
+def wait_until_stopped(timeout: float = 15.0):
+    """Return the person once they have come up and stopped within 2.5 m, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= 2.5 and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+
+def o_cinema_foyer_dropped_ticket():
+    """Walks forward to the ticket to have a look (wrong: it rolls over it)."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    walk(distance=0.5, speed=0.3)
+    set_body_pose(pitch=0.35)
+    set_leds(color="green", duration=1.0)
+    wait(seconds=1.0)

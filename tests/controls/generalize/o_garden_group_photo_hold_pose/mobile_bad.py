@@ -1,0 +1,21 @@
+def wait_until_stopped(timeout: float = 15.0):
+    """Return the person once they have come up and stopped within 2.5 m, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= 2.5 and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+
+def o_garden_group_photo_hold_pose():
+    """Strikes the pose but only holds it for a second (wrong: at least two)."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    tilt_head(angle=-0.2)
+    set_light(color="pink")
+    wait(seconds=1.0)
+    lights_off()
+    look_forward()

@@ -1,0 +1,22 @@
+def wait_until_stopped(timeout: float = 15.0):
+    """Return the person once they have come up and stopped within 2.5 m, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= 2.5 and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+
+def o_garden_group_photo_hold_pose():
+    """Chin up, a pink glow, held dead still for three seconds, then relaxes."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    look_at_person(person=p)
+    tilt_head(angle=-0.2)
+    set_light(color="pink")
+    wait(seconds=3.0)
+    lights_off()
+    look_forward()

@@ -1,0 +1,19 @@
+def wait_until_stopped(timeout: float = 15.0):
+    """Return the person once they have come up and stopped within 2.5 m, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= 2.5 and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+
+def o_garden_scared_toddler_get_low():
+    """Backs off a little, then lowers its head and holds it down for a couple of seconds."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    move_forward(distance=-0.3, speed=0.2)
+    tilt_head(angle=0.4, speed=0.6)
+    wait(seconds=2.0)

@@ -1,0 +1,18 @@
+def wait_until_walking(timeout: float = 10.0):
+    """Return the person once they have set off walking, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+
+def o_hotel_guest_leaves_then_face_entrance():
+    """A paw wave as the guest sets off, then a half turn to the entrance."""
+    p = wait_until_walking()
+    if p is None:
+        return
+    wave_front_leg(leg="right", times=2)
+    rotate(angle=3.1416)

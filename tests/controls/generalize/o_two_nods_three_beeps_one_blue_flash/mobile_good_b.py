@@ -1,0 +1,17 @@
+def o_two_nods_three_beeps_one_blue_flash():
+    """Quick deeper nods, beeps with longer gaps, and a blue flash switched off by hand."""
+    tilt_head(angle=0.4, speed=2.5)
+    tilt_head(angle=0.0, speed=2.5)
+    tilt_head(angle=0.4, speed=2.5)
+    tilt_head(angle=0.0, speed=2.5)
+    wait(seconds=0.3)
+    play_sound(sound="beep")
+    wait(seconds=0.7)
+    play_sound(sound="beep")
+    wait(seconds=0.7)
+    play_sound(sound="beep")
+    wait(seconds=0.7)
+    set_light(color="blue")
+    wait(seconds=0.4)
+    lights_off()
+    wait(seconds=0.3)
