@@ -255,3 +255,18 @@ def test_feedback_met_reads_each_kind_from_the_trace():
     assert not feedback_met(loop, t("tilt_head"), []), "a loop repeats at least twice"
     assert feedback_met({"never": ["say"]}, t("tilt_head")) and not feedback_met({"never": ["say"]}, t("say"))
     assert set(KINDS) == set(feedback_cases()["excuse"])
+
+
+def test_an_inserted_call_takes_the_colour_and_sound_the_feedback_names():
+    """"Flash the light purple before you nod": the inserted light can only be purple, and the colour must be
+    given (a skill's own default colour would not be what was said)."""
+    from genem.llm.local import LocalBackend
+
+    outline = Outline(oracle_source("mobile", "nod"), MOBILE, "nod", {})
+    grammar = edit_grammar(outline, MOBILE, feedback="Flash the light purple before you nod.")
+    LocalBackend().check_grammar(grammar)
+    colours = [line for line in grammar.splitlines() if '"purple"' in line]
+    assert colours and all('"red"' not in line for line in colours)
+    assert not any('"orange"' in line for line in grammar.splitlines() if "color" in line)
+    sounds = edit_grammar(outline, MOBILE, feedback="Play a chime after the nod.")
+    assert '"chime"' in sounds and '"beep"' not in sounds

@@ -798,7 +798,7 @@ def test_eye_contact_going_up_to_someone_and_a_stated_brightness_over_dim():
     ("mobile", "Someone beckons from the door. Before you set off, chime, then go over and stop in front of them.",
      ["chime", "approach_person"]),
     ("quadruped", "Lie down, stay lying down for five seconds, then stand back up.", ["lie_down", "hold_still", "stand"]),
-    ("mobile", "Look up at the ceiling, then look left, and end up facing forward.", ["look_up", "glance", "face_start_heading"]),
+    ("mobile", "Look up at the ceiling, then look left, and end up facing forward.", ["look_up", "glance", "look_forward"]),
     ("mobile", "Have a look around: first to your right, then to your left.", ["look_around", "glance", "glance"]),
 ])
 def test_situations_that_wait_rest_or_carry_on(robot, text, names):
@@ -1372,3 +1372,43 @@ def test_a_side_for_a_signed_head_angle_and_the_head_comes_back_to_the_front():
     assert composer.compose("head to the right", allowed, "b", pan)[1]["pan_head_angle"] < -0.5
     tilt = [("head down", composer._motif("tilt_head"), Grounding(directions=["down"]))]
     assert composer.compose("head down", allowed, "b", tilt)[1]["tilt_head_angle"] > 0.2  # (+ is down)
+
+
+def test_a_designers_shorthand_is_written_out():
+    from genem.pipeline.grounding import corrected
+
+    assert corrected("R turn 45, wait 2s, L turn 45") == "right turn 45 degrees, wait 2s, left turn 45 degrees"
+    assert corrected("beep -> nod -> blink green @ 30% brightness") == \
+        "beep, then nod, then blink green at 30% brightness"
+    assert corrected("Glance twice (L, R), then stop.") == "Glance twice, then stop."
+    assert corrected("say 'turn L -> exit' -> nod") == "say 'turn L -> exit', then nod"  # quoted words as written
+    assert ground("a 250 ms flash", MOBILE).durations_s == [0.25]
+    assert ground("nod", MOBILE).counts == [("nod", 1)] and ground("nod twice", MOBILE).counts == [("nod", 2)]
+    assert ground("Spin round as fast as you can.", MOBILE).pace == "top"
+    assert "base" in ground("Three nods, base still.", MOBILE).prohibited
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_timings_poses_paces_mirrors_and_alternating_sides(robot):
+    composer, allowed = _composer(robot)
+    flashes = composer.plan("4 green flashes, 300 ms on, 700 ms off.", allowed)
+    assert len(flashes) == 1 and flashes[0][2].durations_s == [0.3] and flashes[0][2].gaps_s == [0.7]
+    defaults = composer.compose("4 green flashes, 300 ms on, 700 ms off.", allowed, "b", flashes)[1]
+    assert defaults["blink_light_on_s"] == 0.3 and defaults["blink_light_off_s"] == 0.7 and defaults["blink_light_times"] == 4
+    held = composer.plan("Look left, then right; hold each pose for 3 s.", allowed)
+    assert [g.durations_s for _, _, g in held] == [[3.0], [3.0]]
+    paced = composer.plan("Drive half a metre slowly, then speed up for another metre.", allowed)
+    assert [(m.name, g.pace, g.distances_m) for _, m, g in paced] == [
+        ("drive_forward", "slow", [0.5]), ("drive_forward", "fast", [1.0])]
+    top = composer.plan("Turn left 90 degrees, as fast as you can.", allowed)
+    assert len(top) == 1 and top[0][2].pace == "top"
+    speed = composer.compose("Turn left 90 degrees, as fast as you can.", allowed, "b", top)[1]["turn_speed"]
+    assert speed == next(p.max for p in composer._motif("turn").params if p.name == "speed")
+    mirrored = composer.plan("Turn 20 degrees right, drive forward 30 cm. Then mirror it.", allowed)
+    assert [g.directions[0] for _, m, g in mirrored if m.name == "turn"] == ["right", "left"]
+    assert [m.name for _, m, _ in mirrored] == ["turn", "drive_forward"] * 2
+    sides = composer.plan("Alternate right and left glances three times.", allowed)
+    assert [(m.name, g.directions) for _, m, g in sides] == [("glance", ["right"]), ("glance", ["left"]),
+                                                             ("glance", ["right"])]
+    far = composer.plan("Roll forward - no more than 60 cm - then chime.", allowed)
+    assert [(m.name, g.distances_m) for _, m, g in far] == [("drive_forward", [0.6]), ("chime", [])]

@@ -94,6 +94,7 @@ CONSTRAINT = re.compile(r"(?:and\s+)?(?:(?:stay|remain|keep|be|stand|sit|staying
                         r"on\s+your\s+spot)|(?:do\s+not|don't|never)\s+leave\s+(?:your|this|the)\s+(?:spot|place|post|station)|"
                         r"(?:do\s+not|don't|never)\s+(?:move|budge|speak|talk|make\s+a\s+sound)|"
                         r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still|"
+                        r"(?:with\s+)?(?:your\s+|the\s+)?(?:base|wheels|legs|feet)\s+(?:still|steady|fixed|planted|stays\s+put)|"
                         r"(?:keep|leave|have)\s+(?:your\s+|the\s+|all\s+(?:your\s+|the\s+)?)?(?:lights?|light\s+strip|leds?)"
                         r"\s+(?:switched\s+|turned\s+)?(?:off|dark|out))"
                         r"(?:\s+(?:the\s+(?:whole|entire)\s+(?:time|way)|throughout|all\s+along|at\s+all\s+times|"

@@ -23,7 +23,7 @@ from genem.pipeline.clauses import (AGAIN, ARRIVING, CONCURRENT, CONSTRAINT, ELL
                                     IN_STEPS, MIRRORED, OPPOSITE, THING_SIDE,
                                     AFTER_BRANCH, OTHERWISE, branch_labels, clauses, _from_gerund, imperative, scene_condition,
                                     unquoted)
-from genem.pipeline.grounding import (REPORTED, TRAVEL, Grounding, bind, corrected, ground, turns_in_place,
+from genem.pipeline.grounding import (REPORTED, TOP_SPEED, TRAVEL, Grounding, bind, corrected, ground, turns_in_place,
                                       without_manner)
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import COLORS, SOUNDS
@@ -191,6 +191,8 @@ class Composer:
         allowed = allowed - {name for name, needed in (("go_to_spot", g.spot_m), ("go_part_way", g.part_way),
                                                        ("go_to_person", False), ("sees_person", False),
                                                        ("sees_wave", False)) if not needed}
+        if not re.search(r"\b(?:back|backs|backwards?|revers\w*|retreat\w*|behind)\b", clause.lower()):
+            allowed = {a for a in allowed if "backward" not in a}  # "drive half a metre": forwards, unless said
         if not re.search(r"\b(?:wait|waits|waiting|until|till|await|once|for\s+(?:them|him|her|someone))\b", clause.lower()):
             allowed = {a for a in allowed if not a.startswith(("wait_", "await_"))}  # waiting is picked by its words
         if not re.search(r"\b(?:until|till|for)\s+(?:they|he|she|them|him|her|the\s+\w+|a|their|his)\s+(?:to\s+)?"
@@ -362,7 +364,8 @@ class Composer:
                             low) and "lights_off_now" in allowed and any(self._uses_light(m) for _, m, _ in steps):
                 steps.append((clause, self._motif("lights_off_now"), Grounding()))  # "red light, 4 seconds, then off"
                 continue
-            if k + 1 < len(parts) and re.fullmatch(r"(?:hey|hi|hello|ok|okay|so|um|well|oh|right|morning)(?:\s+there)?", low):
+            if k + 1 < len(parts) and re.fullmatch(r"(?:hey|hi|hello|ok|okay|so|um|well|oh|right|morning)(?:\s+there)?", low) \
+                    and not (low == "right" and verb):  # ("look left, then right; beep": a side, its verb elided)
                 continue  # "Hey, could you ...": an interjection before the order, no greeting
             if negated_before and not self._own_action(low) and not imperative_verb(low):
                 continue  # "don't ask them to move — no sounds, words or lights": the rest of the prohibition
@@ -498,6 +501,37 @@ class Composer:
             if acting_too:  # "say 'hi' while you turn around": two steps at once, the one that can go on alone first
                 self._alongside(steps, clause, g, allowed)
                 continue
+            on_off = ON_OFF.fullmatch(low)
+            if on_off and steps and g.durations_s and self._light_only(steps[-1][1]):
+                # "3 red flashes - 500 ms on, 500 ms off": each flash's time lit, and the dark between
+                c, m, gs = steps[-1]
+                key = "gaps_s" if on_off.group("which") == "off" else "durations_s"
+                steps[-1] = (c if "each" in c else f"{c}, each", m, gs.model_copy(update={key: g.durations_s}))
+                continue
+            hold_each = HOLD_EACH.match(low)
+            if hold_each and g.durations_s and steps:  # "look up, then down, then left - hold each pose for 2 s"
+                held = [j for j, (_, m, _) in enumerate(steps) if "duration" in _param_kinds(m)]
+                for j in held:
+                    c, m, gs = steps[j]
+                    steps[j] = (c, m, gs.model_copy(update={"durations_s": g.durations_s}))
+                if held:
+                    continue
+            if PACE_CHANGE.match(low) and steps and self._travels(steps[-1][1]):
+                # "drive 1 m slowly, then speed up for the next metre": the same step again, at the other pace
+                c, m, gs = steps[-1]
+                faster = re.match(r"(?:and\s+|then\s+)*(?:speed\s+up|go\s+faster|faster|accelerate)", low) is not None
+                far = g.distances_m or ([1.0] if re.search(r"\b(?:metre|meter)\b", low) else gs.distances_m)
+                steps.append((clause, m, gs.model_copy(update={"pace": "fast" if faster else "slow", "distances_m": far})))
+                continue
+            if TOP_SPEED.fullmatch(low.strip(" ,")) and steps:  # "full spin to the right, as fast as you can"
+                c, m, gs = steps[-1]
+                steps[-1] = (f"{c}, {clause}", m, gs.model_copy(update={"pace": "top"}))
+                continue
+            if MIRROR_ALL.fullmatch(low) and steps:  # "turn 30 left, forward 50 cm, turn 30 right. Then mirror it."
+                steps += [(c, m, gs.model_copy(update={"directions": [OPPOSITE.get(d, d) if d in ("left", "right") else d
+                                                                      for d in gs.directions]}))
+                          for c, m, gs in list(steps)]
+                continue
             if concurrent and g.colours and light is not None and "light" not in g.prohibited:
                 if steps and any(p.name == "color" for p in steps[-1][1].params) and not steps[-1][2].colours:
                     # "wake up gently, glowing a dim pink": the step's own light takes the colour
@@ -521,6 +555,17 @@ class Composer:
                                    low)) and bool(g.colours or g.sounds or g.speech or g.directions) and bool(verb)
             # "turn 45 degrees left, then 90 degrees to your right": an amount for a step that has its own already is
             # a step of its own, its verb elided
+            amount = AMOUNT_ONLY.fullmatch(low)
+            if amount and steps and not repeat:  # "creep forward - at most 1 m - then ...": how far the step goes
+                c, m, gs = steps[-1]
+                kinds = _param_kinds(m)
+                update = {k: v for k, v, kind in (("distances_m", g.distances_m, "distance"),
+                                                  ("angles_deg", g.angles_deg, "angle"),
+                                                  ("durations_s", g.durations_s, "duration"))
+                          if v and not getattr(gs, k) and kind in kinds}
+                if update:
+                    steps[-1] = (f"{c}, {clause}", m, gs.model_copy(update=update))
+                    continue
             if not repeat and bool(verb) and steps and re.match(r"(?:\d+(?:\.\d+)?|a\s+|an\s+|one|two|three|four|five|six|seven|"
                                                                 r"eight|nine|ten|half|another)\b", low):
                 prev_g = steps[-1][2]
@@ -634,6 +679,17 @@ class Composer:
                         and not any(p.name == "color" for p in motif.params):
                     # "turn right with your light red": the light comes on in that colour as the step starts
                     steps.append((clause, light, Grounding(colours=g.colours[:1], light_pattern=g.light_pattern)))
+                if re.search(r"\balternat", low) and {"left", "right"} <= set(g.directions):
+                    # "alternate left and right glances four times": that many, one side after the other
+                    sided = motif if any(_sided(p) for p in motif.params) else next(
+                        (self._motif(n) for n in ("glance", "turn") if n in pickable and (
+                            n == "turn" or re.search(r"\b(?:glanc|look|peek|eye)", low))), None)
+                    if sided is not None:
+                        order = sorted(("left", "right"), key=lambda d: low.index(d))
+                        n = min(g.counts[0][1] if g.counts else 2, 12)
+                        steps += [(clause, sided, g.model_copy(update={"directions": [order[j % 2]],
+                                                                       "counts": [("", 1)]})) for j in range(n)]
+                        continue
                 flashing = "blink_light" if "blink_light" in pickable else None
                 if re.search(r"\balternat", low) and len(g.colours) >= 2 and flashing and "times" not in {
                         p.name for p in motif.params}:
@@ -994,6 +1050,21 @@ class Composer:
         return out + [f"    if {'not ' if when.startswith('!') else ''}{probed[kind]}:"]
 
 
+# "at most 1 m", "about 90 degrees", "for 2 s": only an amount, of the step before
+AMOUNT_ONLY = re.compile(r"(?:and\s+)?(?:for\s+)?(?:at\s+most|no\s+more\s+than|up\s+to|about|around|roughly|exactly|just|only)?\s*"
+                         r"(?:\d+(?:\.\d+)?|a|an|one|two|three|half\s+a)\s*(?:m|cm|metres?|meters?|centimetres?|centimeters?|"
+                         r"degrees?|°|s|secs?|seconds?)")
+# "500 ms on", "half a second off": how long each flash is lit, or dark between
+ON_OFF = re.compile(r"(?:and\s+)?(?:(?:about|around|roughly)\s+)?(?:\d+(?:\.\d+)?|half\s+a|a|one|two)\s*(?:ms|msec|milliseconds?|s|secs?|"
+                    r"seconds?)\s+(?P<which>on|off|dark|lit)(?:\s+(?:each(?:\s+time)?|every\s+time|in\s+between|between))?")
+# "hold each pose for 2 s", "keep each look for a second": every step before it that has a time of its own
+HOLD_EACH = re.compile(r"(?:and\s+)?(?:hold|keep|stay\s+in|pause\s+in|remain\s+in)\s+(?:each|every)\s+(?:one|pose|position|look|"
+                       r"step|of\s+them|glance|direction)\b")
+# "then speed up for the next metre", "slow down for the last half metre": the step before, again, at that pace
+PACE_CHANGE = re.compile(r"(?:and\s+|then\s+)*(?:speed\s+up|go\s+faster|accelerate|slow\s+down|go\s+slower|decelerate)\b")
+# "then mirror it", "mirror the whole thing": every step so far again, left and right swapped
+MIRROR_ALL = re.compile(r"(?:and\s+|then\s+)*mirror\s+(?:it|that|this|them|the\s+whole\s+thing|everything|all\s+of\s+it)"
+                        r"(?:\s+(?:back|afterwards|too))?")
 # what a branch's condition asks the scene, and the probe motif that answers it: (motif, argument, value, the rest)
 BRANCH_PROBES = {"ahead": ("sees_person", "max_distance", 3.0, ", ahead_only=True"),
                  "there": ("sees_person", "max_distance", 4.0, ""),
@@ -1006,7 +1077,7 @@ FACE_FRONT = re.compile(r"(?:and\s+)?(?:(?:(?:turn|come)\s+(?:back\s+)?(?:round\
                         r"(?:front|forwards?|straight\s+ahead|ahead)(?:\s+again)?\b|"
                         # "come back to the centre" (after looks to the sides): the gaze, back to the middle
                         r"(?:(?:come|go|get|turn|look)\s+back\s+|return\s+|back\s+)to\s+(?:the\s+)?(?:centre|center|middle)\b|"
-                        r"re-?cent(?:re|er)\b)")
+                        r"re-?cent(?:re|er)\b|eyes\s+(?:front|forward|ahead)\b)")
 # "back up the whole way to where you started"
 WHOLE_WAY = re.compile(r"\b(?:the\s+whole\s+way|all\s+the\s+way|to\s+where\s+you\s+(?:started|began|were)|back\s+to\s+the\s+start)\b")
 # the situation says the person goes by ("someone is about to cross in front of you"): they will not come up and stop
@@ -1106,10 +1177,13 @@ SLOW_TIME, FAST_TIME = 1.6, 0.6  # per-repeat times, stretched or shortened
 def _paced(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defaults: dict) -> dict:
     """"Nod slowly", "a quick glance": the step's speeds and per-repeat times move from their defaults, within
     the motif's ranges; a value the instruction states stays as stated."""
-    if g.pace not in ("slow", "fast"):
+    if g.pace not in ("slow", "fast", "top"):
         return {}
     slow = g.pace == "slow"
     out = {}
+    if g.pace == "top":  # "as fast as you can": its speeds at the top of their ranges
+        return {keys[p.name]: p.max for p in motif.params if keys.get(p.name) and keys[p.name] not in fixed
+                and p.max is not None and (p.name in PACED or p.name.endswith("_speed"))}
     for p in motif.params:
         key = keys.get(p.name)
         if key is None or key in fixed or p.type != "float" or not isinstance(defaults.get(key), (int, float)):

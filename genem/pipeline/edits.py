@@ -511,6 +511,22 @@ def edit_kinds(feedback: str | None) -> list[str]:
     return list(EDIT_KINDS)
 
 
+def _as_said(skill: Skill, feedback: str, robot: RobotDescription) -> Skill:
+    """The skill with its colour and sound choices narrowed to those the feedback names ("blink the light green
+    before you nod": green only), as stated values bind a new behaviour's grammar."""
+    from genem.pipeline.grounding import ground
+
+    said = ground(feedback, robot)
+    params = []
+    for p in skill.params:
+        for stated in (said.colours, said.sounds):
+            if p.choices and stated and set(stated) & set(p.choices):
+                p = p.model_copy(update={"choices": [c for c in p.choices if c in stated], "required": True,
+                                         "default": p.default if p.default in stated else None})  # (said, so given)
+        params.append(p)
+    return skill.model_copy(update={"params": params})
+
+
 def edit_grammar(outline: Outline, robot: RobotDescription, learned: list[Skill] | None = None,
                  refused: set[str] | frozenset[str] = frozenset(), feedback: str | None = None) -> str:
     """Edits that name only this program's actions and the robot's capabilities, with typed inserted calls.
@@ -545,6 +561,7 @@ def edit_grammar(outline: Outline, robot: RobotDescription, learned: list[Skill]
         helpers = [h for h in helpers if h in wanted]
         if not skills:  # the grammar needs a skillcall rule; offer the closest robot skill
             skills = [s for s in robot.skills if s.name not in refused][:1]
+        skills = [_as_said(s, feedback, robot) for s in skills]
 
     def alts(names: list[str]) -> str:
         return " | ".join(lit(n) for n in sorted(names, key=lambda n: (-len(n), n)))

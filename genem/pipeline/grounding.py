@@ -37,7 +37,8 @@ UNITS = {"metre": ("m", 1.0), "metres": ("m", 1.0), "meter": ("m", 1.0), "meters
          "centimeters": ("m", 0.01), "cm": ("m", 0.01), "degree": ("deg", 1.0), "degrees": ("deg", 1.0),
          "turn": ("deg", 360.0), "turns": ("deg", 360.0), "second": ("s", 1.0), "seconds": ("s", 1.0),
          "sec": ("s", 1.0), "secs": ("s", 1.0), "minute": ("s", 60.0), "minutes": ("s", 60.0),
-         "step": ("m", 0.3), "steps": ("m", 0.3), "pace": ("m", 0.5), "paces": ("m", 0.5)}  # a step: about 30 cm
+         "step": ("m", 0.3), "steps": ("m", 0.3), "pace": ("m", 0.5), "paces": ("m", 0.5),  # a step: about 30 cm
+         "ms": ("s", 0.001), "msec": ("s", 0.001), "millisecond": ("s", 0.001), "milliseconds": ("s", 0.001)}
 DIRECTIONS = {"left": "left", "right": "right", "up": "up", "upwards": "up", "down": "down", "downwards": "down",
               "forward": "forward", "forwards": "forward", "ahead": "forward", "backward": "backward",
               "backwards": "backward", "back": "backward", "around": "around", "towards": "towards",
@@ -80,8 +81,9 @@ STAY_PUT = re.compile(r"\b(?:stay|remain|staying|remaining)\s+(?:(?:right\s+|exa
                       r"\b(?:don't|do\s+not|never|without)\s+(?:leave|leaving|move\s+(?:from|off)|moving\s+(?:from|off))\s+"
                       r"(?:your|this|the)\s+(?:spot|place|post|station|position|counter|desk)\b")
 # "keep your base where it is", "leaving your legs planted": that part stays as it is
-PART_KEPT = re.compile(r"\b(?:keep|keeping|leave|leaving)\s+(?:your|the|its)\s+(?P<part>base|wheels|legs|feet)\s+"
-                       r"(?:where\s+(?:it\s+is|they\s+are)|still|in\s+place|put|planted|fixed)\b")
+PART_KEPT = re.compile(r"(?:\b(?:keep|keeping|leave|leaving)\s+(?:your|the|its)\s+|(?:^|[,;(]\s*|\b(?:with|and)\s+)(?:your\s+|the\s+)?)"
+                       r"(?P<part>base|wheels|legs|feet)\s+(?:where\s+(?:it\s+is|they\s+are)|still|in\s+place|put|planted|fixed|"
+                       r"steady|stays\s+put|stays\s+still)\b")  # ("..., base still, ...": a designer's note)
 # "with your head only", "using just your head", "only your head moves"
 HEAD_ONLY = re.compile(r"\b(?:with|using)\s+(?:only\s+|just\s+)?(?:your|its)\s+head\s+(?:only|alone)\b|"
                        r"\b(?:with|using)\s+(?:only|just)\s+(?:your|its)\s+head\b|\bonly\s+(?:your|its)\s+head\b")
@@ -89,7 +91,10 @@ SILENT = re.compile(r"\b(?:silent(?:ly)?|quiet(?:ly)?|in silence|without (?:maki
                     r"making no (?:sound|noise)s?)\b")
 # how fast the instruction says to move ("nod slowly", "a quick glance"); "fast asleep" is not a pace
 SLOW = re.compile(r"\b(?:slow(?:ly|er)?|gentl[ey]|gently|calm(?:ly)?|gradual(?:ly)?|leisurely|unhurried(?:ly)?|"
-                  r"lazily|lazy|languid(?:ly)?)\b")
+                  r"lazily|lazy|languid(?:ly)?|creep(?:s|ing)?|inch(?:es|ing)?|crawl(?:s|ing)?|tiptoe(?:s|ing)?)\b")
+# "as fast as you can", "at full speed": the fastest the step goes
+TOP_SPEED = re.compile(r"\b(?:as\s+fast\s+as\s+(?:you|it)\s+(?:can|possibly\s+can)|as\s+fast\s+as\s+possible|at\s+(?:full|top|maximum|max)\s+"
+                       r"speed|flat\s+out|full\s+tilt)\b", re.IGNORECASE)
 FAST = re.compile(r"\b(?:quick(?:ly|er)?|fast(?:er)?(?!\s+asleep)|rapid(?:ly)?|brisk(?:ly)?|swift(?:ly)?|"
                   r"hurried(?:ly)?|energetic(?:ally)?|speedy|speedily|hast(?:y|ily))\b")
 # how the light shows, by the words for it; the first one said wins
@@ -134,7 +139,7 @@ class Grounding(BaseModel):
     brief: bool = False  # "briefly", "a brief flash": as short as the step can be
     little: bool = False  # "a little", "slightly", "a bit": a small amount of the step's motion
     still: bool = False  # "don't move a thing until they've hung up": the step (a wait) is done without moving
-    pace: str = ""  # "slow" ("slowly", "gently") or "fast" ("quickly", "a quick glance"); "" when not said
+    pace: str = ""  # "slow" ("slowly", "gently"), "fast" ("quickly", "a quick glance"), "top" ("as fast as you can"); "" when not said
     light_pattern: str = ""  # "pulse", "blink" or "solid", when the words say how the light shows
     alongside: bool = Field(default=False, exclude=True)
     # (a composed step) it runs only if someone comes within this many metres first ("only wake up if someone
@@ -535,7 +540,31 @@ def corrected(instruction: str) -> str:
         if m.group("end"):  # the correction was a sentence of its own
             before += "" if before.endswith((".", "!", "?", ";")) else m.group("end").strip()
         text = before + " " + text[m.end():].lstrip()
+    text = _shorthand(text, [(a, b) for a, b, _ in _quotes(text)])
     return re.sub(r"\s+([.,;!?])", r"\1", re.sub(r"\s{2,}", " ", text)).strip()
+
+
+_MOVES = r"(?:turn|turns|glance|glances|look|looks|spin|spins|pivot|rotate|shake|tilt|step|lean)"
+
+
+def _shorthand(text: str, quoted: list[tuple[int, int]]) -> str:
+    """A designer's shorthand, written out: "2 nods -> a beep" (then), "L turn 90" / "turn 90 R" (left, right,
+    degrees), "(L, R, L, R)" (a list of sides), "@ 20% brightness" (at). Quoted words stay as written."""
+    def out(pattern: str, repl, flags: int = 0) -> None:
+        nonlocal text, quoted
+        text = re.sub(pattern, lambda m: m.group(0) if any(a <= m.start() < b for a, b in quoted) else (
+            repl(m) if callable(repl) else m.expand(repl)), text, flags=flags)
+        quoted = [(a, b) for a, b, _ in _quotes(text)]
+
+    out(r"\s*(?:->|\u2192|=>|>>)\s*", ", then ")
+    out(r"\s@\s*(?=\d)", " at ")
+    side = {"L": "left", "R": "right"}
+    out(rf"\b([LR])\s+(?={_MOVES}\b|\d)", lambda m: side[m.group(1)] + " ")
+    out(rf"\b({_MOVES})\s+([LR])\b", lambda m: f"{m.group(1)} {side[m.group(2)]}")
+    out(rf"\b({_MOVES})\s+(?:(left|right)\s+)?(\d+(?:\.\d+)?)(?!\s*(?:°|deg|degrees?|times|x\b|%|\.\d))(?=\s*(?:[,.;]|$|\s+(?:left|right|and|then)\b))",
+        lambda m: f"{m.group(1)} {m.group(2) + ' ' if m.group(2) else ''}{m.group(3)} degrees")
+    out(r"\s*\(\s*(?:[LR]|left|right)(?:\s*,\s*(?:[LR]|left|right))+\s*\)", "")  # "(L, R, L, R)": the order, said again
+    return text
 
 
 # one gesture named with an article ("a quick nod", "a single bow of your head", "one slow, reassuring nod")
@@ -586,6 +615,11 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                 continue  # "wave back": in return, not backwards
             g.directions.append(DIRECTIONS[w])
     counted = {a for a, _ in g.counts}
+    bare = re.fullmatch(r"\s*(?:(?:and|then|now)\s+)*(?P<w>nod|bow|beep|chime|blink|flash|shake)(?:\s+(?:your\s+head|again|too|once))?"
+                        r"\s*[.!]?\s*", t)
+    if bare and not counted and _action(bare.group("w")):  # "beep; nod; beep": a bare verb is one of it
+        g.counts.append((_action(bare.group("w")), 1))
+        counted.add(_action(bare.group("w")))
     for m in ONE_ACTION.finditer(t):  # "give them a quick nod", "one slow, reassuring nod": one of it
         action = _action(m.group("w"))
         if action and action not in counted:
@@ -653,6 +687,8 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                               r"a\s+small\s+(?:step|amount|way|distance))\b", t))
     slow, fast = SLOW.search(t), FAST.search(t)
     g.pace = "slow" if slow and not fast else "fast" if fast and not slow else ""
+    if TOP_SPEED.search(t):  # "as fast as you can": the top of the step's speed range
+        g.pace = "top"
     found = [(m.start(), name) for name, pattern in LIGHT_PATTERNS for m in [re.search(pattern, t)] if m]
     g.light_pattern = min(found)[1] if found else ""
     if robot is not None:
@@ -853,7 +889,7 @@ def bind(g: Grounding, tree, defaults: dict, choices: dict[str, list[str]],
                 n = g.counts[0][1]
             if n is not None:
                 fixed[p] = n
-        elif isinstance(default, float) and g.gaps_s and len(g.gaps_s) == 1 and re.search(r"gap|interval|pause|between", p) \
+        elif isinstance(default, float) and g.gaps_s and len(g.gaps_s) == 1 and re.search(r"gap|interval|pause|between|off_s$", p) \
                 and not p.endswith("_m"):
             fixed[p] = float(g.gaps_s[0])  # "three chimes two seconds apart"
         elif isinstance(default, float) and g.clearance_m and re.search(r"clearance|gap|keep|min_dist", p):
