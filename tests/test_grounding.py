@@ -1412,3 +1412,29 @@ def test_timings_poses_paces_mirrors_and_alternating_sides(robot):
                                                              ("glance", ["right"])]
     far = composer.plan("Roll forward - no more than 60 cm - then chime.", allowed)
     assert [(m.name, g.distances_m) for _, m, g in far] == [("drive_forward", [0.6]), ("chime", [])]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_an_answer_given_after_its_verb_is_a_gesture(robot):
+    composer, allowed = _composer(robot)
+    no = composer.plan("A trainer explains the new rota. When she asks if it all makes sense, reply using only your "
+                       "body: it doesn't, not yet.", allowed)
+    assert [m.name for _, m, _ in no][-1] == "shake_head", [m.name for _, m, _ in no]
+    yes = composer.plan("A guest explains the way to the car park. When he asks whether you got it, answer with your "
+                        "body only: you did.", allowed)
+    assert [m.name for _, m, _ in yes][-1] == "nod", [m.name for _, m, _ in yes]
+
+
+def test_the_quadrupeds_nod_takes_the_time_said_for_each_nod_and_for_a_single_one():
+    composer, allowed = _composer("quadruped")
+    for text, period in (("Three slow nods, each lasting about 2.5 seconds.", 2.5),
+                         ("One deep nod that lasts a good two seconds.", 2.0)):
+        plan = composer.plan(text, allowed)
+        assert plan[0][1].name == "nod"
+        assert composer.compose(text, allowed, "b", plan)[1]["nod_period_s"] == period, text
+    from genem.execution import run_program
+
+    source = composer.compose("One deep nod that lasts a good two seconds.", allowed, "b")[0]
+    result = run_program(source, "quadruped", "empty", learned=motif_code("quadruped"))
+    nod = next(c for c in result.trace if c["skill"] == "nod")
+    assert 1.8 <= nod["t_end"] - nod["t_start"] <= 2.4

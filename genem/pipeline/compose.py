@@ -429,6 +429,9 @@ class Composer:
                         steps.append((clause, this, this_g.model_copy(update={"counts": one})))
                 continue
             means = MEANS.match(low)
+            if means and re.fullmatch(r"(?:only\s+|just\s+)?(?:your|its|the)\s+(?:body|gestures?|movements?|head)(?:\s+(?:only|alone))?",
+                                      means.group("means").strip()):
+                means = None  # "reply using only your body": how (no words), not what; the answer comes after
             if means:  # "let them know with a quick nod that you saw them": the nod is the step
                 clause = means.group("means")
                 gerund = re.match(r"([a-z]+ing)\b", clause)
@@ -582,7 +585,8 @@ class Composer:
                         c, m, gj = steps[j]
                         if not self._light_only(m) and not (j == len(steps) - 1):
                             break
-                        steps[j] = (c, m, gj.model_copy(update={"durations_s": each.durations_s}))
+                        steps[j] = (c if EACH.search(c) else f"{c}, {clause}", m,  # (the time is each one's)
+                                    gj.model_copy(update={"durations_s": each.durations_s}))
                     continue
                 if steps:
                     last_clause, last_motif, last_g = steps[-1]
@@ -636,6 +640,19 @@ class Composer:
                 # any of them, words or not)
                 steps += [(clause, self._motif("wait_for_question"), Grounding()), (clause, self._motif("nod"), g)]
                 continue
+            if re.match(r"(?:\w+ly\s+)?(?:answer|reply|respond)\b", low) and k + 1 < len(parts):
+                # "when they ask whether you got it, answer honestly, using only your body: you didn't": the
+                # answer the rest of the sentence gives, as a gesture (no: a shake of the head; yes: a nod)
+                said_back = [c.strip().lower() for c, _ in parts[k + 1:k + 3]]
+                answer = "shake_head" if any(ANSWER_NO.search(c) for c in said_back) else "nod" if any(
+                    ANSWER_YES.search(c) for c in said_back) else None
+                if answer in allowed:
+                    steps.append((clause, self._motif(answer), ground(clause, self.robot)))
+                    skip.update(j for j in range(k + 1, min(k + 3, len(parts)))
+                                if ANSWER_NO.search(parts[j][0].lower()) or ANSWER_YES.search(parts[j][0].lower())
+                                or re.match(r"(?:using|with)\s+(?:only\s+|just\s+)?(?:your|its)\s+(?:body|head|gestures?)",
+                                            parts[j][0].strip().lower()))
+                    continue
             if RESPOND.match(low):  # "Someone waves at you. Respond without a sound.": what the norm calls for
                 reaction = self.react(instruction, allowed)
                 if reaction:
@@ -924,7 +941,8 @@ class Composer:
             fixed, narrowed, _ = bind(g, ast.parse(call), step_defaults, {k: choices[k] for k in keys.values()
                                                                           if k in choices}, SOUNDS)
             params = {keys[p.name]: p for p in motif.params if p.name in keys}
-            if "times" in keys and not EACH.search(clause):
+            if "times" in keys and not EACH.search(clause) and [n for _, n in g.counts] != [1]:
+                # (of one nod or one flash, the time is that one's: "one slow nod, a good second and a half")
                 # a stated time is how long a repeated motif goes on, not each repeat's length ("one second apart" is)
                 fixed = {k: v for k, v in fixed.items() if params.get(k) is None or params[k].name not in _CYCLE_TIMES}
             fixed = {k: v for k, v in fixed.items() if _in_range(params.get(k), v)}  # no value the motif refuses
@@ -1050,6 +1068,11 @@ class Composer:
         return out + [f"    if {'not ' if when.startswith('!') else ''}{probed[kind]}:"]
 
 
+# the answer a sentence gives after "answer ...": "you didn't", "no, not yet" / "you did", "yes"
+ANSWER_NO = re.compile(r"^(?:that\s+)?(?:no\b|nope\b|not\s+(?:yet|really|at\s+all)\b|(?:you|it|they|that)\s+(?:didn't|did\s+not|don't|"
+                       r"doesn't|does\s+not|do\s+not|haven't|have\s+not|can't|cannot|won't|aren't|isn't|weren't)\b)")
+ANSWER_YES = re.compile(r"^(?:that\s+)?(?:yes\b|yeah\b|yep\b|you\s+(?:did|do|have|can|will|are|were)(?:\s+(?:get|understand|follow)\w*)?"
+                        r"(?:\s+it)?\s*$)")
 # "at most 1 m", "about 90 degrees", "for 2 s": only an amount, of the step before
 AMOUNT_ONLY = re.compile(r"(?:and\s+)?(?:for\s+)?(?:at\s+most|no\s+more\s+than|up\s+to|about|around|roughly|exactly|just|only)?\s*"
                          r"(?:\d+(?:\.\d+)?|a|an|one|two|three|half\s+a)\s*(?:m|cm|metres?|meters?|centimetres?|centimeters?|"
