@@ -144,10 +144,10 @@ class Grounding(BaseModel):
     alongside: bool = Field(default=False, exclude=True)
     # (a composed step) it runs only if someone comes within this many metres first ("only wake up if someone
     # comes near you"); 0: unconditional
+    only_if_near_m: float = Field(default=0.0, exclude=True)
     # (a composed step) the branch it runs in: "" always, "ahead" / "there" / "waves" only if someone stands in front /
     # is near / waves, "!ahead"... only if not (genem.pipeline.clauses.branch_labels)
     when: str = Field(default="", exclude=True)
-    only_if_near_m: float = Field(default=0.0, exclude=True)  # (a composed step) it starts without waiting, the next step running at once
 
     def empty(self) -> bool:
         return not any(self.model_dump().values())
@@ -550,10 +550,10 @@ _MOVES = r"(?:turn|turns|glance|glances|look|looks|spin|spins|pivot|rotate|shake
 def _shorthand(text: str, quoted: list[tuple[int, int]]) -> str:
     """A designer's shorthand, written out: "2 nods -> a beep" (then), "L turn 90" / "turn 90 R" (left, right,
     degrees), "(L, R, L, R)" (a list of sides), "@ 20% brightness" (at). Quoted words stay as written."""
-    def out(pattern: str, repl, flags: int = 0) -> None:
+    def out(pattern: str, repl) -> None:
         nonlocal text, quoted
         text = re.sub(pattern, lambda m: m.group(0) if any(a <= m.start() < b for a, b in quoted) else (
-            repl(m) if callable(repl) else m.expand(repl)), text, flags=flags)
+            repl(m) if callable(repl) else m.expand(repl)), text)
         quoted = [(a, b) for a, b, _ in _quotes(text)]
 
     out(r"\s*(?:->|\u2192|=>|>>)\s*", ", then ")
