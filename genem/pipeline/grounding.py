@@ -615,11 +615,13 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                 continue  # "wave back": in return, not backwards
             g.directions.append(DIRECTIONS[w])
     counted = {a for a, _ in g.counts}
-    bare = re.fullmatch(r"\s*(?:(?:and|then|now)\s+)*(?P<w>nod|bow|beep|chime|blink|flash|shake)(?:\s+(?:your\s+head|again|too|once))?"
-                        r"\s*[.!]?\s*", t)
-    if bare and not counted and _action(bare.group("w")):  # "beep; nod; beep": a bare verb is one of it
-        g.counts.append((_action(bare.group("w")), 1))
-        counted.add(_action(bare.group("w")))
+    bare = re.fullmatch(r"\s*(?:(?:and|then|now)\s+)+(?P<w>nod|bow|beep|chime|blink|flash|shake)(?:\s+(?:again|too))?\s*[.!]?\s*|"
+                        r"\s*(?P<w2>nod|bow|beep|chime|blink|flash|shake)(?:\s+(?:again|too))?\s*", t)
+    word = bare and (bare.group("w") or bare.group("w2"))
+    if word and not counted and _action(word):
+        # "beep; nod; beep", "then nod": a bare verb in a list of steps is one of it ("Nod your head." says no count)
+        g.counts.append((_action(word), 1))
+        counted.add(_action(word))
     for m in ONE_ACTION.finditer(t):  # "give them a quick nod", "one slow, reassuring nod": one of it
         action = _action(m.group("w"))
         if action and action not in counted:
