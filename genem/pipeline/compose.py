@@ -384,11 +384,12 @@ class Composer:
             if (each or between) and steps:
                 # "nod four times, and flash green once with every nod": one flash with each nod; "with a beep in
                 # between each turn": a beep between the turns, not after the last
+                companion = (each.re if each else BETWEEN_EACH).sub("", clause)
                 run = len(steps) - 1  # '"three", "two", "one", with a beep after each number': a run of the same step
                 while run > 0 and steps[run - 1][1].name == steps[-1][1].name and not steps[-1][2].counts:
                     run -= 1
                 if len(steps) - run > 1:
-                    bare = (WITH_EACH if each and each.re is WITH_EACH else EACH_TIME if each else BETWEEN_EACH).sub("", clause)
+                    bare = companion
                     this_g = ground(bare, self.robot)
                     this = self.pick(bare, pickable, this_g)
                     if this is not None:
@@ -402,8 +403,7 @@ class Composer:
                 prev_clause, prev, prev_g = steps.pop()
                 what = (each or between).groupdict().get("what") or ""
                 n = (prev_g.count_for(what) if what else None) or (prev_g.counts[0][1] if prev_g.counts else 2)
-                bare = (WITH_EACH if each and each.re is WITH_EACH else EACH_TIME if each else BETWEEN_EACH).sub("", clause)
-                bare = re.sub(r"^\s*(?:do|and|then)\b[\s,]*|[\s,]+$", "", bare, flags=re.IGNORECASE)
+                bare = re.sub(r"^\s*(?:do|and|then)\b[\s,]*|[\s,]+$", "", companion, flags=re.IGNORECASE)
                 if not re.search(r"[a-z]", bare, re.IGNORECASE) and k + 1 < len(parts) and parts[k + 1][1]:
                     # "and after each nod, blink your light white once": what goes after each is the next part
                     skip.add(k + 1)
@@ -413,12 +413,12 @@ class Composer:
                 this = self.pick(bare, pickable, this_g)
                 one = [("", 1)]
                 dark = "lights_off_now" if "lights_off_now" in allowed else None
+                alongside_each = each is not None and each.re is WITH_EACH and not re.match(
+                    r"(?:after|following)\b", each.group(0), re.IGNORECASE)  # "with every nod"; not "after each"
                 for r in range(min(n, 10)):
                     steps.append((prev_clause, prev, prev_g.model_copy(update={"counts": one})))
                     if not each and r == min(n, 10) - 1:
                         break  # between the repeats: none after the last
-                    alongside_each = each is not None and each.re is WITH_EACH and not re.match(
-                        r"(?:after|following)\b", each.group(0), re.IGNORECASE)  # "with every nod"; not "after each"
                     if this_g.colours and light is not None and dark and alongside_each:  # the light on during each one
                         self._alongside(steps, clause, this_g.model_copy(update={"counts": [], "light_pattern": "solid"}),
                                         allowed)

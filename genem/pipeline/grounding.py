@@ -678,9 +678,12 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
     if way:
         g.part_way = [PART_SHARES.get(re.sub(r"\s+", " ", way.group("share") or ""), 0.5)]
     # a prohibition inside a branch ("if somebody is, stay where you are and beep") holds in that branch only
-    parts = clauses(plain)
-    labels = branch_labels(parts)
-    always = t if not any(labels) else _prepare_numbers(" ".join(c for (c, _), b in zip(parts, labels) if not b))
+    always = t  # (only a clause opening with "if", "in case" or "should" starts a branch: no need to split otherwise)
+    if re.search(r"\b(?:if|in\s+case|should)\b", plain, re.IGNORECASE):
+        parts = clauses(plain)
+        labels = branch_labels(parts)
+        if any(labels):
+            always = _prepare_numbers(" ".join(c for (c, _), b in zip(parts, labels) if not b))
     g.prohibited = sorted(_prohibited(always))
     g.unheard = bool(re.search(r"\b(?:hard\s+of\s+hearing|deaf|can(?:no|')?t\s+hear|cannot\s+hear|wearing\s+(?:ear|head)phones|"
                                r"(?:ear|head)phones\s+on)\b", t))
