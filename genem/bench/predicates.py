@@ -1635,3 +1635,97 @@ def gaze_off_person(b: Body, when: str = "speaking", max_fraction: float = 0.2) 
         return False, f"no moment matches when={when!r}"
     f = float((b.gaze_error(_pid(b))[mask] <= GAZE_TOLERANCE).mean())
     return f <= max_fraction + 1e-9, f"gaze on the person {f:.0%} of the time ({when}; want <= {max_fraction:.0%})"
+
+
+# --- part P ---------------------------------------------------------------------------------------------------------
+# Predicates added for cases_p: instructions phrased as comparisons with what came before: a turn done again but
+# slower ("the same again but slower"), a second showing of the light half as long as the first ("half as long this
+# time"), a light made brighter or dimmer part-way ("then brighter"), and a cap on how bright the light ever gets
+# ("keep it dim: a third of full brightness at most"), and keeping quiet only while the person talks.
+
+_P_TURNING = 0.05  # rad/s: the base counts as turning above this (as _a_during_mask)
+
+
+@predicate
+def turn_speed_change(b: Body, at_deg: float, direction: str = "down", ratio: float = 1.25) -> Verdict:
+    """The base's mean turning speed (over the moments it turns faster than 0.05 rad/s) once it has turned
+    ``at_deg`` degrees in all (either way, summed) is at most 1/``ratio`` times (``direction`` down: "the same again
+    but slower") or at least ``ratio`` times (up: "then faster") what it was before; it must turn both before and
+    after."""
+    if direction not in ("up", "down"):
+        raise ValueError(f"turn_speed_change: direction must be up or down, not {direction!r}")
+    rate = b.traj.rate_hz
+    yaw = np.unwrap(b.heading)
+    step = np.concatenate([[0.0], np.abs(np.diff(yaw))]) if len(b.t) > 1 else np.zeros(1)
+    turned = np.degrees(np.cumsum(step))
+    w = step * rate
+    turning = w > _P_TURNING
+    before, after = turning & (turned < at_deg), turning & (turned >= at_deg)
+    if not before.any() or not after.any():
+        return False, f"turned {turned[-1]:.0f} deg in all (want turning both before and after {at_deg} deg)"
+    w1, w2 = float(w[before].mean()), float(w[after].mean())
+    ok = w2 <= w1 / ratio + 1e-6 if direction == "down" else w2 >= ratio * w1 - 1e-6
+    return ok, f"mean turning speed {w1:.2f} rad/s for the first {at_deg:.0f} deg, {w2:.2f} rad/s after (want " \
+               f"{direction} by a factor >= {ratio})"
+
+
+@predicate
+def light_run_lengths(b: Body, color: str, seconds: list[float], tol: float = 0.5) -> Verdict:
+    """The runs of ``color`` (each ended by going dark or changing colour), in time order, are exactly as many as
+    ``seconds`` and last those many seconds each, within ``tol`` ("green for 4 s, then again, half as long")."""
+    _known(color)
+    rate = b.traj.rate_hz
+    got = [(z - a + 1) / rate for a, z in intervals(colour_names(b) == color)]
+    ok = len(got) == len(seconds) and all(abs(g - w) <= tol + 1e-6 for g, w in zip(got, seconds))
+    return ok, f"{color} runs of {[round(g, 1) for g in got]} s (want {list(seconds)} +- {tol})"
+
+
+@predicate
+def brightness_change(b: Body, color: str | None = None, direction: str = "up", ratio: float = 1.5,
+                      first_min: float = 0.0, first_max: float = 1.0, window_s: float = 0.5) -> Verdict:
+    """The light's brightness (showing ``color``, if given) over the last ``window_s`` seconds it is on is at least
+    ``ratio`` times (``direction`` up: "then brighter") or at most 1/``ratio`` times (down: "then dimmer") its
+    brightness over the first ``window_s`` seconds it is on (mean of the samples lit), and the first is between
+    ``first_min`` and ``first_max`` ("at about a quarter brightness, then brighter")."""
+    if direction not in ("up", "down"):
+        raise ValueError(f"brightness_change: direction must be up or down, not {direction!r}")
+    if color:
+        _known(color)
+    col = colour_names(b)
+    on = np.flatnonzero((col == color) if color else (col != "off"))
+    k = max(1, int(round(window_s * b.traj.rate_hz)))
+    if on.size < 2 * k:
+        return False, f"{color or 'light'} on for {on.size / b.traj.rate_hz:.1f} s (want >= {2 * window_s} s)"
+    first, last = float(b.intensity[on[:k]].mean()), float(b.intensity[on[-k:]].mean())
+    ok = first_min - 1e-6 <= first <= first_max + 1e-6
+    ok = ok and (last >= ratio * first - 1e-6 if direction == "up" else last <= first / ratio + 1e-6)
+    return ok, f"{color or 'light'} brightness {first:.2f} at first, {last:.2f} at last (want the first " \
+               f"{first_min:.2f}-{first_max:.2f}, the last {direction} by a factor >= {ratio})"
+
+
+@predicate
+def light_peak(b: Body, max_brightness: float = 1.0, min_brightness: float = 0.0) -> Verdict:
+    """Whenever the light is on, its brightness (the strongest of its red, green and blue) is at most
+    ``max_brightness``, and its peak is at least ``min_brightness`` (if the light never comes on, only a
+    ``min_brightness`` of 0 holds)."""
+    peak = float(b.intensity.max()) if len(b.intensity) else 0.0
+    ok = peak <= max_brightness + 1e-6 and peak >= min_brightness - 1e-6
+    return ok, f"peak light brightness {peak:.2f} (want {min_brightness:.2f}-{max_brightness:.2f})"
+
+
+@predicate
+def quiet_while(b: Body, when: str = "telling") -> Verdict:
+    """No utterance and no sound overlaps the moments matching ``when`` (always, near, walking, standing, waving,
+    speaking, or telling: from the person's first word to the end of their last, pauses included) ("keep quiet while
+    they talk"; speaking up once they have finished is allowed)."""
+    if when not in _N_WHEN:
+        raise ValueError(f"quiet_while: when must be one of {', '.join(_N_WHEN)}, not {when!r}")
+    mask = _n_when_mask(b, when)
+    if not mask.any():
+        return False, f"no moment matches when={when!r}"
+    loud = []
+    for e in [*b.events("say"), *b.events("sound")]:
+        w = b.window(float(e["t"]), float(e["t"]) + float(e.get("duration", 0.0)))
+        if mask[w].any():
+            loud.append(e.get("text", e.get("sound")))
+    return not loud, f"{len(loud)} utterance(s) or sound(s) while {when} (want none): {loud[:5]}"

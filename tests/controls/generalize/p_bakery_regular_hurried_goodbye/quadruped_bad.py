@@ -1,0 +1,17 @@
+def wait_until_walking(timeout: float = 10.0):
+    """Return the person once they have set off, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def p_bakery_regular_hurried_goodbye():
+    """Waves, then trots after them."""
+    p = wait_until_walking()
+    if p is None:
+        return
+    wave_front_leg(leg="right", times=2)
+    walk(distance=2.0)

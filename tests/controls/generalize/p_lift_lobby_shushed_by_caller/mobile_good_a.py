@@ -1,0 +1,19 @@
+def wait_until_speaking(timeout: float = 5.0):
+    """Return the person once they have started talking, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.speaking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def p_lift_lobby_shushed_by_caller():
+    """A slow nod, then quiet and still."""
+    p = wait_until_speaking()
+    if p is None:
+        return
+    look_at_person(person=p)
+    tilt_head(angle=0.2, speed=0.6)
+    tilt_head(angle=-0.2, speed=0.6)
+    wait(seconds=8.0)

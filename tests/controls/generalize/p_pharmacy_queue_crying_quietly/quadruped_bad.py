@@ -1,0 +1,18 @@
+def wait_until_stopped(timeout: float = 15.0):
+    """Return the person once they have come up and stopped within 2.5 m, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= 2.5 and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def p_pharmacy_queue_crying_quietly():
+    """Pulses red at them, which looks alarming."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    face_person(person=p)
+    set_leds(color="red", pattern="pulse", duration=3.0)
+    wait(seconds=3.0)
