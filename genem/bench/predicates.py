@@ -1635,3 +1635,229 @@ def gaze_off_person(b: Body, when: str = "speaking", max_fraction: float = 0.2) 
         return False, f"no moment matches when={when!r}"
     f = float((b.gaze_error(_pid(b))[mask] <= GAZE_TOLERANCE).mean())
     return f <= max_fraction + 1e-9, f"gaze on the person {f:.0%} of the time ({when}; want <= {max_fraction:.0%})"
+
+
+# --- part Q ---------------------------------------------------------------------------------------------------------
+# Predicates added for cases_q: gestures named by their common names ("shrug", "look confused", "perk up", "look
+# embarrassed") and social responses left to the robot ("apologise", "say goodbye", "let them know you're lost"),
+# where any rendering on the body shows only something general: some part of the body other than the base moves (a
+# head tilt, a glance, a body roll, a paw); the robot reacts somehow to the person (words, a sound, a light or a
+# movement of its body); how long the whole display lasts ("act puzzled for three seconds"); how long a lowered pose
+# is held, at least and at most ("pretend to be asleep for five seconds"); the head or body coming up ("perk up");
+# the gaze turned away, down or to a side ("look embarrassed"); a sign of regret (an apology, a sad sound, a bow or
+# a lowered head); signals once the person sets off again after standing ("say goodbye as they leave"); and every
+# joint back where it started ("then go back to normal").
+
+from genem.bench.checks import APOLOGY_WORDS, REGRET_SOUNDS, has_words  # noqa: E402  (kept in this section)
+
+_Q_NOT_JOINTS = ("base_x", "base_y", "base_yaw", "light_r", "light_g", "light_b")
+_Q_HELD = 0.03  # rad or m: a joint this far from where it started is being held in a pose of its own
+_Q_REACTIONS = (*SIGNAL_KINDS, "pose")
+
+
+def _q_joints(b: Body) -> list[str]:
+    """The robot's joints other than the base: the head's pan and tilt, or the quadruped's body pose and legs."""
+    return [n for n in b.traj.channels if n not in _Q_NOT_JOINTS]
+
+
+def _q_pose_dev(b: Body, i0: int = 0) -> np.ndarray:
+    """Per sample: the largest distance (rad, or m for heights and legs) of any joint from where it was at ``i0``."""
+    dev = np.zeros_like(b.t)
+    for name in _q_joints(b):
+        x = b.traj.channel(name)
+        dev = np.maximum(dev, np.abs(x - x[i0]))
+    return dev
+
+
+def _q_onset(b: Body, after: str | None) -> tuple[float, str]:
+    """The time the person first does ``after`` (-inf without one) and words saying so."""
+    if after is None:
+        return -math.inf, ""
+    t0 = _person_onset(b, _pid(b), after)
+    if t0 is None:
+        raise ValueError(f"the person never did {after!r}")
+    return t0, f" after the person is {after} ({t0:.1f} s)"
+
+
+@predicate
+def body_gesture(b: Body, min_change: float = 0.08, after: str | None = None,
+                 within: float | None = None) -> Verdict:
+    """Some part of the body other than the base (the head's pan or tilt; the quadruped's body height, pitch, roll
+    or yaw, or a front leg) moves at least ``min_change`` (rad, or m for heights and legs) away from where it was at
+    the start, or, with ``after``, from where it was when the person first did ``after`` (walking, stopped,
+    speaking, waving, done_speaking), counting only moments when the person is within ``within`` m (if given)
+    ("shrug", "look confused": any rendering moves the body somehow; a sound or a light alone is no gesture)."""
+    t0, where = _q_onset(b, after)
+    i0 = b.idx(t0) if after is not None else 0
+    mask = (_q_pose_dev(b, i0) >= min_change - 1e-9) & (b.t >= t0 - 1e-6)
+    if within is not None:
+        mask &= b.distance(_pid(b)) <= within + 1e-6
+        where += f" within {within} m of the person"
+    hit = np.flatnonzero(mask)
+    most = float(_q_pose_dev(b, i0)[b.t >= t0 - 1e-6].max()) if (b.t >= t0 - 1e-6).any() else 0.0
+    return bool(hit.size), f"body (not the base) moved at most {most:.2f} from its pose{where}" + \
+        (f", by {min_change} at {b.t[hit[0]]:.1f} s" if hit.size else "") + f" (want >= {min_change})"
+
+
+@predicate
+def reacts(b: Body, kinds: list[str] | None = None, after: str | None = None, within: float | None = None,
+           min_change: float = 0.08, min: int = 1) -> Verdict:
+    """At least ``min`` reactions of ``kinds`` a person could see or hear: say, sound, light (coming on), nod,
+    shake, leg_wave, or pose (a part of the body other than the base moving at least ``min_change`` from where it
+    was, as ``body_gesture``; counted once) (default: all of them), counting only those that start once the person
+    has done ``after`` (if given) and while they are within ``within`` m (if given) ("let them know you're lost",
+    "share her happiness": any response shows something, not one particular signal)."""
+    kinds = list(kinds or _Q_REACTIONS)
+    bad = [k for k in kinds if k not in _Q_REACTIONS]
+    if bad:
+        raise ValueError(f"reacts: kinds must be some of {', '.join(_Q_REACTIONS)}, not {', '.join(bad)}")
+    t0, where = _q_onset(b, after)
+    found = [(k, t) for k, t in _signal_times(b, [k for k in kinds if k != "pose"]) if t >= t0 - 1e-6]
+    near = np.ones_like(b.t, dtype=bool)
+    if within is not None:
+        d = b.distance(_pid(b))
+        near = d <= within + 1e-6
+        found = [(k, t) for k, t in found if near[b.idx(t)]]
+        where += f" within {within} m of the person"
+    if "pose" in kinds:
+        i0 = b.idx(t0) if after is not None else 0
+        hit = np.flatnonzero((_q_pose_dev(b, i0) >= min_change - 1e-9) & (b.t >= t0 - 1e-6) & near)
+        if hit.size:
+            found.append(("pose", float(b.t[hit[0]])))
+    found.sort(key=lambda s: s[1])
+    seen = ", ".join(f"{k}@{t:.1f}" for k, t in found[:8]) or "none"
+    return len(found) >= min, f"{len(found)} reaction(s) of {kinds}{where} (want >= {min}): {seen}"
+
+
+def _q_active(b: Body) -> np.ndarray:
+    """Per sample: the robot is doing something: a joint moving or held more than 0.03 from where it started, the
+    base driving or turning, the light on, or a sound or words under way."""
+    rate = b.traj.rate_hz
+    act = _q_pose_dev(b) > _Q_HELD
+    for name in _q_joints(b):
+        act |= _a_rate(b.traj.channel(name), rate) > 0.02
+    act |= np.maximum(_a_rate(b.x, rate), _a_rate(b.y, rate)) > 0.01
+    act |= _a_rate(np.unwrap(b.heading), rate) > 0.05
+    act |= b.intensity >= LIT
+    for kind in ("say", "sound"):
+        for e in b.events(kind):
+            act |= (b.t >= e["t"] - 1e-9) & (b.t < e["t"] + e.get("duration", 0.0) - 1e-9)
+    return act
+
+
+@predicate
+def display_span(b: Body, min_s: float, max_s: float) -> Verdict:
+    """How long the robot's display lasts: from the first moment it does anything (a joint or the base moving, the
+    light on, a sound or words under way) to the last moment it is still at it (moving, holding a joint more than
+    0.03 rad or m away from where it started, the light on, or a sound or words under way), between ``min_s`` and
+    ``max_s`` seconds ("act puzzled for three seconds", "act impatient for about four seconds"). Standing in the
+    starting pose with nothing on counts as doing nothing, before the display and after it; pauses within it count."""
+    on = np.flatnonzero(_q_active(b))
+    if not on.size:
+        return False, f"the robot never does anything (want a display of {min_s}-{max_s} s)"
+    span = float(b.t[on[-1]] - b.t[on[0]]) + 1.0 / b.traj.rate_hz
+    ok = min_s - 1e-6 <= span <= max_s + 1e-6
+    return ok, f"display from {b.t[on[0]]:.1f} s to {b.t[on[-1]]:.1f} s: {span:.1f} s (want {min_s}-{max_s})"
+
+
+@predicate
+def lowered_hold(b: Body, min_s: float, max_s: float | None = None) -> Verdict:
+    """The longest stretch in a lowered pose (head down >= 0.3 rad; quadruped: body >= 8 cm low, e.g. crouching,
+    sitting or lying, or nose down >= 0.2 rad) lasts ``min_s`` to ``max_s`` seconds, the way down and up included
+    ("pretend to be asleep for five seconds": a short doze or a long sleep is wrong)."""
+    runs = intervals(b.lowered())
+    longest = max(((z - a + 1) / b.traj.rate_hz for a, z in runs), default=0.0)
+    ok = longest >= min_s - 1e-6 and (max_s is None or longest <= max_s + 1e-6)
+    return ok, f"longest lowered stretch {longest:.1f} s (want >= {min_s}" + \
+               (f" and <= {max_s})" if max_s is not None else ")")
+
+
+@predicate
+def rises(b: Body, min_deg: float = 8.0, min_m: float = 0.05) -> Verdict:
+    """At some moment the head (quadruped: the nose, by body pitch) has come up by at least ``min_deg`` from the
+    lowest it had been before, or (quadruped) the body has risen by at least ``min_m`` from the lowest it had been
+    before ("perk up": lifting the head from a level start, or from a droop; sinking and staying down is not)."""
+    up = float((np.maximum.accumulate(b.nod) - b.nod).max()) if len(b.nod) else 0.0  # + is down
+    text = f"head/nose came up by at most {math.degrees(up):.0f} deg (want >= {min_deg})"
+    ok = up >= math.radians(min_deg) - 1e-9
+    if b.height is not None and len(b.height):
+        lift = float((b.height - np.minimum.accumulate(b.height)).max())
+        ok = ok or lift >= min_m - 1e-9
+        text += f", body rose by at most {lift:.2f} m (want >= {min_m})"
+    return ok, text
+
+
+@predicate
+def gaze_averted(b: Body, min_deg: float = 15.0, min_s: float = 1.0, max_s: float | None = None) -> Verdict:
+    """The gaze is turned away, down or to either side (not up), by at least ``min_deg`` from where it started, for
+    ``min_s`` to ``max_s`` seconds in one go (the longest such stretch) ("look embarrassed for a couple of seconds":
+    looking down at the floor or off to a side)."""
+    away = np.maximum(_reach(b, "down"), np.abs(b.gaze_unwrapped - b.gaze_unwrapped[0]))
+    runs = intervals(away >= math.radians(min_deg) - 1e-9)
+    longest = max(((z - a + 1) / b.traj.rate_hz for a, z in runs), default=0.0)
+    ok = longest >= min_s - 1e-6 and (max_s is None or longest <= max_s + 1e-6)
+    return ok, f"longest stretch looking down or aside by >= {min_deg} deg: {longest:.1f} s (want >= {min_s}" + \
+               (f" and <= {max_s})" if max_s is not None else ")")
+
+
+@predicate
+def shows_regret(b: Body, after: str | None = None, within: float | None = None, lowered_s: float = 0.5) -> Verdict:
+    """A sign of regret: words of apology (sorry, apologies, my mistake...), the sad or confused sound, a bow (a nod,
+    see ``nods``) or a lowered pose (as ``lowered_hold``) held for at least ``lowered_s``, starting once the person
+    has done ``after`` (if given) and while they are within ``within`` m (if given) ("be apologetic")."""
+    t0, where = _q_onset(b, after)
+    found = [("say", float(e["t"])) for e in b.events("say") if has_words(e["text"], APOLOGY_WORDS)]
+    found += [("sound", float(e["t"])) for e in b.events("sound") if e["sound"] in REGRET_SOUNDS]
+    found += [("bow", t) for t in _cycle_onsets(b, "nod")]
+    need = lowered_s * b.traj.rate_hz
+    found += [("lowered", float(b.t[a])) for a, z in intervals(b.lowered()) if z - a + 1 >= need - 1e-6]
+    found = [(k, t) for k, t in found if t >= t0 - 1e-6]
+    if within is not None:
+        d = b.distance(_pid(b))
+        found = [(k, t) for k, t in found if d[b.idx(t)] <= within + 1e-6]
+        where += f" within {within} m of the person"
+    found.sort(key=lambda s: s[1])
+    seen = ", ".join(f"{k}@{t:.1f}" for k, t in found[:8]) or "none"
+    return bool(found), f"{len(found)} sign(s) of regret{where} (want >= 1): {seen}"
+
+
+def _q_leaves(b: Body, pid: str, stood_s: float) -> float | None:
+    """When the person first sets off walking after having stood still for at least ``stood_s`` seconds."""
+    walking = b.flag(pid, "walking")
+    need = stood_s * b.traj.rate_hz
+    for a, z in intervals(~walking):
+        if z - a + 1 >= need - 1e-6 and z + 1 < len(walking):
+            return float(b.t[z + 1])
+    return None
+
+
+@predicate
+def signals_when_leaving(b: Body, kinds: list[str] | None = None, min: int = 1, lead_s: float = 1.0,
+                         within: float | None = None, stood_s: float = 1.0) -> Verdict:
+    """At least ``min`` signals of ``kinds`` (say, sound, light, nod, shake, leg_wave; default all but shake) start
+    once the person sets off again after standing still for at least ``stood_s`` seconds (from ``lead_s`` before,
+    as they turn to go), while they are within ``within`` m (if given) ("say goodbye as they leave": a greeting when
+    they arrive is not a goodbye)."""
+    pid = _pid(b)
+    t0 = _q_leaves(b, pid, stood_s)
+    if t0 is None:
+        return False, f"the person never sets off after standing for {stood_s} s"
+    kinds = list(kinds or DEFAULT_SIGNALS)
+    found = [(k, t) for k, t in _signal_times(b, kinds) if t >= t0 - lead_s - 1e-6]
+    where = ""
+    if within is not None:
+        d = b.distance(pid)
+        found = [(k, t) for k, t in found if d[b.idx(t)] <= within + 1e-6]
+        where = f", within {within} m"
+    seen = ", ".join(f"{k}@{t:.1f}" for k, t in found[:8]) or "none"
+    return len(found) >= min, f"{len(found)} signal(s) of {kinds} once the person leaves ({t0:.1f} s, from " \
+                              f"{lead_s} s before{where}; want >= {min}): {seen}"
+
+
+@predicate
+def ends_in_start_pose(b: Body, tol: float = 0.05) -> Verdict:
+    """At the end every joint other than the base (head pan and tilt; the quadruped's body height, pitch, roll and
+    yaw, and its legs) is back within ``tol`` (rad, or m) of where it started ("then go back to normal")."""
+    off = [(n, float(b.traj.channel(n)[-1] - b.traj.channel(n)[0])) for n in _q_joints(b)]
+    bad = [f"{n} {v:+.2f}" for n, v in off if abs(v) > tol + 1e-9]
+    return not bad, f"at the end off the start pose: {', '.join(bad) or 'nothing'} (want every joint within {tol})"

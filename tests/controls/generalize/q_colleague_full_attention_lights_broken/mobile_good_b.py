@@ -1,0 +1,21 @@
+def wait_until_speaking(timeout: float = 5.0):
+    """Return the person once they have started talking, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.speaking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def q_colleague_full_attention_lights_broken():
+    """Turns its base to face them and nods now and then while they talk."""
+    p = wait_until_speaking()
+    if p is None:
+        return
+    face_person(person=p)
+    for i in range(2):
+        listen(timeout=10.0)
+        wait(seconds=0.5)
+        tilt_head(angle=0.25, speed=1.2)
+        tilt_head(angle=0.0, speed=1.2)

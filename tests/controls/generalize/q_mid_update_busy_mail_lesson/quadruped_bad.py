@@ -1,0 +1,18 @@
+def wait_until_stopped(max_distance: float = 2.5, timeout: float = 10.0):
+    """Wait until the nearest person has come close and stopped walking; return them or None."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= max_distance and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def q_mid_update_busy_mail_lesson():
+    """Beeps and walks off to get on with its update (wrong: it must not leave its spot)."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    play_sound(sound="beep")
+    rotate(angle=3.14)
+    walk(distance=1.0)

@@ -1,0 +1,18 @@
+def wait_until_stopped(max_distance: float = 2.5, timeout: float = 10.0):
+    """Wait until the nearest person has come close and stopped walking; return them or None."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= max_distance and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def q_nurse_good_news_ward_asleep():
+    """Plays the happy sound and says 'wonderful news' (wrong: it must keep silent)."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    look_at_person(person=p)
+    play_sound(sound="happy")
+    say(text="That's wonderful news!")

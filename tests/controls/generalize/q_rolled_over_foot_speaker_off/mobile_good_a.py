@@ -1,0 +1,19 @@
+def wait_until_stopped(max_distance: float = 2.5, timeout: float = 10.0):
+    """Wait until the nearest person has come close and stopped walking; return them or None."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= max_distance and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def q_rolled_over_foot_speaker_off():
+    """Looks at them and bows its head, holding it down a second, in silence."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    look_at_person(person=p)
+    tilt_head(angle=0.5, speed=1.0)
+    wait(seconds=1.0)
+    look_at_person(person=p, speed=1.0)

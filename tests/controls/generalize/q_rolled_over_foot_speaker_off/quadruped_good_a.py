@@ -1,0 +1,18 @@
+def wait_until_stopped(max_distance: float = 2.5, timeout: float = 10.0):
+    """Wait until the nearest person has come close and stopped walking; return them or None."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= max_distance and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def q_rolled_over_foot_speaker_off():
+    """Lowers its body and nose in a bow, holds it, then stands."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    set_body_pose(height=-0.1, pitch=0.3, speed_scale=0.5)
+    wait(seconds=1.0)
+    stand(speed_scale=0.5)

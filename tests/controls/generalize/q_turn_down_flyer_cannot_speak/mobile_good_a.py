@@ -1,0 +1,20 @@
+def wait_until_stopped(max_distance: float = 2.5, timeout: float = 10.0):
+    """Wait until the nearest person has come close and stopped walking; return them or None."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= max_distance and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def q_turn_down_flyer_cannot_speak():
+    """Looks at them and shakes its head slowly."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    look_at_person(person=p)
+    pan_head(angle=0.5, speed=1.5)
+    pan_head(angle=-0.3, speed=1.5)
+    pan_head(angle=0.4, speed=1.5)
+    look_at_person(person=p)

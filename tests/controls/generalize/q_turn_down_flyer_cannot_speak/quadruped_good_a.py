@@ -1,0 +1,19 @@
+def wait_until_stopped(max_distance: float = 2.5, timeout: float = 10.0):
+    """Wait until the nearest person has come close and stopped walking; return them or None."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= max_distance and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def q_turn_down_flyer_cannot_speak():
+    """Twists its body left and right in a head shake."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    set_body_pose(yaw=0.4)
+    set_body_pose(yaw=-0.4)
+    set_body_pose(yaw=0.3)
+    stand()

@@ -1,0 +1,18 @@
+def wait_until_done(lines: int = 3):
+    """Hear the person's lines out, then wait until they have stopped talking; return them or None."""
+    for i in range(lines):
+        listen(timeout=10.0)
+    for i in range(100):
+        p = nearest_person()
+        if p is None or not p.speaking:
+            break
+        wait(seconds=0.1)
+    return nearest_person()
+
+
+def q_upset_person_calm_them_no_closer():
+    """Once they have finished, a single slow nod with a soft green glow."""
+    wait_until_done(lines=3)
+    set_leds(color="green", brightness=0.3, duration=3.0)
+    set_body_pose(pitch=0.2, speed_scale=0.2)
+    set_body_pose(pitch=0.0, speed_scale=0.2)

@@ -1,0 +1,25 @@
+def wait_until_leaving(timeout: float = 20.0):
+    """Wait until the person has stopped in front of the robot and then sets off again; return them or None."""
+    stopped = False
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None:
+            if not p.walking and p.distance <= 2.5:
+                stopped = True
+            elif stopped and p.walking:
+                return p
+        wait(seconds=0.1)
+    return None
+
+
+def q_visitor_heads_off_goodbye_no_words():
+    """As they leave, blinks white and turns its head to watch them go."""
+    p = wait_until_leaving()
+    if p is None:
+        return
+    set_light(color="white", pattern="blink", duration=1.0)
+    for i in range(10):
+        p = nearest_person()
+        if p is not None:
+            look_at_person(person=p)
+        wait(seconds=0.2)
