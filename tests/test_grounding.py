@@ -1438,3 +1438,45 @@ def test_the_quadrupeds_nod_takes_the_time_said_for_each_nod_and_for_a_single_on
     result = run_program(source, "quadruped", "empty", learned=motif_code("quadruped"))
     nod = next(c for c in result.trace if c["skill"] == "nod")
     assert 1.8 <= nod["t_end"] - nod["t_start"] <= 2.4
+
+
+def test_an_aside_for_a_body_without_a_voice_is_the_telling_or_what_stands_in_for_it():
+    from genem.pipeline.grounding import for_voice
+
+    text = "A guest rings the bell. Tell them you're on your way (if you can't talk, two chimes and a green glow will do)."
+    assert "chime" not in for_voice(text, True) and "on your way" in for_voice(text, True)
+    silent = for_voice(text, False)
+    assert "Tell them" not in silent and "two chimes and a green glow" in silent and "will do" not in silent
+    own = for_voice("Nod. Say that dinner is served. If you cannot speak, flash white twice instead.", False)
+    assert own.startswith("Nod.") and "dinner" not in own and "flash white twice" in own
+    for robot in ("mobile", "quadruped"):
+        composer, allowed = _composer(robot)
+        names = [m.name for _, m, _ in composer.plan(text, allowed)]
+        assert ("say" in names) == (robot == "mobile"), names
+        assert ("chime" in names) == (robot == "quadruped"), names
+    assert ground(text, load_robot("mobile")).prohibited == []  # the aside rules nothing out
+    assert ground(text, load_robot("mobile")).colours == []  # nor is its green the mobile robot's
+
+
+def test_words_told_state_no_values_and_right_away_is_no_side():
+    g = ground("Let him know straight away that the lift will be here in two minutes, then turn left.")
+    assert g.speech == ["The lift will be here in two minutes."]
+    assert g.durations_s == [] and g.directions == ["left"]
+    assert ground("Beep right away, then spin.").directions == []
+    assert ground("It's all right, turn right.").directions == ["right"]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_bare_wait_among_steps_is_stillness(robot):
+    composer, allowed = _composer(robot)
+    plan = composer.plan("Spin left 45 degrees; pause 3 secs; spin right 45 degrees.", allowed)
+    assert [m.name for _, m, _ in plan] == ["turn", "hold_still", "turn"] or \
+        [m.name for _, m, _ in plan][1] == "hold_still", [m.name for _, m, _ in plan]
+    assert composer.plan("Wait patiently for 4 seconds.", allowed)[0][1].name == "wait_patiently"
+
+
+def test_calling_after_someone_about_what_they_left_says_what_it_is():
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("A visitor is heading for the exit and has forgotten their scarf on the chair. Shout after "
+                         "them at once.", allowed)
+    assert [(m.name, g.speech) for _, m, g in plan if m.name == "say"] == [("say", ["Excuse me, you forgot your scarf!"])]

@@ -27,7 +27,7 @@ SETTING = re.compile(r"^(?:at|in|on|inside|outside|during)\s+(?!(?:the\s+)?(?:sa
 # a clause that starts like this modifies another one ("keeping your lights off", "one second apart")
 MODIFIER = re.compile(r"^(?:no|not|nothing|none|without|with|keeping|keep\s+\w+\s+off|"
                       r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still|facing|each|every|all|"
-                      r"for|in|on|but|so|until|twice|once|(?:just|only|exactly)\s+(?:once|twice)|instead|starting|ending|"
+                      r"for|in|on|but|so|until|twice|once|(?:just|only|exactly)\s+(?:the\s+)?(?:once|twice)|instead|starting|ending|"
                       r"finish(?:ing)?\s+where|like|"
                       r"as\s+if|as\s+though|just\s+like|at\s+(?:\d|(?:\w+\s+){0,2}?(?:o'clock|noon|midnight)\b)|"
                       r"(?:and\s+)?(?:hold|keep)\s+(?:it|that|this|the\s+(?:pose|position|look))(?:\s+there)?\b|"
@@ -216,6 +216,9 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\bhang(?:s)?\s+up\b", "finish talking"),
            (r"\bnod\s+along\b", "listen and nod"),
            (r"\b(?:lower|drop)\s+(?:your\s+)?body\b", "crouch low"),
+           # "get low", "make yourself small": lower oneself (a crouch, a bowed head), not a look or a light
+           (r"\b(?:get|go|stay|keep)\s+(?:down\s+)?low\b|\bmake\s+yourself\s+(?:small|smaller|little|tiny)\b|"
+            r"\b(?:get|crouch|hunker|duck)\s+down\b", "crouch low down lower head"),
 
            (r"\bhead(?:s|ing)?\s+(?:off|out|away|home|elsewhere)\b", "leave"),
            (r"\bhead(?:s|ing)?\s+(?:over\s+)?(?:to|towards|for)\b", "go to"),

@@ -23,8 +23,8 @@ from genem.pipeline.clauses import (AGAIN, ARRIVING, CONCURRENT, CONSTRAINT, ELL
                                     IN_STEPS, MIRRORED, OPPOSITE, THING_SIDE,
                                     AFTER_BRANCH, OTHERWISE, branch_labels, clauses, _from_gerund, imperative, scene_condition,
                                     unquoted)
-from genem.pipeline.grounding import (REPORTED, TOP_SPEED, TRAVEL, Grounding, bind, corrected, ground, turns_in_place,
-                                      without_manner)
+from genem.pipeline.grounding import (NO_VOICE, NO_VOICE_AFTER, REPORTED, TOP_SPEED, TRAVEL, Grounding, bind, corrected, for_voice, ground,
+                                      speaks, turns_in_place, without_manner)
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import COLORS, SOUNDS
 from genem.robots.description import Param, RobotDescription, Skill
@@ -61,6 +61,9 @@ AUDIBLE = re.compile(r"\b(?:something|anything|a\s+way|a\s+signal|a\s+sound|one)
 WATCH_UNTIL_GONE_S = 10.0  # how long "watch them until they've gone" watches: a walk out of sight
 UNTIL_GONE = re.compile(r"\b(?:until|till)\s+(?:they|he|she|the\s+\w+)(?:'ve|'s|\s+(?:have|has|are|is))?\s+(?:gone|left|"
                         r"disappeared|vanished|out\s+of\s+(?:sight|view)|walked\s+(?:off|away))\b", re.IGNORECASE)
+# "sit for them until they walk off": a step kept up until the person sets off
+UNTIL_LEAVES = re.compile(r"\b(?:until|till)\s+(?:they|he|she|the\s+\w+)\s+(?:walk|walks|go|goes|leave|leaves|head|heads|move|"
+                          r"moves|set|sets)(?:\s+(?:off|away|on|out))?\b", re.IGNORECASE)
 # a condition on someone coming near: "only wake up if someone comes near you", "if anyone gets within a metre of you"
 NEAR_DEFAULT_M = 2.0  # "near", "close": someone who stops to talk (1.5-2 m away; proxemics' social zone starts at 1.2 m)
 NEAR_WAIT_S = 15.0  # how long the robot waits for someone to come near, when no time is said
@@ -77,6 +80,10 @@ OTHERWISE_AS_IS = re.compile(r"(?:or\s+)?(?:otherwise|else|if\s+not|if\s+nobody\
 NO_CHASE = re.compile(r"\b(?:don't|do\s+not|never|without|no|not)\s+(?:\w+\s+)?(?:chas(?:e|ing)|follow(?:ing)?|go(?:ing)?\s+after|"
                       r"run(?:ning)?\s+after|pursu(?:e|ing)|trail(?:ing)?)\b", re.IGNORECASE)
 CHASING = ("approach_person", "follow_person")  # the motifs that keep after a person who moves
+# "pause 1s", "then wait 2 secs": a wait and nothing else is stillness, not a patient fidget or a beep's gap
+BARE_WAIT = re.compile(r"(?:(?:and|then)\s+)*(?:wait|pause|rest|freeze|hold\s+still|hold\s+on|stop)(?:\s+(?:for|about|around|"
+                       r"roughly|another|just|then|a|an|\d+(?:\.\d+)?|one|two|three|four|five|half|and|quarter|ten|"
+                       r"secs?|seconds?|s|ms|milliseconds?|moments?|beat|bit))*\s*[.!]?")
 KIND_BONUS = 2.0  # per kind of stated value (colour, count, distance...) the motif has (or lacks) a parameter for
 
 
@@ -160,7 +167,7 @@ class Composer:
                        | {w for w in ACTIONS if not w.endswith(("s", "ing"))} | IMPERATIVE_VERBS)
         self._verbs = frozenset(verbs)
         # "two beeps and one long blink": so does an "and" before a counted action
-        counted = "|".join(sorted({w for w in ACTIONS if len(w) > 2}))
+        counted = "|".join(sorted({w for w in ACTIONS if len(w) > 2} | {"glow", "light"}))  # ("a beep and a red glow")
         self._and_verb = re.compile(rf"\s+and\s+(?=(?:{'|'.join(verbs)})\b|(?:one|two|three|four|five|a|an|\d+)\s+"
                                     rf"(?:\w+\s+)?(?:{counted})\b)", re.IGNORECASE) if verbs else None
 
@@ -230,6 +237,8 @@ class Composer:
                        or self._uses_group(self._motif(a), "speech")} or allowed
         if any(a == "blink" for a, _ in g.counts) and not g.sounds:  # "two short flashes": of the light
             allowed = {a for a in allowed if self._light_only(self._motif(a))} or allowed
+        if g.durations_s and BARE_WAIT.fullmatch(clause.strip().lower()) and "hold_still" in allowed:
+            allowed = {"hold_still"}
         speaking = [i for i, m in enumerate(self.motifs) if m.name in allowed and any(p.name == "text" for p in m.params)]
         if g.speech and speaking:  # words to say need a step that says them
             allowed = {self.motifs[i].name for i in speaking}
@@ -243,6 +252,10 @@ class Composer:
         happens during the step before it and states a colour ("while glowing green", "keeping your light yellow
         the whole time") lights the light, without waiting, just before that step."""
         instruction = corrected(instruction)  # "nod twice, no, make that three times": as corrected
+        if NO_VOICE.search(instruction) or NO_VOICE_AFTER.search(instruction):
+            # "(if you can't talk, a beep will do)": the telling, or what does instead
+            voice = speaks(self.robot, instruction) and any(_speaks(self.by_name[a]) for a in allowed if a in self.by_name)
+            instruction = for_voice(instruction, voice)
         steps: list[tuple[str, Skill, Grounding]] = []
         verb = ""
         light = self._light_skill(allowed)
@@ -511,6 +524,18 @@ class Composer:
                 key = "gaps_s" if on_off.group("which") == "off" else "durations_s"
                 steps[-1] = (c if "each" in c else f"{c}, each", m, gs.model_copy(update={key: g.durations_s}))
                 continue
+            held_it = HOLD_IT.match(low)
+            if held_it and g.durations_s and steps and not steps[-1][2].durations_s and (
+                    "duration" in _param_kinds(steps[-1][1]) or any(p.unit == "s" for p in steps[-1][1].params)):
+                # "bow deeply, just the once, and hold it at the bottom for a second": how long the step before holds
+                c, m, gs = steps[-1]
+                update = {"durations_s": g.durations_s}
+                if held_it.group("once") and not gs.counts:
+                    update["counts"] = [("", 1)]
+                steps[-1] = (f"{c}, {clause}", m, gs.model_copy(update=update))
+                continue
+            if steps and RISE_AGAIN.fullmatch(low) and RISES.search(steps[-1][1].doc):
+                continue  # "... before you straighten up": the bow before it rises again of itself
             hold_each = HOLD_EACH.match(low)
             if hold_each and g.durations_s and steps:  # "look up, then down, then left - hold each pose for 2 s"
                 held = [j for j, (_, m, _) in enumerate(steps) if "duration" in _param_kinds(m)]
@@ -632,7 +657,11 @@ class Composer:
                 steps.append((clause, motif, g))
                 continue
             if not g.speech and said and re.match(r"(?:let\s+(?:them|him|her|everyone|the\s+\w+)\s+know|"
-                                                  r"tell\s+(?:them|him|her|everyone|the\s+\w+))$", low):
+                                                  r"(?:tell|alert|warn)\s+(?:them|him|her|everyone|the\s+\w+)|"
+                                                  r"(?:call|shout)\s+(?:after|out\s+to|to)\s+(?:them|him|her|the\s+\w+)|"
+                                                  r"(?:get|catch|attract)\s+(?:their|his|her)\s+attention)"
+                                                  r"(?:\s+before\s+(?:they|he|she)(?:'re|'s|\s+(?:is|are))?\s+(?:gone|away|out\s+of\s+\w+))?"
+                                                  r"(?:\s+(?:straight|right)\s+away|\s+at\s+once|\s+now|\s+\w+ly)?$", low):
                 g = g.model_copy(update={"speech": said})  # "... left their umbrella. Let them know": what they left
             if RESPOND.match(low) and re.search(r"\b(?:when|once|after|if)\s+(?:they|he|she|the\s+\w+)\s+asks?\b", low) \
                     and {"wait_for_question", "nod"} <= allowed:
@@ -675,6 +704,16 @@ class Composer:
                 # "turn your light green", "make it yellow": the light itself, in that colour
                 steps.append((clause, light, g))
                 continue
+            gone = UNTIL_LEAVES.search(low)
+            if gone and gone.start() > 0 and "wait_until_leaving" in allowed and not re.match(
+                    r"(?:just\s+)?(?:wait|stay|keep|remain|watch|look|hold|follow|don't|do\s+not|never)\b", low):
+                # "sit nicely for them until they walk off": the step, then as it is until they set off
+                act = re.sub(r"\s+for\s+(?:them|him|her)$", "", clause[:gone.start()].strip(" ,"), flags=re.IGNORECASE)
+                act_g = ground(act, self.robot)
+                first = self.pick(act, pickable, act_g)
+                if first is not None and not first.name.startswith(("wait_", "await_")):
+                    steps += [(act, first, act_g), (clause, self._motif("wait_until_leaving"), Grounding(still=True))]
+                    continue
             motif = self.pick(clause, pickable, g)
             if g.distances_m and re.search(r"\b(?:another|a\s+further|one\s+more)\b", low) and not {
                     "forward", "backward", "left", "right"} & set(g.directions):
@@ -1080,6 +1119,14 @@ AMOUNT_ONLY = re.compile(r"(?:and\s+)?(?:for\s+)?(?:at\s+most|no\s+more\s+than|u
 # "500 ms on", "half a second off": how long each flash is lit, or dark between
 ON_OFF = re.compile(r"(?:and\s+)?(?:(?:about|around|roughly)\s+)?(?:\d+(?:\.\d+)?|half\s+a|a|one|two)\s*(?:ms|msec|milliseconds?|s|secs?|"
                     r"seconds?)\s+(?P<which>on|off|dark|lit)(?:\s+(?:each(?:\s+time)?|every\s+time|in\s+between|between))?")
+# "just the once, and hold it at the bottom for a second": how long the step before holds (and that it is one)
+HOLD_IT = re.compile(r"(?:(?P<once>(?:just|only)\s+(?:the\s+)?once|once\s+only|a\s+single\s+time)\s*,?\s*)?(?:and\s+)?(?:then\s+)?"
+                     r"(?:hold|keep|stay)\s+(?:it|that|this|there|the\s+(?:pose|bow|position|nod|look))\b(?!\s+(?:still|up|down))")
+# "before you straighten up", "then come back up": a step's own way back, for a step that comes back of itself
+RISE_AGAIN = re.compile(r"(?:and\s+)?(?:then\s+|before\s+|until\s+)?(?:you\s+)?(?:straighten(?:\s+(?:up|back\s+up))?|"
+                        r"stand\s+(?:back\s+)?up(?:\s+straight)?|come\s+(?:back\s+)?up|rise(?:\s+again)?|get\s+back\s+up|"
+                        r"lift\s+(?:your\s+)?head\s+(?:back\s+)?up)(?:\s+again)?")
+RISES = re.compile(r"\b(?:rises|and\s+rises|then\s+stands?\s+again|straightens|comes\s+back\s+up|back\s+up)\b")
 # "hold each pose for 2 s", "keep each look for a second": every step before it that has a time of its own
 HOLD_EACH = re.compile(r"(?:and\s+)?(?:hold|keep|stay\s+in|pause\s+in|remain\s+in)\s+(?:each|every)\s+(?:one|pose|position|look|"
                        r"step|of\s+them|glance|direction)\b")

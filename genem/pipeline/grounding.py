@@ -38,7 +38,14 @@ UNITS = {"metre": ("m", 1.0), "metres": ("m", 1.0), "meter": ("m", 1.0), "meters
          "turn": ("deg", 360.0), "turns": ("deg", 360.0), "second": ("s", 1.0), "seconds": ("s", 1.0),
          "sec": ("s", 1.0), "secs": ("s", 1.0), "minute": ("s", 60.0), "minutes": ("s", 60.0),
          "step": ("m", 0.3), "steps": ("m", 0.3), "pace": ("m", 0.5), "paces": ("m", 0.5),  # a step: about 30 cm
-         "ms": ("s", 0.001), "msec": ("s", 0.001), "millisecond": ("s", 0.001), "milliseconds": ("s", 0.001)}
+         "ms": ("s", 0.001), "msec": ("s", 0.001), "millisecond": ("s", 0.001), "milliseconds": ("s", 0.001),
+         # the units people in the US type: a foot is 30.48 cm, a yard 91.44 cm, an inch 2.54 cm
+         "foot": ("m", 0.3048), "feet": ("m", 0.3048), "ft": ("m", 0.3048), "yard": ("m", 0.9144),
+         "yards": ("m", 0.9144), "yd": ("m", 0.9144), "yds": ("m", 0.9144), "inch": ("m", 0.0254),
+         "inches": ("m", 0.0254)}
+# "a tenth of a turn", "an eighth of a circle": the share of a full turn
+TURN_SHARES = {"half": 0.5, "third": 1 / 3, "quarter": 0.25, "fifth": 0.2, "sixth": 1 / 6, "eighth": 0.125,
+               "tenth": 0.1, "twelfth": 1 / 12}
 DIRECTIONS = {"left": "left", "right": "right", "up": "up", "upwards": "up", "down": "down", "downwards": "down",
               "forward": "forward", "forwards": "forward", "ahead": "forward", "backward": "backward",
               "backwards": "backward", "back": "backward", "around": "around", "towards": "towards",
@@ -209,7 +216,9 @@ def _quotes(text: str) -> list[tuple[int, int, str]]:
     return sorted(spans)
 
 
-def _speech(text: str) -> list[str]:
+def _speech(text: str, reported: list[str] | None = None) -> list[str]:
+    """The words to say. ``reported``: gets the instruction's own words of each reported telling ("that you'll be
+    with them in a minute"), which state no values of the robot's steps."""
     out = []
     low = text.lower()
     for start, _end, inner in _quotes(text):
@@ -244,6 +253,8 @@ def _speech(text: str) -> list[str]:
                 verb = (m.group("verb") or "").lower()
                 out.append((f"Just a reminder about {said[0].lower()}{said[1:]}" if verb == "remind" else
                             f"Let me tell you about {said[0].lower()}{said[1:]}") if about else said)
+                if reported is not None:
+                    reported.append(words)
     if not out:  # speech acts named, not quoted: "wish them a happy birthday", "say goodbye", "apologise"
         for pattern, words in SPEECH_ACTS:
             m = re.search(pattern, low)
@@ -253,7 +264,8 @@ def _speech(text: str) -> list[str]:
     if not out:  # "... left their umbrella next to you. Let them know": what they should know is what they left
         told = re.search(r"\b(?:let\s+(?:them|him|her|everyone|the\s+\w+)\s+know|tell\s+(?:them|him|her|everyone|the\s+\w+)"
                          r"(?=\s*(?:[.,;!?]|$|and\b|then\b|before\b|when\b|as\b|once\b|now\b|quickly\b|right\b|immediately\b))|alert\s+(?:them|him|her)|"
-                         r"call\s+after\s+(?:them|him|her))\b", low)
+                         r"(?:call|shout)\s+(?:after|out\s+to)\s+(?:them|him|her)|"
+                         r"(?:get|catch|attract)\s+(?:their|his|her)\s+attention)\b", low)
         thing = re.search(r"\b(left|leaves|forgot|forgets|forgotten|dropped|drops)\s+(?:their|his|her)\s+([a-z]+)", low)
         if told and thing:
             verb = {"forgotten": "forgot", "leaves": "left", "forgets": "forgot", "drops": "dropped"}.get(
@@ -293,10 +305,11 @@ _LISTENER = rf"(?:them|him|her|everyone|everybody|people|the\s+(?:\w+\s+)?{_PEOP
             rf"(?:\s+(?:in|at|on|by)\s+the\s+(?:\w+\s+)?\w+(?=\s+(?:to|that|about|whether|if)\b))?(?:\s+\w+ly)?"
 REPORTED = re.compile(
     rf"\b(?:(?P<verb>tell|inform|remind|ask|invite|request)\s+{_LISTENER}|(?P<verb2>let)\s+{_LISTENER}\s+know|"
-    rf"(?P<verb3>announce|explain))\s+(?P<about>(?:that|about)\s+)?"
+    rf"(?P<verb3>announce|explain))\s+(?:(?:right|straight)\s+away\s+|at\s+once\s+|now\s+|(?=\w+ly\s+(?:that|about)\b)\w+ly\s+)?"
+    rf"(?P<about>(?:that|about)\s+)?"
     # (the words end where the next telling starts: "ask them to sit, and tell them the doctor is coming")
     rf"(?P<words>(?:(?!(?:,\s*(?:and\s+)?|\s+and\s+)(?:then\s+)?(?:tell|ask|remind|inform|let\s+\w+\s+know|invite|"
-    rf"announce)\s)[^.;!?\"])+)",
+    rf"announce)\s)[^.;!?\"(])+)",
     re.IGNORECASE)
 # the listener's point of view, from the instruction's: "tell them their taxi is here" -> "your taxi is here"
 _VIEWPOINT = [(r"\byou\s+are\b", "I am"), (r"\byou're\b", "I'm"), (r"\byou'll\b", "I'll"),
@@ -427,6 +440,9 @@ SPEECH_ACTS = [
 ]
 
 
+AT_LEAST_MARGIN = 1.25  # "at least 2 seconds" is held 2.5 s: past the least, not just at it
+
+
 def _prepare_numbers(text: str) -> str:
     """Rewrite what text2num misses, then let it turn number words into digits."""
     t = text.lower().replace("\u2019", "'")
@@ -443,11 +459,17 @@ def _prepare_numbers(text: str) -> str:
                "1 times", t)  # not "all at once"
     t = re.sub(r"\bthree[\s-]quarters?\s+(?:of\s+a\s+)?turn\b", "0.75 turn", t)  # "three quarters of a turn"
     t = re.sub(r"\b(?:a\s+)?quarter(?:\s+of\s+a)?\s+turn\b", "0.25 turn", t)
+    t = re.sub(rf"\b(?:a|an|one)\s+({'|'.join(TURN_SHARES)})\s+of\s+a\s+(?:full\s+)?(?:turn|circle|rotation|revolution)\b",
+               lambda m: f"{round(TURN_SHARES[m.group(1)], 4):g} turn", t)
     t = re.sub(r"\bhalf\s+(?:a\s+)?turn\b", "0.5 turn", t)
     t = re.sub(r"\b(?:a\s+)?full\s+(?:turn|circle)\b|\ball\s+the\s+way\s+(?:a)?round\b", "1 turn", t)
     t = re.sub(r"\bhalf\s+(?:a\s+)?(metre|meter|second|minute)\b", r"0.5 \1", t)
     t = re.sub(r"\b(?:a\s+(?:good\s+)?|one\s+)(metre|meter|second|minute)\s+and\s+a\s+half\b", r"1.5 \1s", t)
     t = re.sub(r"\b(?:a|one|another|one\s+more)\s+(metre|meter|second|minute)\b", r"1 \1", t)
+    # "back up a foot", "a yard or so": a length; not "lift a foot", "tap a foot"
+    t = re.sub(r"(?<!\blift\s)(?<!\braise\s)(?<!\btap\s)(?<!\bstamp\s)(?<!\bshake\s)(?<!\bput\s)(?<!\bset\s)(?<!\bwave\s)"
+               r"\b(?:a|one|another)\s+(foot|yard|inch)\b", r"1 \1", t)
+    t = re.sub(r"\b(\d+(?:\.\d+)?)-(foot|feet|yards?|inch(?:es)?)\b", r"\1 \2", t)  # "a 3-foot gap"
     t = re.sub(r"\ba\s+couple\s+(?:of\s+)?(?=(?:more\s+)?(?:times|seconds?|metres?|meters?|minutes?|nods|blinks|"
                r"beeps|flashes|steps)\b)", "2 ", t)
     # "half a dozen flashes", "a dozen beeps", "a pair of nods"
@@ -474,6 +496,9 @@ def _prepare_numbers(text: str) -> str:
     t = re.sub(r"\b(\d+)\s+(metres?|meters?)\s+(\d{1,2})\b(?!\s*(?:%|centimetres?|centimeters?|cm|metres?|meters?|m\b|"
                r"seconds?|minutes?|degrees?|times|turns?|steps?|paces?|percent))",
                lambda m: f"{int(m.group(1)) + int(m.group(3)) / 100:g} {m.group(2)}", t)
+    # "hold it for at least two seconds": a margin over the least time, as a person would keep
+    t = re.sub(r"\b(?:at\s+least|no\s+less\s+than|not\s+less\s+than)\s+(\d+(?:\.\d+)?)\s+(seconds?|minutes?)\b",
+               lambda m: f"{round(float(m.group(1)) * AT_LEAST_MARGIN, 2):g} {m.group(2)}", t)
     return t
 
 
@@ -544,6 +569,71 @@ def corrected(instruction: str) -> str:
     return re.sub(r"\s+([.,;!?])", r"\1", re.sub(r"\s{2,}", " ", text)).strip()
 
 
+# "let them know you'll be a minute (if you can't talk, a beep and a yellow glow will do)": what to do instead of
+# speaking, said for a body without a voice
+NO_VOICE = re.compile(r"(?:,\s*|\s*\(\s*|(?<=[.;!?])\s*|^)(?:(?:or|and|but)\s*,?\s*)?(?:if|when)\s+you\s+(?:can't|cannot|can\s+not|"
+                      r"are\s+unable\s+to|aren't\s+able\s+to|are\s+not\s+able\s+to|have\s+no\s+(?:voice|way)\s+to|"
+                      r"don't\s+have\s+a\s+voice(?:\s+to)?|lack\s+a\s+voice(?:\s+to)?)\s+(?:talk|speak|say\s+(?:it|so|that|anything)|"
+                      r"use\s+words)(?:\s+out\s+loud)?\s*[,:\u2014\u2013-]?\s*(?:then\s+|instead\s+)?(?P<alt>[^).;!?]*)\)?\s*"
+                      r"(?P<end>[.;!?])?", re.IGNORECASE)
+# "(a beep or a flash will do if you can't talk)": the same, the stand-in said first
+_CANT = (r"(?:can't|cannot|can\s+not|are\s+unable\s+to|aren't\s+able\s+to|are\s+not\s+able\s+to|have\s+no\s+(?:voice|way)\s+to|"
+         r"don't\s+have\s+a\s+voice(?:\s+to)?|lack\s+a\s+voice(?:\s+to)?)\s+(?:talk|speak|say\s+(?:it|so|that|anything)|use\s+words)")
+NO_VOICE_AFTER = re.compile(rf"\s*\(\s*(?:or\s+)?(?P<alt>[^()]*?)\s*,?\s+(?:if|when)\s+you\s+{_CANT}(?:\s+out\s+loud)?\s*\)\s*"
+                            r"(?P<end>[.;!?])?", re.IGNORECASE)
+_WILL_DO = re.compile(r"\s+(?:will|would|should|can)\s+(?:do|suffice|work)(?:\s+instead)?\s*$|\s+(?:is|are)\s+(?:fine|enough|ok|okay)"
+                      r"(?:\s+instead)?\s*$|\s+instead\s*$", re.IGNORECASE)
+
+
+def speaks(robot: RobotDescription, instruction: str) -> bool:
+    """Whether ``robot`` may talk in ``instruction``: it has a voice and the instruction does not rule it out
+    (its "if you can't talk, ..." aside left out, which asks nothing)."""
+    if not any(s.group == "speech" for s in robot.skills):
+        return False
+    return "speech" not in _prohibited(_prepare_numbers(NO_VOICE_AFTER.sub(" ", NO_VOICE.sub(" ", instruction))).lower())
+
+
+# words for telling or signalling someone without a speech verb ("thank them", "get his attention", "say goodbye")
+_TELLING = (r"\b(?:thank|greet|welcome|apologi[sz]e|call|shout|answer|reply|respond|warn|alert|remind|inform|let\s+\w+\s+"
+            r"know|(?:get|catch|attract)\s+\w+\s+attention|goodbye|hello|bye)\b")
+
+
+def for_voice(instruction: str, speaks: bool) -> str:
+    """The instruction for a body that can (``speaks``) or cannot talk: "tell them you'll be a minute (if you can't
+    talk, a beep will do)" is the telling for the one and "give a beep" for the other."""
+    quoted = [(a, b) for a, b, _ in _quotes(instruction)]
+    asides = sorted([*NO_VOICE.finditer(instruction), *NO_VOICE_AFTER.finditer(instruction)], key=lambda m: m.start())
+    for m in reversed(asides):
+        if any(a <= m.start() < b for a, b in quoted) or not m.group("alt").strip():
+            continue
+        end = m.group("end") or ""
+        own = instruction[:m.start()].rstrip().endswith((".", ";", "!", "?"))
+        if own:
+            end = ""  # a sentence of its own: the one before has its stop
+        if speaks:
+            instruction = instruction[:m.start()] + end + " " + instruction[m.end():]
+            continue
+        alt = _WILL_DO.sub("", m.group("alt").strip(" ,"))
+        alt = re.split(r"\s+or\s+(?=(?:a|an|one|two|some|just|simply|\w+ing)\b)", alt)[0]  # "a beep or a flash": the one
+        if re.match(r"(?:a|an|one|two|three|some|\d+)\b", alt, re.IGNORECASE):
+            alt = "give " + alt  # "a quick beep and a yellow glow": what to give
+        # what it stands in for: the clause just before ("..., thank them (a happy sound if you can't speak)"), or the
+        # sentence before a sentence of its own ("Tell them. If you can't speak, wave.")
+        start = max(instruction.rfind(c, 0, m.start()) for c in ".;!?,") + 1
+        if not instruction[start:m.start()].strip() and start:
+            start = max(instruction.rfind(c, 0, start - 1) for c in ".;!?") + 1
+        before = instruction[start:m.start()]
+        if not (_speech(before) or re.search(rf"\b{SPEECH_VERBS}\b|{_TELLING}", before.lower())):
+            start = m.start()  # no telling before it: the alternative is a step of its own
+            alt = (", " if instruction[:start].strip() and not own else " ") + alt
+        else:
+            alt = (" " if start else "") + alt
+        tail = instruction[m.end():]
+        stop = end or ("." if own or not tail.strip() else "" if re.match(r"\s*[,;.!?]", tail) else ",")
+        instruction = instruction[:start] + alt + stop + " " + tail
+    return re.sub(r"\s+([.,;!?])", r"\1", re.sub(r"\s{2,}", " ", instruction)).strip()
+
+
 _MOVES = r"(?:turn|turns|glance|glances|look|looks|spin|spins|pivot|rotate|shake|tilt|step|lean)"
 
 
@@ -579,12 +669,19 @@ ONE_ACTION = re.compile(r"\b(?:a|an|1)\s+(?:(?:quick|slow|small|little|short|tin
 def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding:
     """Read ``instruction`` (see the module docstring)."""
     instruction = corrected(instruction)
+    if robot is not None and (NO_VOICE.search(instruction) or NO_VOICE_AFTER.search(instruction)):
+        instruction = for_voice(instruction, speaks(robot, instruction))
     g = Grounding()
-    g.speech = _speech(instruction)
+    reported: list[str] = []
+    g.speech = _speech(instruction, reported)
     plain = instruction
     for start, end, inner in reversed(_quotes(instruction)):  # words to say are not instructions
         if inner.rstrip() in g.speech:
             plain = plain[:start] + " QUOTE " + plain[end:]
+    for words in reported:  # nor are words told ("tell them you'll be a minute": no minute's wait)
+        at = plain.lower().find(words.lower())
+        if at >= 0 and len(words.split()) >= 2:
+            plain = plain[:at] + " QUOTE " + plain[at + len(words):]
     t = _prepare_numbers(plain)
     words = re.findall(r"\d+(?:\.\d+)?|[a-z]+(?:'t)?|[,.;]", t)
     for i, w in enumerate(words):
@@ -608,6 +705,9 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                 w == "up" and i and words[i - 1] in UP_PARTICLE):
             if w == "away" and i and words[i - 1] in ("straight", "right"):
                 continue  # "straight away": at once, not a direction
+            if w == "right" and (nxt in ("away", "now", "here", "there", "then", "after", "before")
+                                 or (i and words[i - 1] == "all")):
+                continue  # "right away", "right here", "all right": at once, just there, fine; no side
             if w == "back" and nxt not in ("up", "to", "away", ",", ".", "") and nxt not in UNITS:
                 continue  # "come back to", "back up": handled as words, not a direction of travel
             if w == "back" and i and words[i - 1] in ("wave", "waves", "nod", "nods", "smile", "smiles", "wink", "call",
@@ -753,7 +853,9 @@ def _prohibited(t: str) -> set[str]:
     t = " , ".join(seg for seg in re.split(r"[,;]|\bthen\b", t) if not (
         re.search(r"\b(?:still|quiet|quietly|silent|silently|silence|motionless)\b|"
                   r"\b(?:don't|do\s+not|never|not)\s+(?:\w+\s+){0,3}?(?:say|speak|talk|interrupt|make)\b", seg)
-        and re.search(r"\bfor\s+(?:\d+(?:\.\d+)?\s+(?:seconds?|minutes?)|a\s+(?:moment|while|bit|second|minute))\b|"
+        and re.search(r"\bfor\s+(?:at\s+least\s+|about\s+|around\s+|roughly\s+|a\s+good\s+|another\s+|up\s+to\s+|"
+                      r"at\s+most\s+|just\s+|a\s+full\s+)?(?:\d+(?:\.\d+)?\s+(?:seconds?|minutes?)|"
+                      r"a\s+(?:moment|while|bit|second|minute|couple\s+of\s+seconds|few\s+seconds))\b|"
                       r"\b(?:until|till|yet)\b|\bwhile\s+(?:they|he|she|the\s+\w+(?:\s+\w+){0,4}?)\s+(?:is|are)\s+\w+ing\b",
                       seg)))
     # "if you can't talk, a happy noise will do": a condition, not a rule; "the person walked off without saying
