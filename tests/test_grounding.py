@@ -191,9 +191,15 @@ def test_reported_speech_is_said_from_the_listeners_point_of_view(text, said):
     assert ground(text, MOBILE).speech == [said]
 
 
-@pytest.mark.parametrize("text", ["Tell a joke.", "Ask for help.", "Ask them a question."])
+@pytest.mark.parametrize("text", ["Tell a joke.", "Ask them a question.", "Ask them something."])
 def test_no_words_are_made_up_where_none_are_reported(text):
     assert ground(text, MOBILE).speech == []
+
+
+def test_asking_for_help_has_the_everyday_words_as_offering_it_does():
+    # (as "offer to help" is "Can I help you?": the act names its words, nothing is made up)
+    assert ground("Ask her for a hand.", MOBILE).speech == ["Could you help me, please?"]
+    assert ground("Offer to help.", MOBILE).speech == ["Can I help you?"]
 
 
 @pytest.mark.parametrize("text, mobile, quadruped", [
@@ -1480,3 +1486,70 @@ def test_calling_after_someone_about_what_they_left_says_what_it_is():
     plan = composer.plan("A visitor is heading for the exit and has forgotten their scarf on the chair. Shout after "
                          "them at once.", allowed)
     assert [(m.name, g.speech) for _, m, g in plan if m.name == "say"] == [("say", ["Excuse me, you forgot your scarf!"])]
+
+
+def test_us_units_shares_of_a_turn_and_of_brightness_and_several():
+    g = ground("Scoot back two feet, then forward 18 inches, then an eighth of a turn left.")
+    assert g.distances_m == [0.6096, 0.4572] and g.angles_deg == [45.0]
+    assert ground("Roll ahead a yard.").distances_m == [0.9144]
+    assert ground("Raise a foot and wave it.").distances_m == []  # a paw, not a length
+    assert ground("Glow white at a fifth of full brightness.").brightness == [0.2]
+    assert ground("Beep several times.").counts == [("beep", 4)]
+    assert ground("Keep the pose for at least 4 seconds.").durations_s == [5.0]  # past the least
+
+
+def test_a_part_said_to_be_out_of_order_is_not_used():
+    assert set(ground("A guest says hello. Your speaker is broken.").prohibited) == {"speech", "sound"}
+    assert ground("Someone waves. The lights are not working today.").prohibited == ["light"]
+    assert ground("The light is off; switch it on in blue.").prohibited == []  # dark is not broken
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_step_measured_against_an_earlier_one(robot):
+    composer, allowed = _composer(robot)
+    far = composer.plan("Drive forward 40 cm, pause, then keep going for three times that distance.", allowed)
+    assert [g.distances_m for _, m, g in far if g.distances_m] == [[0.4], [1.2]]
+    long = composer.plan("Glow purple for 6 seconds, go dark for 2 seconds, then glow purple again, half as long this time.",
+                         allowed)
+    assert [(m.name, g.durations_s) for _, m, g in long] == [
+        ("glow", [6.0]), ("lights_off_now", []), ("hold_still", [2.0]), ("glow", [3.0])]
+    brighter = composer.plan("Show cyan at a quarter brightness for 3 seconds, then make it brighter for another three.",
+                             allowed)
+    assert [g.brightness[0] for _, _, g in brighter][1] > 1.5 * brighter[0][2].brightness[0]
+    assert brighter[1][2].durations_s == [3.0]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_alternating_colours_make_up_the_total_said(robot):
+    composer, allowed = _composer(robot)
+    plan = composer.plan("Seven blinks altogether, alternating green and yellow.", allowed)
+    assert [g.colours for _, _, g in plan] == [["green"], ["yellow"]] * 3 + [["green"]]
+
+
+def test_a_numbered_list_is_steps_and_a_polite_aside_of_manner_is_the_manner():
+    from genem.pipeline.grounding import corrected
+
+    text = "1) Nod twice.\n2) Turn left (gently, please)\n3) Beep"
+    assert corrected(text) == "Nod twice. Turn left gently. Beep."
+    composer, allowed = _composer("mobile")
+    assert [m.name for _, m, _ in composer.plan(text, allowed)] == ["nod", "turn", "beep"]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_social_pieces_of_this_round(robot):
+    composer, allowed = _composer(robot)
+    # someone leaving now is answered as they set off
+    source = composer.compose("The courier who dropped off a parcel is now walking away. Wave goodbye.", allowed, "b")[0]
+    assert "wait_until_leaving()" in source
+    # someone who calls the robot over waits where they are: no waiting for them to come near
+    source = composer.compose("A man across the hall calls you over. Nod to him first.", allowed, "b")[0]
+    assert "await_person()" not in source and "wait_for_person" not in source
+    # a state told without a voice is shown
+    voiceless = {a for a in allowed if not any(p.name == "text" for p in composer._motif(a).params)} - {"say"}
+    assert composer.plan("Tell them you are confused.", voiceless)[0][1].name in ("confused", "act_confused")
+    # declining, sympathy
+    assert composer.plan("Turn the offer down.", allowed)[0][1].name == "shake_head"
+    assert composer.plan("Offer them some sympathy.", allowed)[0][1].name == "comfort"
+    # a pose held for each of several poses
+    plan = composer.plan("Look up, then look down (one second in each pose).", allowed)
+    assert all(g.durations_s == [1.0] for _, m, g in plan if m.name != "hold_still")

@@ -111,8 +111,9 @@ LEAVING = re.compile(r"\b(?:as|when|once|after|while)\s+(?:they|he|she|the\s+\w+
                      r"(?:leav(?:e|es|ing)|left|go(?:es)?|going|gone|walk(?:s|ing|ed)?\s+(?:away|off)|head(?:s|ing)?\s+off|"
                      r"depart(?:s|ing)?|set(?:s|ting)?\s+off)\b")
 # the situation says the person is leaving now ("walks off", "is heading home"): what is said to them, is said as they go
-LEAVING_NOW = re.compile(r"\b(?:walks?|heads?|goes|go|is\s+(?:walking|heading|going)|are\s+(?:walking|heading|going)|"
-                         r"starts?\s+(?:walking|to\s+walk))\s+(?:off|away|home|out)\b|\b(?:is|are)\s+leaving\b",
+LEAVING_NOW = re.compile(r"\b(?:(?:now|just|already|finally)\s+)?(?:walks?|heads?|goes|go|(?:is|are)\s+(?:now\s+|just\s+|already\s+)?"
+                         r"(?:walking|heading|going)|starts?\s+(?:walking|to\s+walk))\s+(?:off|away|home|out)\b|"
+                         r"\b(?:is|are)\s+(?:now\s+|just\s+)?leaving\b",
                          re.IGNORECASE)
 # a time clause that waits on the person's words ("only when they ask whether you got it", "once she has finished")
 # the opening of a time clause about the person: "only when they have", "once she's", "after the visitor"
@@ -200,7 +201,7 @@ PAUSE = re.compile(r"(?:and\s+)?(?:stop|halt|pause|freeze|wait|hold\s+on|stop\s+
                    r"(?:a\s+(?:moment|second|beat|bit|little)|briefly|\d+(?:\.\d+)?\s+seconds?|(?:one|two|three|four|five|"
                    r"a\s+few|a\s+couple\s+of)\s+seconds?))?(?:\s+there)?")
 # the instruction says someone is talking to the robot
-TALKING = re.compile(r"\b(?:talk(?:s|ing)?|chat(?:s|ting)?|tell(?:s|ing)\s+you|speak(?:s|ing)\s+to\s+you|"
+TALKING = re.compile(r"\b(?:talk(?:s|ing)?|(?<!chit-)(?<!chit\s)chat(?:s|ting)?|tell(?:s|ing)\s+you|speak(?:s|ing)\s+to\s+you|"
                      r"calls?\s+(?:you|out\s+to\s+you|to\s+you)|ask(?:s|ing)\s+you|says?\s+to\s+you|on\s+the\s+phone|"
                      r"phone\s+call|"
                      r"explain(?:s|ing)|teach(?:es|ing)\s+you|telling)\b", re.IGNORECASE)
@@ -216,14 +217,23 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\bhang(?:s)?\s+up\b", "finish talking"),
            (r"\bnod\s+along\b", "listen and nod"),
            (r"\b(?:lower|drop)\s+(?:your\s+)?body\b", "crouch low"),
+           # "show them a little sympathy": comfort them
+           (r"\b(?:sympath\w*|consol(?:e|es|ing)|condolences?|compassion)\b", "comfort"),
+           # "let them see you've understood": a nod that says so, not letting them pass
+           (r"\b(?:let|show)\s+(?:them|him|her|the\s+\w+)\s+(?:see|know)\s+(?:that\s+)?you(?:'ve|\s+have)?\s+(?:understood|got\s+it|"
+            r"heard(?:\s+them)?|seen\s+them|noticed(?:\s+them)?|understand)\b", "nod acknowledge"),
+           # "turn it down politely": decline (the head shakes no), not a turn downwards
+           (r"\bturn(?:s|ing)?\s+(?:it|that|this|them|the\s+\w+|their\s+\w+|the\s+offer)\s+down\b|\bdecline\b|\brefuse\b",
+            "decline refuse shake head no"),
            # "get low", "make yourself small": lower oneself (a crouch, a bowed head), not a look or a light
            (r"\b(?:get|go|stay|keep)\s+(?:down\s+)?low\b|\bmake\s+yourself\s+(?:small|smaller|little|tiny)\b|"
-            r"\b(?:get|crouch|hunker|duck)\s+down\b", "crouch low down lower head"),
+            r"\b(?:hunker|duck)\s+down\b", "crouch low droop"),
 
            (r"\bhead(?:s|ing)?\s+(?:off|out|away|home|elsewhere)\b", "leave"),
            (r"\bhead(?:s|ing)?\s+(?:over\s+)?(?:to|towards|for)\b", "go to"),
            (r"\b(?:wave|waves|nod|nods|smile|smiles|wink|winks)\s+back\b", lambda m: m.group(0).split()[0] + " hello"),
            (r"\b(stand|sit|get|perk|look|wake|cheer|straighten|power|light|start)\s+back\s+up\b", r"\1 up"),
+           (r"\bget(?:s|ting)?\s+up\b", "stand up"),  # on its feet again (the quadruped stands)
            (r"\b(?:head|go|walk|drive|turn)\s+(?:round\s+and\s+(?:head|go|walk|drive)\s+)?back\s+the\s+way\s+you\s+came\b",
             "leave turn around go away"),
            (r"\blisten(?:s|ing)?\s*(?:carefully\s+|closely\s+|quietly\s+|attentively\s+)?(?:,\s*)?(?:while\s+|as\s+)?(?:they|he|she)\s+\w+",

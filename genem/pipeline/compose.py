@@ -61,6 +61,16 @@ AUDIBLE = re.compile(r"\b(?:something|anything|a\s+way|a\s+signal|a\s+sound|one)
 WATCH_UNTIL_GONE_S = 10.0  # how long "watch them until they've gone" watches: a walk out of sight
 UNTIL_GONE = re.compile(r"\b(?:until|till)\s+(?:they|he|she|the\s+\w+)(?:'ve|'s|\s+(?:have|has|are|is))?\s+(?:gone|left|"
                         r"disappeared|vanished|out\s+of\s+(?:sight|view)|walked\s+(?:off|away))\b", re.IGNORECASE)
+# "let them know you're lost", "tell him you are busy right now": a state of the robot's to be shown
+FEELING_TOLD = re.compile(r"\b(?:let\s+\w+\s+know|tell\s+\w+|show\s+\w+)\s+(?:that\s+)?(?:you're|you\s+are|you\s+feel|you've\s+got|"
+                          r"you\s+have\s+been|you've\s+been)\s+(?:a\s+(?:bit|little)\s+|really\s+|very\s+|so\s+)?(?P<state>[a-z]+)",
+                          re.IGNORECASE)
+# the motifs' words for a state told without a voice ("you're lost": confused)
+FEELING_WORDS = {"lost": "confused puzzled", "confused": "confused puzzled", "puzzled": "confused puzzled",
+                 "unsure": "confused puzzled", "busy": "think busy working", "occupied": "think busy working",
+                 "sorry": "apologise sorry", "happy": "happy", "glad": "happy", "pleased": "happy", "sad": "sad",
+                 "tired": "tired sleepy", "sleepy": "tired sleepy", "fine": "nod yes", "ok": "nod yes", "okay": "nod yes",
+                 "ready": "nod yes", "listening": "listen nod", "here": "nod acknowledge"}
 # "sit for them until they walk off": a step kept up until the person sets off
 UNTIL_LEAVES = re.compile(r"\b(?:until|till)\s+(?:they|he|she|the\s+\w+)\s+(?:walk|walks|go|goes|leave|leaves|head|heads|move|"
                           r"moves|set|sets)(?:\s+(?:off|away|on|out))?\b", re.IGNORECASE)
@@ -176,9 +186,13 @@ class Composer:
             return None
         g = g or ground(clause, self.robot)
         q = query(clause, g)
-        if g.speech and not any(s.group == "speech" for s in self.robot.skills) and re.match(
+        voiceless = not any(s.group == "speech" for s in self.robot.skills) or not any(
+            _speaks(self.by_name[a]) or self.group_of.get(a) == "speech" for a in allowed if a in self.by_name)
+        if g.speech and voiceless and re.match(
                 r"(?:\w+ly\s+)?(?:ask|request|tell|call|let\s+\w+\s+know|inform)\b", clause.strip().lower()):
-            q += " get attention"  # a request without a voice: catch their eye
+            state = FEELING_TOLD.search(clause)
+            # "let them know you're lost": without a voice, the state shown ("lost", "busy"); else catch their eye
+            q = FEELING_WORDS.get(state.group("state").lower(), state.group("state")) if state else q + " get attention"
         raw = [a + CAPABILITY_WEIGHT * b for a, b in zip(self.index.scores(q, ignore=("not",)),
                                                          self.capability_index.scores(q, ignore=("not",)))]
         # a clause that says a motif's name outright ("nod slowly", "look around") means that motif
@@ -252,6 +266,8 @@ class Composer:
         happens during the step before it and states a colour ("while glowing green", "keeping your light yellow
         the whole time") lights the light, without waiting, just before that step."""
         instruction = corrected(instruction)  # "nod twice, no, make that three times": as corrected
+        # "(if you use your light at all, keep it dim)": a rule for a light it may not show, no step of its own
+        instruction = IF_AT_ALL.sub(" ", instruction).strip()
         if NO_VOICE.search(instruction) or NO_VOICE_AFTER.search(instruction):
             # "(if you can't talk, a beep will do)": the telling, or what does instead
             voice = speaks(self.robot, instruction) and any(_speaks(self.by_name[a]) for a in allowed if a in self.by_name)
@@ -372,6 +388,28 @@ class Composer:
                 if at:
                     c, m, gs = steps[-1]
                     steps[-1] = (c, m, gs.model_copy(update={"distances_m": at}))
+                continue
+            brighter = BRIGHTER.fullmatch(low)
+            lit = next((j for j in range(len(steps) - 1, -1, -1) if self._light_only(steps[j][1])), None)
+            if brighter and lit is not None:
+                # "then make it brighter for another two": the light again, brighter (dimmer), as long as said
+                c, m, gs = steps[lit]
+                level = (gs.brightness or [0.5])[0]
+                level = min(1.0, max(level * 2, level + 0.3)) if brighter.group("way") == "brighter" else max(0.1, level / 2)
+                held = ground(clause, self.robot).durations_s
+                more = re.search(r"\b(?:another|a\s+further|for)\s+(\d+(?:\.\d+)?|one|two|three|four|five|six|ten)\s*$", low)
+                if not held and more and gs.durations_s:  # "for another two": of the unit before (seconds)
+                    held = [float(_times(more.group(1)) or more.group(1))]
+                steps.append((clause, m, gs.model_copy(update={"brightness": [round(level, 2)],
+                                                                "durations_s": held or gs.durations_s})))
+                continue
+            dark = GO_DARK.fullmatch(low)
+            if dark and "lights_off_now" in allowed and "hold_still" in allowed:
+                # "go dark for a second": the light off, and a pause that long before what comes next
+                held = ground(clause, self.robot).durations_s
+                steps.append((clause, self._motif("lights_off_now"), Grounding()))
+                if held:
+                    steps.append((clause, self._motif("hold_still"), Grounding(durations_s=held)))
                 continue
             if re.fullmatch(r"(?:(?:then|and)\s+)*(?:(?:the|your)\s+)?(?:lights?\s+)?off",
                             low) and "lights_off_now" in allowed and any(self._uses_light(m) for _, m, _ in steps):
@@ -503,6 +541,15 @@ class Composer:
                     n = _times(more.group(1) or more.group(2)) if more else None
                     n = min(n or (own.counts[0][1] if own.counts else 1), 10)
                     steps += [steps[j]] * n
+                    continue
+            rel = RELATIVE.search(low)
+            if rel and steps:  # "then go on for twice that distance", "glow green again, half as long this time"
+                made = self._relative(clause, rel, steps, pickable)
+                if made is not None:
+                    if made[0]:
+                        steps[-1] = made[1]
+                    else:
+                        steps.append(made[1])
                     continue
             if SAME_TIME.fullmatch(low):  # "nod twice and, at the same time, play the happy sound"
                 alongside = True
@@ -826,7 +873,56 @@ class Composer:
                 self._light_only(m) for _, m, _ in steps):
             # they cannot hear: whatever else the robot does, it first gives a signal they can see
             steps.insert(0, ("a signal they can see", self._motif("blink_light"), Grounding()))
+        out = []
+        for c, m, gs in steps:  # "five flashes in all, alternating red and blue": one flash of each colour in turn
+            if re.search(r"\balternat", c, re.IGNORECASE) and len(set(gs.colours)) >= 2 and {"color", "times"} <= {
+                    p.name for p in m.params}:
+                n = min(gs.counts[0][1] if gs.counts else 2 * len(gs.colours), 12)
+                out += [(c, m, gs.model_copy(update={"colours": [gs.colours[j % len(gs.colours)]],
+                                                     "counts": [(gs.counts[0][0] if gs.counts else "", 1)]}))
+                        for j in range(n)]
+            else:
+                out.append((c, m, gs))
+        steps = out
+        each_pose = IN_EACH_POSE.search(instruction)
+        if each_pose and steps and "hold_still" in allowed:  # "sit, then lie down (about two seconds in each pose)"
+            held = ground(each_pose.group(0), self.robot).durations_s
+            if held:
+                out = []
+                for c, m, gs in steps:
+                    if "duration" in _param_kinds(m) or any(p.unit == "s" for p in m.params):
+                        out.append((c, m, gs if gs.durations_s else gs.model_copy(update={"durations_s": held})))
+                    else:
+                        out += [(c, m, gs), (each_pose.group(0), self._motif("hold_still"), Grounding(durations_s=held))]
+                steps = out
         return steps
+
+    def _relative(self, clause: str, rel: re.Match, steps: list, pickable: set[str]):
+        """A step measured against an earlier one ("twice that distance", "half as long this time"): (whether it
+        changes the step before, the step), or None when no earlier step has such a value."""
+        factor = RELATIVE_FACTORS[re.sub(r"\s+", " ", rel.group("f").lower())]
+        word = (rel.group("as") or rel.group("what") or "").lower()
+        kinds = (["distances_m", "angles_deg"] if word in ("far", "distance", "wide") else
+                 ["durations_s"] if word in ("long", "time", "length") else ["distances_m", "angles_deg", "durations_s"])
+        rest = (clause[:rel.start()] + " " + clause[rel.end():]).strip(" ,")
+        rest = re.sub(r"^(?:(?:and|then|but)\s+)+|\b(?:this\s+time|as\s+before|again)\b|\s*\b(?:for|by)\s*$", " ", rest,
+                      flags=re.IGNORECASE).strip(" ,")
+        alone = not re.search(r"[a-z]", rest, re.IGNORECASE)
+        target = None if GO_ON.fullmatch(rest.lower()) else steps[-1][1] if alone else self.pick(rest, pickable)
+        for kind in kinds:
+            j = next((j for j in range(len(steps) - 1, -1, -1) if getattr(steps[j][2], kind)
+                      and (target is None or steps[j][1].name == target.name)), None)
+            if j is None:
+                continue
+            value = [round(getattr(steps[j][2], kind)[0] * factor, 3)]
+            if alone:
+                c, m, gs = steps[-1]
+                return True, (f"{c}, {clause}", m, gs.model_copy(update={kind: value}))
+            own = ground(rest, self.robot)
+            base = steps[j][2].model_copy(update={k: v for k, v in own.model_dump().items()
+                                                  if v and k in ("directions", "colours", "pace", "counts")})
+            return False, (clause, target or steps[j][1], base.model_copy(update={kind: value}))
+        return None
 
     def react(self, instruction: str, allowed: set[str]) -> list[tuple[str, Skill, Grounding]]:
         """For an instruction that only describes a situation: the response its social norm calls for, the steps
@@ -1060,12 +1156,17 @@ class Composer:
                 "wait_for_wave", "await_person"):
             # they wave at the robot: it answers the wave once it is made, watching them until then
             # (facing them turns the base: not when told to stay put, the wait looks at them already)
-            first = ["    turn_to_person()"] if someone and "turn_to_person" in allowed and \
-                TRAVEL not in ground(instruction, self.robot).prohibited else []
+            first = ["    turn_to_person()"] if someone and "turn_to_person" in allowed and not \
+                {TRAVEL, "base"} & set(ground(instruction, self.robot).prohibited) else []
             body[:0] = ["    # 0. watch the person until they wave, then face them", "    wait_for_wave()", *first]
             lines.insert(0, "0. Wait for the person's wave and face them (`wait_for_wave`).")
         elif someone and PASSING_BY.search(unquoted(situation)) and self._travels(steps[0][1]):
             pass  # "someone is about to cross in front of you: back up": making room comes first, not waiting for them
+        elif someone and CALLED_OVER.search(unquoted(situation)) and "turn_to_person" in allowed and not {
+                TRAVEL, "base"} & set(ground(instruction, self.robot).prohibited):
+            # someone who calls the robot over waits where they are: no waiting for them to come near; face them
+            body[:0] = ["    # 0. face the person who called", "    turn_to_person()"]
+            lines.insert(0, "0. Face the person (`turn_to_person`).")
         elif someone and "await_person" in allowed:
             # acting towards a person: wait until they are near and as close as they will come, and face them
             body[:0] = ["    # 0. wait until the person is near and as close as they will come, then face them",
@@ -1127,6 +1228,27 @@ RISE_AGAIN = re.compile(r"(?:and\s+)?(?:then\s+|before\s+|until\s+)?(?:you\s+)?(
                         r"stand\s+(?:back\s+)?up(?:\s+straight)?|come\s+(?:back\s+)?up|rise(?:\s+again)?|get\s+back\s+up|"
                         r"lift\s+(?:your\s+)?head\s+(?:back\s+)?up)(?:\s+again)?")
 RISES = re.compile(r"\b(?:rises|and\s+rises|then\s+stands?\s+again|straightens|comes\s+back\s+up|back\s+up)\b")
+# "(if you use your light at all, keep it dim: a third of full brightness at most)": how, if at all
+IF_AT_ALL = re.compile(r"\s*\(\s*if\s+you\s+(?:use|show|turn\s+on|switch\s+on|light)\s+(?:your|the|a|any)?\s*\w+(?:\s+\w+)?\s+at\s+all\b"
+                       r"[^)]*\)|(?:^|(?<=[.;!?]))\s*if\s+you\s+(?:use|show|turn\s+on|switch\s+on)\s+(?:your|the|a|any)?\s*\w+"
+                       r"(?:\s+\w+)?\s+at\s+all\b[^.;!?]*[.;!?]?", re.IGNORECASE)
+# "twice that distance", "half as long this time", "three times as far": a value measured against an earlier step's
+RELATIVE = re.compile(r"\b(?P<f>twice|double|three\s+times|half)\s+(?:as\s+(?P<as>far|long|much|wide)(?:\s+again)?(?:\s+as\s+"
+                      r"(?:before|that|the\s+first(?:\s+one)?|last\s+time))?|(?:that|the|this)\s+(?P<what>distance|time|length|"
+                      r"amount|angle|far|long)(?:\s+again)?)", re.IGNORECASE)
+RELATIVE_FACTORS = {"twice": 2.0, "double": 2.0, "three times": 3.0, "half": 0.5}
+# "then make it brighter for another two", "go dimmer": the light again at another level
+BRIGHTER = re.compile(r"(?:(?:then|and)\s+)*(?:(?:make|turn|set)\s+(?:it|that|the\s+light|your\s+light|them)\s+|go\s+|get\s+|glow\s+|"
+                      r"shine\s+)?(?:a\s+(?:bit|little|lot)\s+|much\s+)?(?P<way>brighter|dimmer)(?:\s+.*)?")
+# "go dark for a second", "lights off for 2 s": dark, and that long
+GO_DARK = re.compile(r"(?:(?:then|and)\s+)*(?:go|stay|turn|switch|be)\s+(?:dark|off)(?:\s+(?:again|briefly))?(?:\s+for\s+.+)?|"
+                     r"(?:(?:then|and)\s+)*(?:(?:your|the)\s+)?lights?\s+(?:off|out)\s+for\s+.+")
+# "then go on for twice that distance": the same step, further
+GO_ON = re.compile(r"(?:go\s+on|keep\s+going|carry\s+on|continue|do\s+it|do\s+that|go|the\s+same)")
+# "(about two seconds in each pose)": every step is held that long
+IN_EACH_POSE = re.compile(r"\b(?:for\s+)?(?:about\s+|around\s+|roughly\s+|some\s+)?(?:\d+(?:\.\d+)?|a|one|two|three|four|five|half\s+a)\s+"
+                          r"(?:seconds?|secs?|s)\s+(?:in|for|on|at|of)\s+(?:each|every)\s+(?:pose|position|posture|one|step)\b",
+                          re.IGNORECASE)
 # "hold each pose for 2 s", "keep each look for a second": every step before it that has a time of its own
 HOLD_EACH = re.compile(r"(?:and\s+)?(?:hold|keep|stay\s+in|pause\s+in|remain\s+in)\s+(?:each|every)\s+(?:one|pose|position|look|"
                        r"step|of\s+them|glance|direction)\b")
@@ -1152,7 +1274,11 @@ FACE_FRONT = re.compile(r"(?:and\s+)?(?:(?:(?:turn|come)\s+(?:back\s+)?(?:round\
 WHOLE_WAY = re.compile(r"\b(?:the\s+whole\s+way|all\s+the\s+way|to\s+where\s+you\s+(?:started|began|were)|back\s+to\s+the\s+start)\b")
 # the situation says the person goes by ("someone is about to cross in front of you"): they will not come up and stop
 PASSING_BY = re.compile(r"\b(?:cross(?:es|ing)?|walk(?:s|ing)?\s+(?:past|by)|pass(?:es|ing)?\s+(?:by|in\s+front)|"
-                        r"go(?:es|ing)?\s+(?:past|by)|hurr(?:y|ies|ying)\s+(?:past|by))\b", re.IGNORECASE)
+                        r"go(?:es|ing)?\s+(?:past|by)|(?:hurr(?:y|ies|ying)|dash(?:es|ing)?|rush(?:es|ing)?|run(?:s|ning)?|"
+                        r"rac(?:e|es|ing)|jog(?:s|ging)?|stroll(?:s|ing)?)\s+(?:past|by))\b", re.IGNORECASE)
+# "someone calls you over", "beckons you": they wait where they are for the robot to come
+CALLED_OVER = re.compile(r"\b(?:calls?|calling|waves?|waving|beckons?|beckoning|gestures?|motions?)\s+(?:you|to\s+you)\s+(?:over|across)\b|"
+                         r"\bbeckons?\b|\basks?\s+you\s+to\s+come\b", re.IGNORECASE)
 # the instruction says not to wait ("excuse yourself straight away"): no waiting for the speaker to finish first
 URGENT = re.compile(r"\b(?:straight\s+away|right\s+away|immediately|at\s+once|urgent(?:ly)?|right\s+now|"
                     r"without\s+waiting|interrupt(?:ing)?\s+(?:them|him|her))\b", re.IGNORECASE)

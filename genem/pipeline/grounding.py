@@ -89,7 +89,8 @@ STAY_PUT = re.compile(r"\b(?:stay|remain|staying|remaining)\s+(?:(?:right\s+|exa
                       r"(?:your|this|the)\s+(?:spot|place|post|station|position|counter|desk)\b")
 # "keep your base where it is", "leaving your legs planted": that part stays as it is
 PART_KEPT = re.compile(r"(?:\b(?:keep|keeping|leave|leaving)\s+(?:your|the|its)\s+|(?:^|[,;(]\s*|\b(?:with|and)\s+)(?:your\s+|the\s+)?)"
-                       r"(?P<part>base|wheels|legs|feet)\s+(?:where\s+(?:it\s+is|they\s+are)|still|in\s+place|put|planted|fixed|"
+                       r"(?P<part>base|wheels|legs|feet)\s+(?:(?:exactly\s+|right\s+|just\s+)?where\s+(?:it\s+is|they\s+are)|"
+                       r"(?:perfectly\s+|completely\s+)?still|in\s+place|put|planted|fixed|"
                        r"steady|stays\s+put|stays\s+still)\b")  # ("..., base still, ...": a designer's note)
 # "with your head only", "using just your head", "only your head moves"
 HEAD_ONLY = re.compile(r"\b(?:with|using)\s+(?:only\s+|just\s+)?(?:your|its)\s+head\s+(?:only|alone)\b|"
@@ -437,6 +438,9 @@ SPEECH_ACTS = [
     (r"\bapologi[sz]e\b", "I am sorry."),
     (r"\bexcuse\s+(?:yourself|itself)\b", "Excuse me, I have to go."),
     (r"\bthank\s+(?:them|him|her|the\s+\w+)\b", "Thank you!"),
+    # "ask them for help", "ask someone for a hand": the everyday words for it
+    (r"\bask\s+(?:(?:them|him|her|someone|somebody|anyone|the\s+\w+)\s+)?for\s+(?:some\s+)?(?:help|a\s+hand|assistance)\b",
+     "Could you help me, please?"),
 ]
 
 
@@ -478,6 +482,7 @@ def _prepare_numbers(text: str) -> str:
     t = re.sub(r"\ba\s+pair\s+of\b", "2", t)
     t = re.sub(r"\ba\s+single\b", "1", t)  # "a single nod"
     t = re.sub(r"\ba\s+few\s+(?=(?:more\s+)?(?:times|seconds|metres|meters|minutes|nods|blinks|beeps|flashes)\b)", "3 ", t)
+    t = re.sub(r"\bseveral\s+(?=(?:more\s+)?(?:times|nods|blinks|beeps|flashes|chimes|shakes|bows)\b)", "4 ", t)
     t = re.sub(r"\bcounter[\s-]clockwise\b|\banti[\s-]clockwise\b", "counterclockwise", t)
     t = re.sub(r"\bseconds\b", "SECSUNIT", t)  # text2num reads "second" as an ordinal
     t = re.sub(r"\bsecond\b", "SECUNIT", t)
@@ -566,7 +571,18 @@ def corrected(instruction: str) -> str:
             before += "" if before.endswith((".", "!", "?", ";")) else m.group("end").strip()
         text = before + " " + text[m.end():].lstrip()
     text = _shorthand(text, [(a, b) for a, b, _ in _quotes(text)])
+    text = _listed(text)
     return re.sub(r"\s+([.,;!?])", r"\1", re.sub(r"\s{2,}", " ", text)).strip()
+
+
+def _listed(text: str) -> str:
+    """Steps written as a list ("1. Switch your light to orange.\n2. Drive forward ...", "- nod\n- beep") as
+    sentences, and a polite aside of manner ("drive forward (slowly, please)") as the manner."""
+    if re.search(r"(?m)^\s*(?:\(?\d{1,2}[.):]|[-*\u2022])\s+\S", text):
+        items = [re.sub(r"^\s*(?:\(?\d{1,2}[.):]|[-*\u2022])\s+", "", line).strip() for line in text.splitlines()]
+        text = " ".join(i if i.endswith((".", "!", "?", ";", ":")) else i + "." for i in items if i)
+    return re.sub(r"\s*\(\s*((?:(?:please|thanks|thank\s+you|\w+ly)\s*,?\s*)+)\)",
+                  lambda m: " " + " ".join(w for w in re.findall(r"\w+ly", m.group(1))), text, flags=re.IGNORECASE)
 
 
 # "let them know you'll be a minute (if you can't talk, a beep and a yellow glow will do)": what to do instead of
@@ -579,8 +595,8 @@ NO_VOICE = re.compile(r"(?:,\s*|\s*\(\s*|(?<=[.;!?])\s*|^)(?:(?:or|and|but)\s*,?
 # "(a beep or a flash will do if you can't talk)": the same, the stand-in said first
 _CANT = (r"(?:can't|cannot|can\s+not|are\s+unable\s+to|aren't\s+able\s+to|are\s+not\s+able\s+to|have\s+no\s+(?:voice|way)\s+to|"
          r"don't\s+have\s+a\s+voice(?:\s+to)?|lack\s+a\s+voice(?:\s+to)?)\s+(?:talk|speak|say\s+(?:it|so|that|anything)|use\s+words)")
-NO_VOICE_AFTER = re.compile(rf"\s*\(\s*(?:or\s+)?(?P<alt>[^()]*?)\s*,?\s+(?:if|when)\s+you\s+{_CANT}(?:\s+out\s+loud)?\s*\)\s*"
-                            r"(?P<end>[.;!?])?", re.IGNORECASE)
+NO_VOICE_AFTER = re.compile(rf"\s*(?:\(|[\u2014\u2013]|\s-\s)\s*(?:or\s+)?(?P<alt>[^()\u2014\u2013]*?)\s*,?\s+(?:if|when)\s+you\s+{_CANT}"
+                            r"(?:\s+out\s+loud)?\s*(?:\)|[\u2014\u2013]|\s-\s|(?=[.;!?]))\s*(?P<end>[.;!?])?", re.IGNORECASE)
 _WILL_DO = re.compile(r"\s+(?:will|would|should|can)\s+(?:do|suffice|work)(?:\s+instead)?\s*$|\s+(?:is|are)\s+(?:fine|enough|ok|okay)"
                       r"(?:\s+instead)?\s*$|\s+instead\s*$", re.IGNORECASE)
 
@@ -708,6 +724,9 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
             if w == "right" and (nxt in ("away", "now", "here", "there", "then", "after", "before")
                                  or (i and words[i - 1] == "all")):
                 continue  # "right away", "right here", "all right": at once, just there, fine; no side
+            if w == "back" and nxt == "up" and i and words[i - 1] in ("get", "gets", "stand", "stands", "sit", "come", "comes",
+                                                                      "perk", "wake", "straighten", "spring", "pop"):
+                continue  # "get back up": up again, not a reverse
             if w == "back" and nxt not in ("up", "to", "away", ",", ".", "") and nxt not in UNITS:
                 continue  # "come back to", "back up": handled as words, not a direction of travel
             if w == "back" and i and words[i - 1] in ("wave", "waves", "nod", "nods", "smile", "smiles", "wink", "call",
@@ -749,6 +768,17 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                  "faintly": 0.2}.get(word) if not m.group(2) else float(m.group(2)) / 100
         if value is not None and 0.0 < value <= 1.0:
             (dim if m.group(3) else stated).append(value)
+    # "at about a quarter brightness", "a third of full brightness at most", "three quarters of its brightness"
+    # (text2num writes "a third" as "a 3rd")
+    ordinal = {"3rd": "third", "4th": "quarter", "5th": "fifth", "6th": "sixth", "8th": "eighth", "10th": "tenth"}
+    shares = "|".join([*TURN_SHARES, *ordinal])
+    for m in re.finditer(rf"\b(?:(?:a|an|one|1)\s+({shares})|((?:two|2)\s+(?:thirds|3rds)|(?:three|3)\s+quarters))"
+                         r"\s+(?:of\s+(?:full|its|the|your|maximum|max)?\s*)?brightness\b", t):
+        share = TURN_SHARES[ordinal.get(m.group(1), m.group(1))] if m.group(1) else (
+            2 / 3 if "third" in m.group(2) or "3rd" in m.group(2) else 0.75)
+        if "full brightness" in m.group(0) and 1.0 in stated:
+            stated.remove(1.0)  # ("a third of full brightness": not full)
+        stated.append(round(share, 2))
     # "a soft blue light", "a gentle glow": a manner word of the light itself is dim too (not "nod gently")
     hue = "|".join(COLORS)
     for m in re.finditer(rf"\b(soft|softly|gentle|gently|subtle|subtly|muted|pale|low)\s+(?:(?:{hue})\s+)?"
@@ -915,7 +945,23 @@ def _prohibited(t: str) -> set[str]:
     if re.search(r"\bkeep(?:ing)?\b[^.]*\blights?\s+(?:switched\s+|turned\s+)?off\b|\b(?:keep|stay|remain)(?:ing)?\s+"
                  r"(?:\w+\s+and\s+)?dark\b", t):
         out.add("light")
+    for m in OUT_OF_ORDER.finditer(t):  # "your speaker is switched off", "your lights are broken": not to be used
+        out.update(OUT_OF_ORDER_PARTS[m.group("part") or m.group("quiet") or "voice"])
     return out
+
+
+# a part of the robot that does not work: "your speaker is switched off", "the lights are broken", "your wheels are
+# stuck", "you've lost your voice" (a light that is off is only dark: it may be switched on)
+OUT_OF_ORDER_PARTS = {"speaker": ["speech", "sound"], "speakers": ["speech", "sound"], "voice": ["speech"],
+                      "audio": ["speech", "sound"], "light": ["light"], "lights": ["light"], "led": ["light"],
+                      "leds": ["light"], "lamp": ["light"], "head": ["head"], "neck": ["head"], "wheels": ["base"],
+                      "wheel": ["base"], "base": ["base"], "legs": ["base"], "motors": ["base"]}
+_BROKEN = r"broken|bust|busted|dead|not\s+working|out\s+of\s+order|disabled|stuck|jammed|faulty|damaged|failing|gone"
+_BE = r"(?:is|are|has\s+been|have\s+been|was|were|seems?\s+to\s+be|got)\s+(?:\w+\s+)?"
+OUT_OF_ORDER = re.compile(
+    rf"\b(?:your|the|its)\s+(?:\w+\s+)?(?:(?P<quiet>speakers?|audio|voice)\s+{_BE}(?:switched\s+off|turned\s+off|off|muted|"
+    rf"{_BROKEN})|(?P<part>lights?|leds?|lamp|head|neck|wheels?|base|legs|motors)\s+{_BE}(?:{_BROKEN}))\b|"
+    r"\b(?:you've|you\s+have)\s+lost\s+your\s+voice\b")
 
 
 __all__ = ["Grounding", "ground"]

@@ -1,7 +1,8 @@
-def greet_hello(text: str = "Hello! Nice to see you."):
+def greet_hello(text: str = "Hello! Nice to see you.", color: str = "green"):
     """Greet: a friendly spoken hello to the person, facing them with a nod and a green light.
 
     text: text
+    color: colour
     """
     person = nearest_person()
     for i in range(20):  # someone still walking up: let them arrive (up to 6 s); not someone walking on by
@@ -15,7 +16,7 @@ def greet_hello(text: str = "Hello! Nice to see you."):
     if person is not None:
         face_person(person=person, speed=1.2)
         look_at_person(person=person, speed=2.5)
-    set_light(color="green", pattern="solid", brightness=0.8, duration=2.5)
+    set_light(color=color, pattern="solid", brightness=0.8, duration=2.5)
     tilt_head(angle=0.3, speed=2.5)
     tilt_head(angle=0.0, speed=2.5)
     say(text=text)
