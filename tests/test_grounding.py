@@ -1553,3 +1553,28 @@ def test_social_pieces_of_this_round(robot):
     # a pose held for each of several poses
     plan = composer.plan("Look up, then look down (one second in each pose).", allowed)
     assert all(g.durations_s == [1.0] for _, m, g in plan if m.name != "hold_still")
+
+
+def test_with_the_words_after_the_words_and_a_gesture_that_takes_a_time_in_all():
+    composer, allowed = _composer("mobile")
+    both = composer.compose("Say 'Right away!' and shake your head at the same time as you say it.", allowed, "b")[0]
+    assert "say(text=say_text, wait=False)" in both and "shake_head(" in both
+    after = composer.plan("Say 'All done', and only once you have finished saying it, nod.", allowed)
+    assert [m.name for _, m, _ in after] in (["say", "nod"], ["say_words", "nod"])
+    from genem.execution import run_program
+
+    source = composer.compose("Give one deep bow that lasts about four seconds.", allowed, "b")[0]
+    bow = next(c for c in run_program(source, "mobile", "empty", learned=motif_code("mobile")).trace
+               if c["skill"] == "bow")
+    assert 3.6 <= bow["t_end"] - bow["t_start"] <= 4.4
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_level_head_is_a_rule_and_beeps_that_ask_say_no_words(robot):
+    composer, allowed = _composer(robot)
+    plan = composer.plan("Drive back 50 cm and turn left, head stays perfectly still throughout.", allowed)
+    assert [m.name for _, m, _ in plan] == ["drive_backward", "turn"]
+    assert ground("Keep your head level and spin.").prohibited == ["head"]
+    beeps = composer.plan("Give three beeps to ask them to step aside.", allowed)
+    assert [(m.name, g.speech) for _, m, g in beeps] == [("beep", [])]
+    assert composer.plan("Show some impatience.", allowed)[0][1].name == "impatient"

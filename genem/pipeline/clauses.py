@@ -95,6 +95,10 @@ CONSTRAINT = re.compile(r"(?:and\s+)?(?:(?:stay|remain|keep|be|stand|sit|staying
                         r"(?:do\s+not|don't|never)\s+(?:move|budge|speak|talk|make\s+a\s+sound)|"
                         r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still|"
                         r"(?:with\s+)?(?:your\s+|the\s+)?(?:base|wheels|legs|feet)\s+(?:still|steady|fixed|planted|stays\s+put)|"
+                        # "head stays level the whole time", "keep your head level": the head does not move
+                        r"(?:(?:with|and)\s+)?(?:your\s+|the\s+|its\s+)?head\s+(?:stays|remains|staying|remaining|kept|held)\s+"
+                        r"(?:perfectly\s+|completely\s+|dead\s+)?(?:level|still|straight|steady|fixed|where\s+it\s+is)|"
+                        r"(?:keep|hold|keeping|holding)\s+(?:your\s+|the\s+|its\s+)head\s+(?:perfectly\s+|dead\s+)?(?:level|straight|steady)|"
                         r"(?:keep|leave|have)\s+(?:your\s+|the\s+|all\s+(?:your\s+|the\s+)?)?(?:lights?|light\s+strip|leds?)"
                         r"\s+(?:switched\s+|turned\s+)?(?:off|dark|out))"
                         r"(?:\s+(?:the\s+(?:whole|entire)\s+(?:time|way)|throughout|all\s+along|at\s+all\s+times|"
@@ -217,6 +221,7 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\bhang(?:s)?\s+up\b", "finish talking"),
            (r"\bnod\s+along\b", "listen and nod"),
            (r"\b(?:lower|drop)\s+(?:your\s+)?body\b", "crouch low"),
+           (r"\bimpatien(?:ce|tly)\b", "impatient"),  # "show a bit of impatience"
            # "show them a little sympathy": comfort them
            (r"\b(?:sympath\w*|consol(?:e|es|ing)|condolences?|compassion)\b", "comfort"),
            # "let them see you've understood": a nod that says so, not letting them pass

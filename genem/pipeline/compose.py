@@ -554,6 +554,12 @@ class Composer:
             if SAME_TIME.fullmatch(low):  # "nod twice and, at the same time, play the happy sound"
                 alongside = True
                 continue
+            if OWN_WORDS_DONE.fullmatch(low):
+                continue  # "only when you've finished saying it": the words are said before the next step anyway
+            as_you = AS_YOU_DO_IT.search(low)
+            if as_you and steps and as_you.start() > 0:  # "nod twice at the same time as you say it": with the step before
+                clause, low = clause[:as_you.start()].strip(" ,"), low[:as_you.start()].strip(" ,")
+                alongside = True
             concurrent = bool(CONCURRENT.match(low))
             during = low.startswith("while ")
             if during:
@@ -1082,6 +1088,8 @@ class Composer:
                 fixed = {k: v for k, v in fixed.items() if params.get(k) is None or params[k].name not in _CYCLE_TIMES}
             fixed = {k: v for k, v in fixed.items() if _in_range(params.get(k), v)}  # no value the motif refuses
             fixed.update(_speed_from_time(motif, g, keys, fixed, step_defaults))  # a stated time before "slow"
+            if TAKES.search(clause):  # "one slow bow that takes about three seconds": all of it, down, held and up
+                fixed.update(_whole_time(motif, g, keys, fixed, step_defaults))
             fixed.update(_paced(motif, g, keys, fixed, step_defaults))
             fixed.update(_amounts(motif, g, keys, fixed, step_defaults))
             fixed.update(_toward(motif, g, keys, fixed, step_defaults))
@@ -1232,6 +1240,12 @@ RISES = re.compile(r"\b(?:rises|and\s+rises|then\s+stands?\s+again|straightens|c
 IF_AT_ALL = re.compile(r"\s*\(\s*if\s+you\s+(?:use|show|turn\s+on|switch\s+on|light)\s+(?:your|the|a|any)?\s*\w+(?:\s+\w+)?\s+at\s+all\b"
                        r"[^)]*\)|(?:^|(?<=[.;!?]))\s*if\s+you\s+(?:use|show|turn\s+on|switch\s+on)\s+(?:your|the|a|any)?\s*\w+"
                        r"(?:\s+\w+)?\s+at\s+all\b[^.;!?]*[.;!?]?", re.IGNORECASE)
+# "only when you've finished saying it", "once you're done speaking": after the robot's own words, as steps follow
+OWN_WORDS_DONE = re.compile(r"(?:and\s+)?(?:then\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+as)\s+you(?:'ve|\s+have|'re|\s+are)?\s+"
+                            r"(?:finished|done|stopped|through)\s+(?:with\s+)?(?:saying|speaking|talking|the\s+words)(?:\s+(?:it|that|them))?")
+# "nod twice at the same time as you say it", "... while you do it": at once with the step before
+AS_YOU_DO_IT = re.compile(r",?\s+(?:at\s+the\s+same\s+time\s+as|while|as|whilst)\s+you\s+(?:say|speak|do|play|sing|make)\s+"
+                          r"(?:it|that|this|them|those\s+words|the\s+words)\s*$")
 # "twice that distance", "half as long this time", "three times as far": a value measured against an earlier step's
 RELATIVE = re.compile(r"\b(?P<f>twice|double|three\s+times|half)\s+(?:as\s+(?P<as>far|long|much|wide)(?:\s+again)?(?:\s+as\s+"
                       r"(?:before|that|the\s+first(?:\s+one)?|last\s+time))?|(?:that|the|this)\s+(?P<what>distance|time|length|"
@@ -1410,6 +1424,24 @@ def _speed_from_time(motif: Skill, g: Grounding, keys: dict[str, str], fixed: di
     lo = speed.min if speed.min is not None else value
     hi = speed.max if speed.max is not None else value
     return {keys["speed"]: round(min(hi, max(lo, value)), 3)}
+
+
+TAKES = re.compile(r"\b(?:takes?|taking|lasts?|lasting|over)\s+(?:about\s+|around\s+|roughly\s+|some\s+)?(?:\d|a\s|one|two|three|"
+                   r"four|five|six|half)", re.IGNORECASE)
+
+
+def _whole_time(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defaults: dict) -> dict:
+    """"A slow bow that takes about three seconds": a down-hold-up motion whose whole takes the time said, half of it
+    moving (down and back up: twice its depth) and half held."""
+    depth = next((p for p in motif.params if p.name == "depth" and p.unit == "rad"), None)
+    speed = next((p for p in motif.params if p.name == "speed" and p.unit == "rad/s"), None)
+    hold = next((p for p in motif.params if p.unit == "s" and "hold" in p.name), None)
+    if depth is None or speed is None or hold is None or len(g.durations_s) != 1 or not {"speed", hold.name} <= set(keys):
+        return {}
+    total = g.durations_s[0]
+    d = float(fixed.get(keys.get("depth", ""), defaults.get(keys.get("depth", ""), depth.default)))
+    value = min(speed.max or 9.0, max(speed.min or 0.0, 2 * d / (0.5 * total)))
+    return {keys["speed"]: round(value, 3), keys[hold.name]: round(max(0.0, total - 2 * d / value), 2)}
 
 
 def _distance_from_time(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defaults: dict) -> dict:

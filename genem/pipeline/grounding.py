@@ -362,7 +362,8 @@ UNQUOTED_SAY = re.compile(
 
 
 _GESTURES = re.compile(r"\b(?:nod|nods|nodding|shake|shaking|wave|waving|blink|blinking|flash|flashing|bow|bowing|point|"
-                       r"pointing|gesture|tilt|tilting|beep|beeping|chime|spin|wiggle|wag|glow|shrug|lift|raise|use)\b")
+                       r"pointing|gesture|tilt|tilting|beep|beeping|chime|spin|wiggle|wag|glow|shrug|lift|raise|use|"
+                       r"beeps|chimes|flashes|blinks|bows|waves|shakes|gestures|sound|sounds|noise|noises|signal)\b")
 
 
 def _purpose(low: str, start: int) -> bool:
@@ -945,11 +946,16 @@ def _prohibited(t: str) -> set[str]:
     if re.search(r"\bkeep(?:ing)?\b[^.]*\blights?\s+(?:switched\s+|turned\s+)?off\b|\b(?:keep|stay|remain)(?:ing)?\s+"
                  r"(?:\w+\s+and\s+)?dark\b", t):
         out.add("light")
+    if HEAD_KEPT.search(t):  # "head stays level the whole time": the head does not move
+        out.add("head")
     for m in OUT_OF_ORDER.finditer(t):  # "your speaker is switched off", "your lights are broken": not to be used
         out.update(OUT_OF_ORDER_PARTS[m.group("part") or m.group("quiet") or "voice"])
     return out
 
 
+HEAD_KEPT = re.compile(r"\bhead\s+(?:stays|remains|staying|remaining|kept|held)\s+(?:perfectly\s+|completely\s+|dead\s+)?"
+                       r"(?:level|still|straight|steady|fixed|where\s+it\s+is)\b|\b(?:keep|hold|keeping|holding)\s+(?:your|the|its)\s+"
+                       r"head\s+(?:perfectly\s+|dead\s+)?(?:level|straight|steady)\b")
 # a part of the robot that does not work: "your speaker is switched off", "the lights are broken", "your wheels are
 # stuck", "you've lost your voice" (a light that is off is only dark: it may be switched on)
 OUT_OF_ORDER_PARTS = {"speaker": ["speech", "sound"], "speakers": ["speech", "sound"], "voice": ["speech"],
