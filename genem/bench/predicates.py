@@ -1955,3 +1955,134 @@ def ends_in_start_pose(b: Body, tol: float = 0.05) -> Verdict:
     off = [(n, float(b.traj.channel(n)[-1] - b.traj.channel(n)[0])) for n in _q_joints(b)]
     bad = [f"{n} {v:+.2f}" for n, v in off if abs(v) > tol + 1e-9]
     return not bad, f"at the end off the start pose: {', '.join(bad) or 'nothing'} (want every joint within {tol})"
+
+
+# --- part R ---------------------------------------------------------------------------------------------------------
+# Predicates added for cases_r: how long a blinking or pulsing light keeps going ("blink purple for three seconds"),
+# two things under way at the same time ("say it while you back up", "the alert sound as you blink"), where the gaze
+# is while something is said or played ("say it while looking at the floor", "a chime while you look over your
+# shoulder"), one thing ending with another ("the light goes out with the last nod"), a gesture made in a pose
+# ("wave a paw while sitting"), a gaze turned two ways at once ("look down and to your left") and a front paw held
+# up for a time ("hold your left paw up for two seconds").
+
+_R_POSES = ("sit", "lie", "lowered", "upright")
+
+
+@predicate
+def light_span(b: Body, color: str, min_s: float, max_s: float | None = None) -> Verdict:
+    """From the first moment the light shows ``color`` to the last, the dark moments of a blink or pulse in between
+    included, lasts ``min_s`` to ``max_s`` seconds ("blink purple for three seconds")."""
+    _known(color)
+    on = np.flatnonzero(colour_names(b) == color)
+    if not on.size:
+        return False, f"no {color} light (want {color} from first to last for >= {min_s} s)"
+    span = float(b.t[on[-1]] - b.t[on[0]]) + 1.0 / b.traj.rate_hz
+    ok = span >= min_s - 1e-6 and (max_s is None or span <= max_s + 1e-6)
+    return ok, f"{color} from {b.t[on[0]]:.1f} s to {b.t[on[-1]]:.1f} s: {span:.1f} s (want >= {min_s}" + \
+               (f" and <= {max_s})" if max_s is not None else ")")
+
+
+@predicate
+def overlaps(b: Body, first: str, then: str, min_s: float = 0.3) -> Verdict:
+    """``first`` and ``then`` (markers, see the module docstring) are under way together for at least ``min_s``
+    seconds: the time from each one's first start to the end of its last occurrence overlaps the other's by that
+    much ("say it while you back up", "play the alert sound as you blink"; one after the other does not overlap);
+    both must happen."""
+    a1, z1 = marker_time(b, first), marker_end(b, first)
+    a2, z2 = marker_time(b, then), marker_end(b, then)
+    if None in (a1, z1, a2, z2):
+        return False, f"{first} {_t(a1)}-{_t(z1)} s, {then} {_t(a2)}-{_t(z2)} s (want both, overlapping)"
+    both = min(z1, z2) - max(a1, a2)
+    return both >= min_s - 1e-6, f"{first} {a1:.1f}-{z1:.1f} s, {then} {a2:.1f}-{z2:.1f} s: together for " \
+                                 f"{max(both, 0.0):.1f} s (want >= {min_s})"
+
+
+@predicate
+def gaze_while(b: Body, marker: str, side: str, min_deg: float = 15.0, min_fraction: float = 0.9) -> Verdict:
+    """While ``marker`` is under way (each occurrence of say[:WORDS], sound[:KIND], light[:COLOUR], nod, shake or
+    leg_wave, from its start to its end; at least one) the gaze is turned to ``side`` (left, right, up, down) from
+    where it started by at least ``min_deg`` for ``min_fraction`` of that time ("say it while looking at the floor";
+    looking there only before or after is wrong)."""
+    spans = _n_occurrences(b, marker)
+    mask = np.zeros_like(b.t, dtype=bool)
+    for s, e in spans:
+        mask |= b.window(s, e)
+    if not mask.any():
+        return False, f"{marker} never happened"
+    f = float((_reach(b, side)[mask] >= math.radians(min_deg) - 1e-9).mean())
+    return f >= min_fraction, f"gaze >= {min_deg} deg {side} during {f:.0%} of the {mask.sum() / b.traj.rate_hz:.1f}" \
+                              f" s of {marker} (want >= {min_fraction:.0%})"
+
+
+@predicate
+def end_gap(b: Body, first: str, then: str, min_s: float = -0.5, max_s: float = 1.0) -> Verdict:
+    """The last occurrence of ``then`` is over between ``min_s`` and ``max_s`` seconds after the last occurrence of
+    ``first`` is over (negative: before it) ("the light goes out with the last nod"); both must happen."""
+    t1, t2 = marker_end(b, first), marker_end(b, then)
+    d = None if t1 is None or t2 is None else t2 - t1
+    ok = d is not None and min_s - 1e-6 <= d <= max_s + 1e-6
+    return ok, f"{first} over at {_t(t1)} s, {then} over at {_t(t2)} s: " \
+               f"{'never' if d is None else f'{d:+.2f} s'} later (want {min_s}-{max_s} s)"
+
+
+def _r_pose_mask(b: Body, pose: str) -> np.ndarray:
+    """Per sample: the robot is in ``pose``: sit (quadruped: body height <= 0.38 m and above 0.2 m), lie (<= 0.2 m),
+    lowered (see Body.lowered) or upright (see Body.upright)."""
+    if pose not in _R_POSES:
+        raise ValueError(f"pose must be one of {', '.join(_R_POSES)}, not {pose!r}")
+    if pose == "lowered":
+        return b.lowered()
+    if pose == "upright":
+        return b.upright()
+    if b.height is None:
+        return np.zeros_like(b.t, dtype=bool)
+    if pose == "sit":
+        return (b.height <= SIT_MAX_HEIGHT) & (b.height > LIE_MAX_HEIGHT)
+    return b.height <= LIE_MAX_HEIGHT
+
+
+@predicate
+def in_pose_when(b: Body, marker: str, pose: str) -> Verdict:
+    """Every occurrence of ``marker`` (nod, shake, say[:WORDS], sound[:KIND], light[:COLOUR], leg_wave; at least one)
+    starts and ends while the robot is in ``pose`` (sit, lie, lowered, upright) ("wave a paw while you're sitting":
+    waving before sitting down or after getting up is wrong)."""
+    spans = _n_occurrences(b, marker)
+    if not spans:
+        return False, f"{marker} never happened"
+    posed = _r_pose_mask(b, pose)
+    bad = [f"{s:.1f}-{e:.1f}" for s, e in spans if not (posed[b.idx(s)] and posed[b.idx(e)])]
+    return not bad, f"{len(spans)} {marker}, {len(bad)} not in the {pose} pose {bad[:5]} (want all of them in it)"
+
+
+@predicate
+def looks_combined(b: Body, sides: list[str], seconds: float, tol: float = 0.6, min_deg: float = 15.0) -> Verdict:
+    """The gaze is turned to all of ``sides`` at once (e.g. down and left: a look into a corner) by at least
+    ``min_deg`` each, for about ``seconds`` in one go (the longest such stretch), within ``tol``."""
+    mask = np.ones_like(b.t, dtype=bool)
+    for side in sides:
+        mask &= _reach(b, side) >= math.radians(min_deg) - 1e-9
+    runs = intervals(mask)
+    longest = max(((z - a + 1) / b.traj.rate_hz for a, z in runs), default=0.0)
+    return abs(longest - seconds) <= tol + 1e-6, f"longest look {' and '.join(sides)} at once (>= {min_deg} deg " \
+                                                 f"each) {longest:.1f} s (want {seconds} +- {tol})"
+
+
+@predicate
+def paw_hold(b: Body, leg: str = "either", min_s: float = 1.0, max_s: float | None = None,
+             min_m: float = 0.1) -> Verdict:
+    """The ``leg`` front foot (left, right, or either) is held lifted at least ``min_m`` off the floor for
+    ``min_s`` to ``max_s`` seconds in one go (the longest such stretch) (quadruped: "hold your left paw up for two
+    seconds"); a robot without legs never does."""
+    names = {"left": ["leg_fl_lift"], "right": ["leg_fr_lift"], "either": ["leg_fl_lift", "leg_fr_lift"]}
+    if leg not in names:
+        raise ValueError(f"paw_hold: leg must be left, right or either, not {leg!r}")
+    chans = [n for n in names[leg] if n in b.traj.channels and n in b.body_signals.legs]
+    if not chans:
+        return False, "this robot has no front legs"
+    longest = 0.0
+    for n in chans:
+        runs = intervals(b.traj.channel(n) >= min_m - 1e-9)
+        longest = max([longest, *((z - a + 1) / b.traj.rate_hz for a, z in runs)])
+    ok = longest >= min_s - 1e-6 and (max_s is None or longest <= max_s + 1e-6)
+    return ok, f"{leg} front paw up (>= {min_m} m) for at most {longest:.1f} s in one go (want >= {min_s}" + \
+               (f" and <= {max_s})" if max_s is not None else ")")

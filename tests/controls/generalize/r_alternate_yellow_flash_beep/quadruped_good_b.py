@@ -1,0 +1,17 @@
+def r_alternate_yellow_flash_beep():
+    """The flashes switched on and off by hand, written out step by step."""
+    set_leds(color="yellow")
+    wait(seconds=0.3)
+    leds_off()
+    play_sound(sound="beep")
+    wait(seconds=0.4)
+    set_leds(color="yellow")
+    wait(seconds=0.3)
+    leds_off()
+    play_sound(sound="beep")
+    wait(seconds=0.4)
+    set_leds(color="yellow")
+    wait(seconds=0.3)
+    leds_off()
+    play_sound(sound="beep")
+    wait(seconds=0.4)

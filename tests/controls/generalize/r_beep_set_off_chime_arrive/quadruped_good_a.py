@@ -1,0 +1,6 @@
+def r_beep_set_off_chime_arrive():
+    """A beep, a one-metre drive, a chime."""
+    play_sound(sound="beep")
+    walk(distance=1.0)
+    play_sound(sound="chime")
+    wait(seconds=0.8)

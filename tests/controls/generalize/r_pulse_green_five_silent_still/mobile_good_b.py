@@ -1,0 +1,6 @@
+def r_pulse_green_five_silent_still():
+    """A softer green pulse switched off by hand after five seconds."""
+    set_light(color="green", pattern="pulse", brightness=0.6)
+    wait(seconds=5.0)
+    lights_off()
+    wait(seconds=0.3)
