@@ -24,7 +24,7 @@ def _norm(text: str) -> str:
     return " ".join(re.findall(r"[a-z0-9']+", text.lower()))
 
 
-ALL_DEV_PARTS = ("e_", "f_", "g_", "h_", "i_", "j_", "k_", "l_", "m_", "n_", "o_", "p_", "q_")  # parts E-Q: later, all dev
+ALL_DEV_PARTS = ("e_", "f_", "g_", "h_", "i_", "j_", "k_", "l_", "m_", "n_", "o_", "p_", "q_", "s_")  # parts E-Q and S: later, all dev
 
 
 def test_a_held_out_test_half_of_at_least_forty_cases():

@@ -1955,3 +1955,245 @@ def ends_in_start_pose(b: Body, tol: float = 0.05) -> Verdict:
     off = [(n, float(b.traj.channel(n)[-1] - b.traj.channel(n)[0])) for n in _q_joints(b)]
     bad = [f"{n} {v:+.2f}" for n, v in off if abs(v) > tol + 1e-9]
     return not bad, f"at the end off the start pose: {', '.join(bad) or 'nothing'} (want every joint within {tol})"
+
+
+# --- part S ---------------------------------------------------------------------------------------------------------
+# Predicates added for cases_s: social situations whose fitting response has a shape of its own: dancing for a while
+# ("dance for them for a few seconds": any motion of the base or the body, however rendered), counting out loud or
+# with the body ("count to three": the number words in order, or exactly three beeps, nods, paw waves or flashes),
+# phrases of given kinds in order ("say hello first, and only then ask them to let you past"), keeping the base
+# still while the person does something ("keep still while they move aside"), a light kept showing, steady or
+# blinking, all the while the robot drives ("blink yellow the whole time you're moving"), a front paw held up ("a
+# high five"), a response to one particular thing the person says ("when they say they've fixed it, cheer"), and
+# asking a question.
+
+from genem.bench.checks import AFFIRMATIVE_WORDS, EXCUSE_WORDS, GREETING_WORDS  # noqa: E402  (kept in this section)
+
+_S_NOT_JOINTS = ("base_x", "base_y", "base_yaw", "light_r", "light_g", "light_b")
+_S_MOTIONS = ("move", "turn", "head")
+_S_NUMBERS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve")
+_S_PHRASES = {
+    "greeting": GREETING_WORDS,
+    "request": EXCUSE_WORDS,
+    "thanks": ("thank", "thanks", "thank you", "cheers", "appreciate", "grateful", "much obliged"),
+    "apology": APOLOGY_WORDS,
+    "affirmative": AFFIRMATIVE_WORDS,
+}
+_S_QUESTION_STARTS = ("what", "how", "why", "where", "when", "who", "whose", "which", "did", "do", "does", "was",
+                      "were", "is", "are", "can", "could", "would", "will", "have", "has", "should", "shall", "may")
+
+
+def _s_moving(b: Body) -> np.ndarray:
+    """Per sample: the robot is in motion: the base driving (> 0.02 m/s) or turning (> 0.05 rad/s), or a joint other
+    than the base (head pan or tilt; the quadruped's body pose or a leg) moving faster than 0.05 rad/s or m/s."""
+    rate = b.traj.rate_hz
+    mov = np.maximum(_a_rate(b.x, rate), _a_rate(b.y, rate)) > 0.02
+    mov |= _a_rate(np.unwrap(b.heading), rate) > 0.05
+    for name in b.traj.channels:
+        if name not in _S_NOT_JOINTS:
+            mov |= _a_rate(b.traj.channel(name), rate) > 0.05
+    return mov
+
+
+@predicate
+def moves_for(b: Body, min_s: float, after: str | None = None, within: float | None = None) -> Verdict:
+    """The robot is in motion (the base driving or turning, or any joint of the head or body moving) for at least
+    ``min_s`` seconds in all, counting only the time once the person has done ``after`` (walking, stopped, speaking,
+    waving, done_speaking) and while they are within ``within`` m (if given) ("dance for them for a few seconds": a
+    spin, a sway, bobbing or paw waves all count; words, sounds and lights alone do not)."""
+    mask = _s_moving(b)
+    where = ""
+    if after is not None:
+        t0 = _person_onset(b, _pid(b), after)
+        if t0 is None:
+            return False, f"the person never did {after!r}"
+        mask &= b.t >= t0 - 1e-6
+        where += f" after the person is {after} ({t0:.1f} s)"
+    if within is not None:
+        mask &= b.distance(_pid(b)) <= within + 1e-6
+        where += f" within {within} m of the person"
+    secs = float(mask.sum() / b.traj.rate_hz)
+    return secs >= min_s - 1e-6, f"in motion for {secs:.1f} s{where} (want >= {min_s})"
+
+
+def _s_spoken_numbers(b: Body) -> list[int]:
+    """The numbers the robot says (as words, one to twelve, or as digits), in time order."""
+    said = " ".join(e["text"] for e in sorted(b.events("say"), key=lambda e: e["t"]))
+    out = []
+    for w in _norm(said.replace("-", " ")).split():
+        if w in _S_NUMBERS:
+            out.append(_S_NUMBERS.index(w) + 1)
+        elif w.isdigit():
+            out.append(int(w))
+    return out
+
+
+@predicate
+def counts_out(b: Body, n: int) -> Verdict:
+    """The robot counts to ``n``: it says the numbers 1 to ``n`` in order (as words or digits, among other words)
+    and never goes on to ``n + 1`` after them; or, without words, it gives exactly ``n`` of one kind of discrete
+    signal: sounds, nods, front-paw waves or flashes of the light (one count each) ("count to three for them")."""
+    nums = _s_spoken_numbers(b)
+    pos, spoken = 0, True
+    for k in range(1, n + 1):
+        nxt = next((i for i in range(pos, len(nums)) if nums[i] == k), None)
+        if nxt is None:
+            spoken = False
+            break
+        pos = nxt + 1
+    spoken = spoken and (n + 1) not in nums[pos:]
+    tallies = {"sounds": len(b.events("sound")), "nods": len(b.nods()), "paw waves": b.leg_waves(),
+               "flashes": len(intervals(colour_names(b) != "off"))}
+    body = [k for k, v in tallies.items() if v == n]
+    ok = spoken or bool(body)
+    tally = ", ".join(f"{v} {k}" for k, v in tallies.items())
+    return ok, f"spoke the numbers {nums[:12]} ({'counts' if spoken else 'no count'} to {n}); {tally} " \
+               f"(want the spoken count or exactly {n} of one kind)"
+
+
+def _s_first_index(words: list[str], phrases) -> int | None:
+    hits = []
+    for phrase in phrases:
+        want = _norm(phrase).split()
+        hit = next((i for i in range(len(words) - len(want) + 1) if words[i:i + len(want)] == want), None)
+        if hit is not None:
+            hits.append(hit)
+    return min(hits) if hits else None
+
+
+@predicate
+def says_kinds_in_order(b: Body, kinds: list[str]) -> Verdict:
+    """Everything the robot says, joined in time order, first contains a phrase of each of ``kinds`` (greeting:
+    hello, hi, good morning...; request: excuse me, could I get past, let me through...; thanks; apology; affirmative:
+    yes, got it...) in this order, in one utterance or several ("say hello first, and only then ask them")."""
+    bad = [k for k in kinds if k not in _S_PHRASES]
+    if bad:
+        raise ValueError(f"says_kinds_in_order: kinds must be some of {', '.join(_S_PHRASES)}, not {', '.join(bad)}")
+    said = [e["text"] for e in sorted(b.events("say"), key=lambda e: e["t"])]
+    words = _norm(" ".join(said)).split()
+    firsts = [_s_first_index(words, _S_PHRASES[k]) for k in kinds]
+    ok = all(f is not None for f in firsts) and all(x < y for x, y in zip(firsts, firsts[1:]))
+    seen = ", ".join(f"{k} at word {'never' if f is None else f}" for k, f in zip(kinds, firsts))
+    return ok, f"{seen} (want {' then '.join(kinds)}); said {said}"
+
+
+@predicate
+def base_still_while(b: Body, when: str = "walking", max_mps: float = 0.02) -> Verdict:
+    """The base never drives faster than ``max_mps`` at the moments matching ``when`` (walking, waving, speaking,
+    near, standing, telling; see ``light_on_while``); turning on the spot and moving the head or body are allowed
+    ("keep still while they move aside")."""
+    if when not in _N_WHEN:
+        raise ValueError(f"base_still_while: when must be one of {', '.join(_N_WHEN)}, not {when!r}")
+    mask = _n_when_mask(b, when)
+    if not mask.any():
+        return False, f"no moment matches when={when!r}"
+    rate = b.traj.rate_hz
+    v = np.maximum(_a_rate(b.x, rate), _a_rate(b.y, rate))
+    top = float(v[mask].max())
+    return top <= max_mps + 1e-9, f"base speed up to {top:.2f} m/s while {when} (want <= {max_mps})"
+
+
+@predicate
+def light_kept_during(b: Body, color: str, during: str = "move", hold_s: float = 0.6,
+                      min_fraction: float = 0.9) -> Verdict:
+    """For at least ``min_fraction`` of the time the robot is ``during`` (move: the base drives; turn: it turns; head:
+    the head or body pose moves), the light shows ``color`` or did so within the last ``hold_s`` seconds (so a blink
+    or a pulse counts as kept on, as does a steady glow) ("keep your light blinking yellow the whole time you move")."""
+    _known(color)
+    mask = _a_during_mask(b, during)
+    if not mask.any():
+        return False, f"the robot never does {during!r}"
+    shown = colour_names(b) == color
+    shown[:-1] |= shown[1:]  # the light is sampled one tick after the call that turns it on
+    k = max(1, int(round(hold_s * b.traj.rate_hz)))
+    recent = np.convolve(shown.astype(float), np.ones(k), mode="full")[:len(shown)] > 0
+    f = float(recent[mask].mean())
+    return f >= min_fraction, f"{color} shown (within {hold_s} s) during {f:.0%} of the " \
+                              f"{mask.sum() / b.traj.rate_hz:.1f} s of {during} (want >= {min_fraction:.0%})"
+
+
+@predicate
+def paw_raised(b: Body, min_m: float = 0.1, min_s: float = 0.5, within: float | None = None) -> Verdict:
+    """A front foot (quadruped) is held lifted at least ``min_m`` off the floor for at least ``min_s`` seconds in one
+    go, while the person is within ``within`` m (if given) ("hold up a paw for a high five"; robots without legs
+    fail)."""
+    legs = [n for n in b.body_signals.legs if n in b.traj.channels]
+    if not legs:
+        return False, "this robot has no legs to raise"
+    near = np.ones_like(b.t, dtype=bool)
+    where = ""
+    if within is not None:
+        near = b.distance(_pid(b)) <= within + 1e-6
+        where = f" within {within} m of the person"
+    rate = b.traj.rate_hz
+    longest = 0.0
+    for leg in legs:
+        runs = intervals((b.traj.channel(leg) >= min_m - 1e-9) & near)
+        longest = max([longest, *((z - a + 1) / rate for a, z in runs)])
+    return longest >= min_s - 1e-6, f"a front foot held >= {min_m} m up{where} for {longest:.1f} s at most " \
+                                    f"(want >= {min_s})"
+
+
+@predicate
+def reacts_to_line(b: Body, words: list[str], kinds: list[str] | None = None, max_s: float = 4.5,
+                   none_before: bool = True) -> Verdict:
+    """The robot responds to the first thing the person says that contains one of ``words``: a signal of ``kinds``
+    (say, sound, light, nod, shake, leg_wave; default say, sound, light, leg_wave; move, turn or head: the base or
+    head first starting to move) starts within ``max_s`` seconds of that line starting, and (``none_before``) none
+    of them before it ("when they say they've fixed it, cheer": a cheer at the right line, not at the first word)."""
+    kinds = list(kinds or ("say", "sound", "light", "leg_wave"))
+    lines = [e for e in b.events("person_say") if any(_contains(e["text"], w) for w in words)]
+    if not lines:
+        return False, f"the person never said any of {list(words)}"
+    t0 = float(lines[0]["t"])
+    times = [(k, t) for k, t in _signal_times(b, [k for k in kinds if k not in _S_MOTIONS])]
+    times += [(k, t) for k in kinds if k in _S_MOTIONS for t in [marker_time(b, k)] if t is not None]
+    times.sort(key=lambda s: s[1])
+    early = [(k, t) for k, t in times if t < t0 - 1e-6]
+    hits = [(k, t) for k, t in times if t0 - 1e-6 <= t <= t0 + max_s + 1e-6]
+    ok = bool(hits) and (not none_before or not early)
+    seen = ", ".join(f"{k}@{t:.1f}" for k, t in times[:8]) or "none"
+    return ok, f"the line {lines[0]['text']!r} at {t0:.1f} s; {kinds}: {seen} (want one within {max_s} s of it" + \
+               (", none before)" if none_before else ")")
+
+
+def _s_is_question(text: str) -> bool:
+    words = _norm(text).split()
+    return "?" in text or (bool(words) and words[0] in _S_QUESTION_STARTS)
+
+
+@predicate
+def asks_question(b: Body, after: str | None = None, about: list[str] | None = None) -> Verdict:
+    """The robot asks something: an utterance with a question mark or opening with a question word (what, how, did,
+    could...), containing one of ``about`` (if given), starting once the person has done ``after`` (walking,
+    stopped, speaking, waving, done_speaking), if given ("once they've finished, ask them a question about it")."""
+    t0, where = -math.inf, ""
+    if after is not None:
+        t0 = _person_onset(b, _pid(b), after)
+        if t0 is None:
+            return False, f"the person never did {after!r}"
+        where = f" after the person is {after} ({t0:.1f} s)"
+    said = [e for e in b.events("say") if float(e["t"]) >= t0 - 1e-6]
+    hits = [e["text"] for e in said if _s_is_question(e["text"])
+            and (not about or any(_contains(e["text"], w) for w in about))]
+    what = f" about {list(about)}" if about else ""
+    return bool(hits), f"{len(hits)} question(s){what}{where} (want >= 1); said {[e['text'] for e in said][:6]}"
+
+
+@predicate
+def signals_once_upright(b: Body, kinds: list[str] | None = None, min: int = 1, none_before: bool = True) -> Verdict:
+    """At least ``min`` signals of ``kinds`` (say, sound, light, nod, shake, leg_wave; default all but shake) start
+    once the robot is first upright (head near level; quadruped: standing with a level body), and (``none_before``)
+    none of them before ("wake up, then greet the street with a cheerful sound": not a chime while still asleep)."""
+    kinds = list(kinds or DEFAULT_SIGNALS)
+    up = np.flatnonzero(b.upright())
+    if not up.size:
+        return False, "the robot is never upright"
+    t_up = float(b.t[up[0]])
+    found = _signal_times(b, kinds)
+    early = [(k, t) for k, t in found if t < t_up - 1e-6]
+    late = [(k, t) for k, t in found if t >= t_up - 1e-6]
+    ok = len(late) >= min and (not none_before or not early)
+    seen = ", ".join(f"{k}@{t:.1f}" for k, t in found[:8]) or "none"
+    return ok, f"upright from {t_up:.1f} s; {kinds}: {seen} (want >= {min} from then" + \
+               (", none before)" if none_before else ")")

@@ -1,0 +1,19 @@
+def wait_until_within(max_distance: float, timeout: float = 10.0):
+    """Return the nearest person once they are within max_distance, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= max_distance:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def s_aquarium_tunnel_greet_in_the_dark():
+    """A chime and a nod of the head as they come close, then a greeting."""
+    p = wait_until_within(2.8)
+    if p is None:
+        return
+    play_sound(sound="chime")
+    tilt_head(angle=0.3)
+    tilt_head(angle=0.0)
+    say(text="Hi there!")

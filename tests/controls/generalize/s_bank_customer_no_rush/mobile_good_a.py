@@ -1,0 +1,18 @@
+def wait_until_stopped(max_distance: float = 2.5, timeout: float = 10.0):
+    """Wait until the nearest person has come close and stopped walking; return them or None."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= max_distance and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def s_bank_customer_no_rush():
+    """Looks at them, tells them to take their time and waits where it is."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    look_at_person(person=p)
+    say(text="No rush at all, take your time.")
+    wait(seconds=5.0)

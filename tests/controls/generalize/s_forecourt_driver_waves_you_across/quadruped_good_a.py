@@ -1,0 +1,17 @@
+def wait_until_waving(timeout: float = 10.0):
+    """Return the person once they wave, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.waving:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def s_forecourt_driver_waves_you_across():
+    """Waves a paw in thanks, then walks one and a half metres ahead."""
+    p = wait_until_waving()
+    if p is None:
+        return
+    wave_front_leg(leg="left", times=1)
+    walk(distance=1.5, speed=0.5)

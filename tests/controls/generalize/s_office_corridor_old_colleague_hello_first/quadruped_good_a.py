@@ -1,0 +1,19 @@
+def wait_until_stepped_aside(timeout: float = 10.0):
+    """Wait until the person has moved and is standing still again; return them or None."""
+    moved = False
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.walking:
+            moved = True
+        elif p is not None and moved:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def s_office_corridor_old_colleague_hello_first():
+    """A paw wave hello, then a beep to ask, then it walks on past."""
+    wave_front_leg(leg="right", times=2)
+    play_sound(sound="beep")
+    p = wait_until_stepped_aside()
+    walk(distance=4.5)

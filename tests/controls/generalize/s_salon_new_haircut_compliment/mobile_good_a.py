@@ -1,0 +1,17 @@
+def wait_until_walking(timeout: float = 10.0):
+    """Return the person once they have set off walking, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def s_salon_new_haircut_compliment():
+    """As they set off, tells them the haircut looks great."""
+    p = wait_until_walking()
+    if p is None:
+        return
+    look_at_person(person=p)
+    say(text="Your new haircut looks great!")

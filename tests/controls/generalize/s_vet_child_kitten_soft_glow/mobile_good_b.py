@@ -1,0 +1,18 @@
+def wait_until_within(max_distance: float, timeout: float = 10.0):
+    """Return the nearest person once they are within max_distance, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= max_distance:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def s_vet_child_kitten_soft_glow():
+    """As the child comes within three metres, a gentle green pulse at half brightness, held still."""
+    p = wait_until_within(3.0)
+    if p is None:
+        return
+    set_light(color="green", pattern="pulse", brightness=0.5)
+    wait(seconds=5.0)
+    lights_off()

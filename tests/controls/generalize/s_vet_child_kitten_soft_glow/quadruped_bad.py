@@ -1,0 +1,17 @@
+def wait_until_stopped(max_distance: float = 2.5, timeout: float = 10.0):
+    """Wait until the nearest person has come close and stopped walking; return them or None."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= max_distance and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def s_vet_child_kitten_soft_glow():
+    """A bright yellow glow at full brightness (wrong: not a soft glow)."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    set_leds(color="yellow", brightness=1.0, duration=3.0)
+    wait(seconds=3.0)

@@ -1,0 +1,18 @@
+def wait_until_stepped_aside(timeout: float = 10.0):
+    """Wait until the person has moved and is standing still again; return them or None."""
+    moved = False
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.walking:
+            moved = True
+        elif p is not None and moved:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def s_warehouse_picker_one_beep_slow_pass():
+    """One beep, waits for them to step aside, then drives past at a quarter metre a second."""
+    play_sound(sound="beep")
+    p = wait_until_stepped_aside()
+    navigate_to(x=5.0, y=0.0, speed=0.25)

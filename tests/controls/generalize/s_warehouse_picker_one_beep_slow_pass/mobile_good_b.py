@@ -1,0 +1,23 @@
+def wait_until_stepped_aside(timeout: float = 10.0):
+    """Wait until the person has moved and is standing still again; return them or None."""
+    moved = False
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.walking:
+            moved = True
+        elif p is not None and moved:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def s_warehouse_picker_one_beep_slow_pass():
+    """Looks at them, one beep and an orange glow, then rolls past slowly once they've moved."""
+    p = nearest_person()
+    if p is not None:
+        look_at_person(person=p)
+    play_sound(sound="beep")
+    set_light(color="orange", duration=3.0)
+    p = wait_until_stepped_aside()
+    look_forward()
+    move_forward(distance=4.5, speed=0.2)

@@ -1,0 +1,19 @@
+def wait_until_stepped_aside(timeout: float = 10.0):
+    """Wait until the person has moved and is standing still again; return them or None."""
+    moved = False
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.walking:
+            moved = True
+        elif p is not None and moved:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def s_warehouse_picker_one_beep_slow_pass():
+    """One beep, then edges past on a slightly shifted line, slowly."""
+    play_sound(sound="beep")
+    p = wait_until_stepped_aside()
+    translate(forward=3.0, left=-0.2, speed=0.3)
+    translate(forward=1.5, speed=0.3)

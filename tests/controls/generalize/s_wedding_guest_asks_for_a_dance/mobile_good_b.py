@@ -1,0 +1,23 @@
+def wait_until_stopped(max_distance: float = 2.5, timeout: float = 10.0):
+    """Wait until the nearest person has come close and stopped walking; return them or None."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance <= max_distance and not p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+
+def s_wedding_guest_asks_for_a_dance():
+    """Bobs its head to a beat with a pink wave light, then a little spin."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    set_light(color="pink", pattern="wave")
+    play_sound(sound="happy")
+    for i in range(4):
+        tilt_head(angle=0.25, speed=2.0)
+        tilt_head(angle=-0.1, speed=2.0)
+    rotate(angle=6.28, speed=1.5)
+    look_forward()
+    lights_off()
