@@ -1578,3 +1578,39 @@ def test_a_level_head_is_a_rule_and_beeps_that_ask_say_no_words(robot):
     beeps = composer.plan("Give three beeps to ask them to step aside.", allowed)
     assert [(m.name, g.speech) for _, m, g in beeps] == [("beep", [])]
     assert composer.plan("Show some impatience.", allowed)[0][1].name == "impatient"
+
+
+def test_words_in_single_quotes_keep_their_apostrophes_and_acts_name_their_words():
+    assert ground("Say 'We're closed, it's late' and nod.").speech == ["We're closed, it's late"]
+    assert ground("Count to four for the class.").speech == ["One, two, three, four!"]
+    assert ground("Give her a compliment on her red scarf as she leaves.").speech == ["I love your red scarf!"]
+    assert ground("Say hello with nothing but a nod.").speech == []
+    assert ground("Ask them to move with a single chime.").speech == []
+    assert ground("Nod, then beep, then nod one last time.").counts[-1] == ("nod", 1)
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_steps_taking_turns_set_off_halfway_and_after_each(robot):
+    composer, allowed = _composer(robot)
+    turns = composer.plan("Alternate a chime and a nod, two of each, starting with the nod.", allowed)
+    assert [m.name for _, m, _ in turns] == ["nod", "chime", "nod", "chime"]
+    off = composer.plan("Roll back 80 cm: chime as you set off and beep when you stop.", allowed)
+    assert [m.name for _, m, _ in off][1:] == ["drive_backward", "beep"] and off[0][2].sounds == ["chime"]
+    half = composer.plan("Turn right until you're facing the other way, chiming when you're halfway round.", allowed)
+    assert [(m.name, g.angles_deg) for _, m, g in half] == [("turn", [90.0]), ("chime", []), ("turn", [90.0])]
+    each = composer.plan("Spin three times to the right, chiming once at the end of each spin.", allowed)
+    assert [m.name for _, m, _ in each] == ["spin", "chime"] * 3
+    out = composer.plan("Glow red while you nod three times, and let the light go out with the last nod.", allowed)
+    assert [m.name for _, m, _ in out][-1] == "lights_off_now"
+    assert composer.plan("Play three beeps.", allowed)[0][1].name == "beep"
+
+
+def test_a_pause_while_they_move_is_no_rule_and_waiting_till_they_are_round_the_corner_watches_them_go():
+    assert ground("Keep still while they step aside, then drive past them.").prohibited == []
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("The courier heads off down the street. Wait until he's turned the corner, then beep.", allowed)
+    assert plan[0][1].name == "watch_person" and plan[0][2].durations_s == [10.0]
+    paw, allowed_q = _composer("quadruped")
+    legs = paw.plan("Raise your right front paw, hold it up for 3 seconds, then put it down.", allowed_q)
+    assert [(m.name, g.durations_s, g.directions) for _, m, g in legs] == [
+        ("raise_front_leg", [], ["right"]), ("hold_still", [3.0], []), ("lower_front_leg", [], ["right"])]

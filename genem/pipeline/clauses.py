@@ -23,8 +23,11 @@ SENTENCE = re.compile(r"[.;!?:]+(?:\s+|$)")
 # where the situation takes place, opening a sentence ("At school,", "In the pet shop,", "On the hospital ward,")
 SETTING = re.compile(r"^(?:at|in|on|inside|outside|during)\s+(?!(?:the\s+)?(?:same|once|turn|end|a\s+row|the\s+end|first|last|"
                      r"spot|place|total|all|between|particular|short|general|return|case|fact)\b)(?:the\s+|a\s+|an\s+|your\s+|my\s+|"
-                     r"our\s+)?[\w'-]+(?:\s+[\w'-]+){0,2}\s*,\s*(?=\S)", re.IGNORECASE)
+                     r"our\s+)?[\w'-]+(?:\s+[\w'-]+){0,5}\s*,\s*(?=\S)", re.IGNORECASE)
 # a clause that starts like this modifies another one ("keeping your lights off", "one second apart")
+# words in single quotes, apostrophes inside them kept ('Mind your toes, I'm reversing'); not a quote inside a word
+SINGLE_QUOTED = r"(?<![A-Za-z])'(?:[^']|(?<=[A-Za-z])'(?=[A-Za-z]))*'(?![A-Za-z])"
+
 MODIFIER = re.compile(r"^(?:no|not|nothing|none|without|with|keeping|keep\s+\w+\s+off|"
                       r"(?:keep|hold)\s+(?:your\s+)?\w+\s+(?:perfectly\s+|completely\s+)?still|facing|each|every|all|"
                       r"for|in|on|but|so|until|twice|once|(?:just|only|exactly)\s+(?:the\s+)?(?:once|twice)|instead|starting|ending|"
@@ -155,7 +158,7 @@ STOP_AT = re.compile(r"(?:and\s+)?(?:stop|halt|come\s+to\s+a\s+(?:stop|halt))\s+
                      r"two)\s+(?:\w+\s+)?(?:metres?|meters?|m|cm|centimetres?|steps?)\s+(?:short|away|back)"
                      r"(?:\s+of\s+(?:them|him|her|the\s+\w+))?", re.IGNORECASE)
 # "flash green once with every nod": one of this with each of the step before
-WITH_EACH = re.compile(r"\b(?:with|after|on|at|for)\s+(?:every|each)\s+(?:single\s+)?(?P<what>[a-z]+?)(?:s)?\b", re.IGNORECASE)
+WITH_EACH = re.compile(r"\b(?:with|after|on|at|for|at\s+the\s+end\s+of|by\s+the\s+end\s+of)\s+(?:every|each)\s+(?:single\s+)?(?P<what>[a-z]+?)(?:s)?\b", re.IGNORECASE)
 # "with a beep in between each turn", "a pause between the nods": one of this between the repeats of the step before
 BETWEEN_EACH = re.compile(r"\b(?:in\s+)?between\s+(?:each|every|all|the|your|those|these)\s+(?:of\s+(?:the|those|these|your)\s+)?"
                           r"(?:single\s+)?(?P<what>[a-z]+?)(?:e?s)?\b|\b(?:in\s+)?between\s+(?:them|each\s+one|each|every\s+one)\b|"
@@ -222,6 +225,10 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\bnod\s+along\b", "listen and nod"),
            (r"\b(?:lower|drop)\s+(?:your\s+)?body\b", "crouch low"),
            (r"\bimpatien(?:ce|tly)\b", "impatient"),  # "show a bit of impatience"
+           (r"\bdanc(?:e|es|ing)\b", "dance wiggle celebrate"),  # "dance for them for a few seconds"
+           # "greet them as they pass": the greeting, while they go by (no waiting for them to pass)
+           (r"\s+as\s+(?:they|he|she)\s+(?:pass(?:\s+by)?|go\s+(?:by|past)|walk\s+(?:by|past)|stroll\s+(?:by|past))\b", " "),
+           (r"\bcheer(?:s|ing)?\b(?!\s+(?:\w+\s+)?up\b)", "celebrate cheer happy"),  # "cheer with them" (not "cheer them up")
            # "show them a little sympathy": comfort them
            (r"\b(?:sympath\w*|consol(?:e|es|ing)|condolences?|compassion)\b", "comfort"),
            # "let them see you've understood": a nod that says so, not letting them pass
@@ -295,7 +302,7 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
         protected.append(m.group(0))
         return f"QUOTED{len(protected) - 1}X"
 
-    text = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', keep, instruction)
+    text = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|' + SINGLE_QUOTED, keep, instruction)
     # "Three times over: beep, then nod": the steps after the colon, done that many times
     text = re.sub(r"(^|[.;!?]\s+)(?:(?P<n>\d+|two|three|four|five|six|seven|eight|nine|ten)\s+times|(?P<n2>twice|thrice))"
                   r"(?:\s+over|\s+in\s+a\s+row|\s+in\s+all|\s+in\s+total)?\s*:\s+(?P<rest>[^.;!?]+)",
@@ -303,10 +310,12 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
                             f"{m.group('n') + ' times' if m.group('n') else m.group('n2')} in all", text,
                   flags=re.IGNORECASE)
     # "Count down with sounds: three beeps, then a chime": a heading that the steps after its colon spell out
-    text = re.sub(r"(^|[.;!?]\s+)([^.;!?:]+):\s+(?=(?:\d|a\b|an\b|one\b|two\b|three\b|four\b|five\b|six\b|"
+    text = re.sub(r"(^|[.;!?]\s+)([^.;!?:]+):\s+(?=(?:\d|a\b|an\b|the\b|one\b|two\b|three\b|four\b|five\b|six\b|"
                   r"some\b|several\b|first\b))",
                   # (kept when the list after it has lost its verb: "have a look around: first to your left, ...")
-                  lambda m: m.group(1) if _short_heading(m.group(2)) and not re.match(
+                  # ("Cheer with them: the happy sound three times, and a spin": the list, its verb light)
+                  lambda m: m.group(1) + ("do " if re.match(r"the\b", text[m.end():], re.IGNORECASE) else "")
+                  if _short_heading(m.group(2)) and not re.match(
                       r"first\s+(?:to|up|down|left|right|at|towards)\b", text[m.end():], re.IGNORECASE)
                   else f"{m.group(1)}{m.group(2)}, ",
                   text, flags=re.IGNORECASE)
@@ -428,6 +437,9 @@ def _short_heading(text: str) -> bool:
     """A heading is one short clause ("Show that you are excited:"); "You need to get past, but you are in no
     hurry:" is a step of its own."""
     head = text.strip(" :.;!?")
+    if re.search(r"\b(?:\d+(?:\.\d+)?|one|two|three|four|five|half|a\s+quarter)\s+(?:metres?|meters?|cm|centimetres?|centimeters?|"
+                 r"degrees?|seconds?|feet|foot|yards?|turns?|steps?)\b", head, re.IGNORECASE):
+        return False  # "Drive forward one metre: beep as you set off": a step, how it goes said after the colon
     return len(SPLIT.split(head)) == 1 and "," not in head and len(head.split()) <= 6
 
 
@@ -436,7 +448,7 @@ def imperative(clause: str) -> bool:
 
 
 def unquoted(text: str) -> str:
-    return re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', " ", text)
+    return re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|' + SINGLE_QUOTED, " ", text)
 
 
 # --- conditions the scene decides --------------------------------------------------------------------------------

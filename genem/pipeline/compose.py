@@ -20,7 +20,7 @@ from genem.pipeline.clauses import (AGAIN, ARRIVING, CONCURRENT, CONSTRAINT, ELL
                                     REPEAT_ALL, RESPOND, SAME_TIME, SET_OFF, STAY_POSED, STOP_AT, TALKING, TURN_BACK,
                                     STILLNESS, UNTIL_NEAR, WAVES_AT_YOU, WHEN_ARRIVED, WHEN_PASSED, WHEN_THEY, WITH_EACH,
                                     BETWEEN_EACH, COMPANION_TAIL, EACH_GENERIC, EACH_TIME, FACE_THING, IN_A_ROW,
-                                    IN_STEPS, MIRRORED, OPPOSITE, THING_SIDE,
+                                    IN_STEPS, MIRRORED, OPPOSITE, SINGLE_QUOTED, THING_SIDE,
                                     AFTER_BRANCH, OTHERWISE, branch_labels, clauses, _from_gerund, imperative, scene_condition,
                                     unquoted)
 from genem.pipeline.grounding import (NO_VOICE, NO_VOICE_AFTER, REPORTED, TOP_SPEED, TRAVEL, Grounding, bind, corrected, for_voice, ground,
@@ -60,6 +60,7 @@ AUDIBLE = re.compile(r"\b(?:something|anything|a\s+way|a\s+signal|a\s+sound|one)
                      r"(?:can|could|will|would)\s+hear\b|\baudibl[ey]\b|\bout\s+loud\b|\bthey\s+can\s+hear\b", re.IGNORECASE)
 WATCH_UNTIL_GONE_S = 10.0  # how long "watch them until they've gone" watches: a walk out of sight
 UNTIL_GONE = re.compile(r"\b(?:until|till)\s+(?:they|he|she|the\s+\w+)(?:'ve|'s|\s+(?:have|has|are|is))?\s+(?:gone|left|"
+                        r"(?:turned|rounded|gone\s+round|gone\s+around)\s+the\s+corner|"
                         r"disappeared|vanished|out\s+of\s+(?:sight|view)|walked\s+(?:off|away))\b", re.IGNORECASE)
 # "let them know you're lost", "tell him you are busy right now": a state of the robot's to be shown
 FEELING_TOLD = re.compile(r"\b(?:let\s+\w+\s+know|tell\s+\w+|show\s+\w+)\s+(?:that\s+)?(?:you're|you\s+are|you\s+feel|you've\s+got|"
@@ -102,7 +103,7 @@ def query(clause: str, g: Grounding | None = None) -> str:
     kind of value (``g``: the clause's grounding, if already read)."""
     from genem.robots.common import COLORS
 
-    q = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|(?<![A-Za-z])\'[^\']*\'(?![A-Za-z])', " say text words ", clause)
+    q = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|' + SINGLE_QUOTED, " say text words ", clause)
     g = g or ground(clause)
     extra = []
     if g.speech and q == clause:  # words to say, reported rather than quoted ("wish them a happy birthday")
@@ -251,6 +252,9 @@ class Composer:
                        or self._uses_group(self._motif(a), "speech")} or allowed
         if any(a == "blink" for a, _ in g.counts) and not g.sounds:  # "two short flashes": of the light
             allowed = {a for a in allowed if self._light_only(self._motif(a))} or allowed
+        if len(set(g.sounds)) == 1 and g.sounds[0] in allowed and not g.speech and re.match(
+                r"(?:and\s+|then\s+)*play\b", clause.strip().lower()):
+            allowed = {g.sounds[0]}  # "play two chimes": the chime motif (its repeats spaced), not two sounds at once
         if g.durations_s and BARE_WAIT.fullmatch(clause.strip().lower()) and "hold_still" in allowed:
             allowed = {"hold_still"}
         speaking = [i for i, m in enumerate(self.motifs) if m.name in allowed and any(p.name == "text" for p in m.params)]
@@ -279,12 +283,15 @@ class Composer:
         said = whole.speech
         alongside = False
         split = [(part, acting) for clause, acting in clauses(instruction) for part in _companion_split(clause)]
+        # ("alternate a yellow flash and a beep": one step that takes turns, not two)
         parts = [(part, acting) for clause, acting in split
-                 for part in (self._and_verb.split(clause) if self._and_verb else [clause])]
+                 for part in (self._and_verb.split(clause) if self._and_verb and not ALTERNATE.match(clause.strip())
+                              else [clause])]
         # "if nobody is in front of you, roll forward; if somebody is, beep": the branch each part's steps run in
         probes = {"ahead": "sees_person", "there": "sees_person", "waves": "sees_wave"}
         labels = [b if probes.get(b.lstrip("!")) in allowed else "" for (clause, _), b in zip(split, branch_labels(split))
-                  for _ in (self._and_verb.split(clause) if self._and_verb else [clause])]
+                  for _ in (self._and_verb.split(clause) if self._and_verb and not ALTERNATE.match(clause.strip())
+                            else [clause])]
         marked, branch, branch_start = 0, "", 0  # the steps from ``marked`` on were made by a part in ``branch``
         made_from = 0
         # an instruction that names nobody ("go another 50 cm") is not done to a person: no motif for one
@@ -403,6 +410,9 @@ class Composer:
                 steps.append((clause, m, gs.model_copy(update={"brightness": [round(level, 2)],
                                                                 "durations_s": held or gs.durations_s})))
                 continue
+            if LIGHT_OUT.fullmatch(low) and "lights_off_now" in allowed:
+                steps.append((clause, self._motif("lights_off_now"), Grounding()))  # "let the light go out with the last nod"
+                continue
             dark = GO_DARK.fullmatch(low)
             if dark and "lights_off_now" in allowed and "hold_still" in allowed:
                 # "go dark for a second": the light off, and a pause that long before what comes next
@@ -465,7 +475,8 @@ class Composer:
                 one = [("", 1)]
                 dark = "lights_off_now" if "lights_off_now" in allowed else None
                 alongside_each = each is not None and each.re is WITH_EACH and not re.match(
-                    r"(?:after|following)\b", each.group(0), re.IGNORECASE)  # "with every nod"; not "after each"
+                    r"(?:after|following|at\s+the\s+end\s+of|by\s+the\s+end\s+of)\b", each.group(0),
+                    re.IGNORECASE)  # "with every nod"; not "after each"
                 for r in range(min(n, 10)):
                     steps.append((prev_clause, prev, prev_g.model_copy(update={"counts": one})))
                     if not each and r == min(n, 10) - 1:
@@ -542,6 +553,20 @@ class Composer:
                     n = min(n or (own.counts[0][1] if own.counts else 1), 10)
                     steps += [steps[j]] * n
                     continue
+            turns = ALTERNATE.match(low)
+            both = ground(clause, self.robot)
+            if turns and not {"left", "right"} <= set(both.directions) and len(set(both.colours)) < 2:
+                rest = turns.group("rest") or ""
+                for j in range(k + 1, len(parts)):  # ", three of each, starting with the flash"
+                    if not re.match(r"(?:and\s+)?(?:starting|beginning|\d+|one|two|three|four|five|six|twice|once)\b",
+                                    parts[j][0].strip().lower()):
+                        break
+                    skip.add(j)
+                    rest += ", " + parts[j][0].strip().lower()
+                taken = self._taking_turns(turns, pickable, rest)
+                if taken:  # "alternate a yellow flash and a beep, three of each, starting with the flash"
+                    steps += taken
+                    continue
             rel = RELATIVE.search(low)
             if rel and steps:  # "then go on for twice that distance", "glow green again, half as long this time"
                 made = self._relative(clause, rel, steps, pickable)
@@ -553,6 +578,24 @@ class Composer:
                     continue
             if SAME_TIME.fullmatch(low):  # "nod twice and, at the same time, play the happy sound"
                 alongside = True
+                continue
+            halfway = HALFWAY.match(low)
+            if halfway and steps and (steps[-1][2].angles_deg or steps[-1][2].distances_m):
+                # "beeping once when you're halfway round": the step before in two halves, this between them
+                c, m, gs = steps.pop()
+                half = gs.model_copy(update={"angles_deg": [a / 2 for a in gs.angles_deg],
+                                             "distances_m": [d / 2 for d in gs.distances_m], "counts": []})
+                act = _from_gerund(halfway.group("act").split()[0]) + halfway.group("act")[len(halfway.group("act").split()[0]):] \
+                    if halfway.group("act").split()[0].endswith("ing") else halfway.group("act")
+                act_g = ground(act, self.robot)
+                between = self.pick(act, pickable, act_g)
+                steps += [(c, m, half)] + ([(act, between, act_g)] if between is not None else []) + [(c, m, half)]
+                continue
+            setting_off = AS_YOU_START.match(low)
+            if setting_off and steps and self._uses_group(steps[-1][1], "base"):
+                # "beep as you set off", "play the happy sound just as you begin": at the start of the move before
+                act = clause[:setting_off.end("act")]
+                self._alongside(steps, act, ground(act, self.robot), allowed)
                 continue
             if OWN_WORDS_DONE.fullmatch(low):
                 continue  # "only when you've finished saying it": the words are said before the next step anyway
@@ -578,6 +621,11 @@ class Composer:
                 steps[-1] = (c if "each" in c else f"{c}, each", m, gs.model_copy(update={key: g.durations_s}))
                 continue
             held_it = HOLD_IT.match(low)
+            if held_it and g.durations_s and steps and not steps[-1][2].durations_s and "hold_still" in allowed and not (
+                    "duration" in _param_kinds(steps[-1][1]) or any(p.unit == "s" for p in steps[-1][1].params)):
+                # "lift your left front paw, hold it up for two seconds": a step with no time of its own, then held
+                steps.append((clause, self._motif("hold_still"), Grounding(durations_s=g.durations_s)))
+                continue
             if held_it and g.durations_s and steps and not steps[-1][2].durations_s and (
                     "duration" in _param_kinds(steps[-1][1]) or any(p.unit == "s" for p in steps[-1][1].params)):
                 # "bow deeply, just the once, and hold it at the bottom for a second": how long the step before holds
@@ -768,6 +816,9 @@ class Composer:
                     steps += [(act, first, act_g), (clause, self._motif("wait_until_leaving"), Grounding(still=True))]
                     continue
             motif = self.pick(clause, pickable, g)
+            if UNTIL_GONE.search(low) and re.match(r"(?:and\s+|then\s+)*(?:wait|hold\s+on)\b", low) and \
+                    "watch_person" in pickable:
+                motif = self._motif("watch_person")  # "wait until they've turned the corner": watching them go, gone
             if g.distances_m and re.search(r"\b(?:another|a\s+further|one\s+more)\b", low) and not {
                     "forward", "backward", "left", "right"} & set(g.directions):
                 # "drive half a metre, turn, then drive another half metre": the same kind of move as before
@@ -879,6 +930,13 @@ class Composer:
                 self._light_only(m) for _, m, _ in steps):
             # they cannot hear: whatever else the robot does, it first gives a signal they can see
             steps.insert(0, ("a signal they can see", self._motif("blink_light"), Grounding()))
+        for j in range(1, len(steps)):  # "lift your left front paw ... then put it down": the same paw
+            c, m, gs = steps[j]
+            raised = next((st for st in reversed(steps[:j]) if st[1].name == "raise_" + m.name[len("lower_"):]), None) \
+                if m.name.startswith("lower_") else None
+            if raised is not None and not {"left", "right"} & set(gs.directions):
+                steps[j] = (c, m, gs.model_copy(update={"directions": [d for d in raised[2].directions
+                                                                        if d in ("left", "right")]}))
         out = []
         for c, m, gs in steps:  # "five flashes in all, alternating red and blue": one flash of each colour in turn
             if re.search(r"\balternat", c, re.IGNORECASE) and len(set(gs.colours)) >= 2 and {"color", "times"} <= {
@@ -902,6 +960,23 @@ class Composer:
                         out += [(c, m, gs), (each_pose.group(0), self._motif("hold_still"), Grounding(durations_s=held))]
                 steps = out
         return steps
+
+    def _taking_turns(self, turns: re.Match, pickable: set[str], rest: str) -> list:
+        """Two different steps one after the other, as many of each as said ("three of each", "four times"),
+        starting with the one said to start; [] when they are not two different motifs (colours take turns in the
+        light step, sides in a glance)."""
+        said = [turns.group("a"), turns.group("b")]
+        made = [(c, self.pick(c, pickable, ground(c, self.robot)), ground(c, self.robot)) for c in said]
+        if any(m is None for _, m, _ in made) or made[0][1].name == made[1][1].name:
+            return []
+        rest = rest.lower()
+        count = re.search(r"\b(\d+|one|two|three|four|five|six)\s+(?:of\s+each|each|times?\s+each|times?)\b|\b(twice|once)\b", rest)
+        n = min((_times(count.group(1)) if count.group(1) else 2 if count.group(2) == "twice" else 1) if count else 2, 10)
+        first = re.search(r"\b(?:starting|beginning|start|begin)\s+with\s+(?:the\s+|a\s+|an\s+)?(\w+)", rest)
+        if first and first.group(1) in said[1].lower() and first.group(1) not in said[0].lower():
+            made.reverse()
+        one = [("", 1)]
+        return [(c, m, g.model_copy(update={"counts": one})) for _ in range(n) for c, m, g in made]
 
     def _relative(self, clause: str, rel: re.Match, steps: list, pickable: set[str]):
         """A step measured against an earlier one ("twice that distance", "half as long this time"): (whether it
@@ -1166,7 +1241,11 @@ class Composer:
             # (facing them turns the base: not when told to stay put, the wait looks at them already)
             first = ["    turn_to_person()"] if someone and "turn_to_person" in allowed and not \
                 {TRAVEL, "base"} & set(ground(instruction, self.robot).prohibited) else []
-            body[:0] = ["    # 0. watch the person until they wave, then face them", "    wait_for_wave()", *first]
+            # "don't move a thing before the cue": the wait for the wave is made without moving, not even to look
+            frozen = STILL_BEFORE.search(unquoted(instruction)) is not None and any(
+                p.name == "still" for p in self._motif("wait_for_wave").params)
+            body[:0] = ["    # 0. watch the person until they wave, then face them",
+                        "    wait_for_wave(still=True)" if frozen else "    wait_for_wave()", *([] if frozen else first)]
             lines.insert(0, "0. Wait for the person's wave and face them (`wait_for_wave`).")
         elif someone and PASSING_BY.search(unquoted(situation)) and self._travels(steps[0][1]):
             pass  # "someone is about to cross in front of you: back up": making room comes first, not waiting for them
@@ -1230,16 +1309,28 @@ ON_OFF = re.compile(r"(?:and\s+)?(?:(?:about|around|roughly)\s+)?(?:\d+(?:\.\d+)
                     r"seconds?)\s+(?P<which>on|off|dark|lit)(?:\s+(?:each(?:\s+time)?|every\s+time|in\s+between|between))?")
 # "just the once, and hold it at the bottom for a second": how long the step before holds (and that it is one)
 HOLD_IT = re.compile(r"(?:(?P<once>(?:just|only)\s+(?:the\s+)?once|once\s+only|a\s+single\s+time)\s*,?\s*)?(?:and\s+)?(?:then\s+)?"
-                     r"(?:hold|keep|stay)\s+(?:it|that|this|there|the\s+(?:pose|bow|position|nod|look))\b(?!\s+(?:still|up|down))")
+                     r"(?:hold|keep|stay)\s+(?:it|that|this|there|the\s+(?:pose|bow|position|nod|look|paw|leg))\b(?!\s+still)")
 # "before you straighten up", "then come back up": a step's own way back, for a step that comes back of itself
 RISE_AGAIN = re.compile(r"(?:and\s+)?(?:then\s+|before\s+|until\s+)?(?:you\s+)?(?:straighten(?:\s+(?:up|back\s+up))?|"
                         r"stand\s+(?:back\s+)?up(?:\s+straight)?|come\s+(?:back\s+)?up|rise(?:\s+again)?|get\s+back\s+up|"
                         r"lift\s+(?:your\s+)?head\s+(?:back\s+)?up)(?:\s+again)?")
 RISES = re.compile(r"\b(?:rises|and\s+rises|then\s+stands?\s+again|straightens|comes\s+back\s+up|back\s+up)\b")
+# "alternate a yellow flash and a beep, three of each": two steps taking turns
+ALTERNATE = re.compile(r"^(?:and\s+|then\s+)*alternat(?:e|ing)\s+(?:between\s+)?(?P<a>[^,]+?)\s+(?:and|with)\s+(?P<b>[^,]+?)"
+                       r"(?P<rest>(?:,|\s+(?:\d+|one|two|three|four|five|six|twice|once|starting|beginning)\b).*)?$", re.IGNORECASE)
+# ", beeping once at the end of each spin", ", chiming after every turn": a step done after each repeat of the one before
+GERUND_EACH = re.compile(r",\s*(?:and\s+)?(?P<ger>[a-z]{3,}ing)\b(?P<rest>[^,]*?\b(?:at\s+the\s+end\s+of|after|with|on|at|following)\s+"
+                         r"(?:each|every)\s+\w+)\s*$", re.IGNORECASE)
 # "(if you use your light at all, keep it dim: a third of full brightness at most)": how, if at all
 IF_AT_ALL = re.compile(r"\s*\(\s*if\s+you\s+(?:use|show|turn\s+on|switch\s+on|light)\s+(?:your|the|a|any)?\s*\w+(?:\s+\w+)?\s+at\s+all\b"
                        r"[^)]*\)|(?:^|(?<=[.;!?]))\s*if\s+you\s+(?:use|show|turn\s+on|switch\s+on)\s+(?:your|the|a|any)?\s*\w+"
                        r"(?:\s+\w+)?\s+at\s+all\b[^.;!?]*[.;!?]?", re.IGNORECASE)
+# "beeping once when you're halfway round", "chime when you're halfway there": in the middle of the step before
+HALFWAY = re.compile(r"(?:and\s+)?(?P<act>.+?)\s+(?:when|once|as\s+soon\s+as|as)\s+you(?:'re|\s+are|'ve|\s+have)?\s+(?:got\s+|gone\s+|come\s+)?"
+                     r"(?:halfway|half\s*-?\s*way)(?:\s+(?:round|around|there|through|across|along))?$")
+# "beep as you set off", "play the happy sound just as you begin": at the start of the step before
+AS_YOU_START = re.compile(r"(?:and\s+)?(?:then\s+)?(?P<act>.+?)\s+(?:just\s+|right\s+)?(?:as|when|the\s+moment|once)\s+you\s+"
+                          r"(?:set\s+off|start(?:\s+off|\s+moving|\s+turning|\s+out)?|begin|get\s+going|move\s+off|pull\s+away)$")
 # "only when you've finished saying it", "once you're done speaking": after the robot's own words, as steps follow
 OWN_WORDS_DONE = re.compile(r"(?:and\s+)?(?:then\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+as)\s+you(?:'ve|\s+have|'re|\s+are)?\s+"
                             r"(?:finished|done|stopped|through)\s+(?:with\s+)?(?:saying|speaking|talking|the\s+words)(?:\s+(?:it|that|them))?")
@@ -1254,6 +1345,9 @@ RELATIVE_FACTORS = {"twice": 2.0, "double": 2.0, "three times": 3.0, "half": 0.5
 # "then make it brighter for another two", "go dimmer": the light again at another level
 BRIGHTER = re.compile(r"(?:(?:then|and)\s+)*(?:(?:make|turn|set)\s+(?:it|that|the\s+light|your\s+light|them)\s+|go\s+|get\s+|glow\s+|"
                       r"shine\s+)?(?:a\s+(?:bit|little|lot)\s+|much\s+)?(?P<way>brighter|dimmer)(?:\s+.*)?")
+# "and let the light go out with the last nod": the light off after the step before
+LIGHT_OUT = re.compile(r"(?:and\s+)?(?:then\s+)?(?:let|have|make)\s+(?:the|your|its)\s+(?:lights?|leds?|glow)\s+(?:go\s+out|go\s+off|"
+                       r"go\s+dark|fade(?:\s+out|\s+away)?|switch\s+off|die(?:\s+away)?)(?:\s+(?:with|after|at|on)\s+.+)?")
 # "go dark for a second", "lights off for 2 s": dark, and that long
 GO_DARK = re.compile(r"(?:(?:then|and)\s+)*(?:go|stay|turn|switch|be)\s+(?:dark|off)(?:\s+(?:again|briefly))?(?:\s+for\s+.+)?|"
                      r"(?:(?:then|and)\s+)*(?:(?:your|the)\s+)?lights?\s+(?:off|out)\s+for\s+.+")
@@ -1290,6 +1384,10 @@ WHOLE_WAY = re.compile(r"\b(?:the\s+whole\s+way|all\s+the\s+way|to\s+where\s+you
 PASSING_BY = re.compile(r"\b(?:cross(?:es|ing)?|walk(?:s|ing)?\s+(?:past|by)|pass(?:es|ing)?\s+(?:by|in\s+front)|"
                         r"go(?:es|ing)?\s+(?:past|by)|(?:hurr(?:y|ies|ying)|dash(?:es|ing)?|rush(?:es|ing)?|run(?:s|ning)?|"
                         r"rac(?:e|es|ing)|jog(?:s|ging)?|stroll(?:s|ing)?)\s+(?:past|by))\b", re.IGNORECASE)
+# "don't move a thing before the cue", "stay completely still until they wave": no motion at all until then
+STILL_BEFORE = re.compile(r"\b(?:(?:don't|do\s+not|never)\s+(?:move|budge|stir)(?:\s+(?:a\s+(?:thing|muscle|bit)|at\s+all))?|"
+                          r"(?:stay|keep|remain|be)\s+(?:perfectly\s+|completely\s+|totally\s+)?(?:still|motionless|frozen))\s+"
+                          r"(?:before|until|till)\b", re.IGNORECASE)
 # "someone calls you over", "beckons you": they wait where they are for the robot to come
 CALLED_OVER = re.compile(r"\b(?:calls?|calling|waves?|waving|beckons?|beckoning|gestures?|motions?)\s+(?:you|to\s+you)\s+(?:over|across)\b|"
                          r"\bbeckons?\b|\basks?\s+you\s+to\s+come\b", re.IGNORECASE)
@@ -1314,6 +1412,9 @@ def _companion_split(clause: str) -> list[str]:
     tail = COMPANION_TAIL.search(clause)
     if tail and tail.start() > 0:
         return [clause[:tail.start()], tail.group("tail")]
+    gerund = GERUND_EACH.search(clause)
+    if gerund and gerund.start() > 0:  # "spin round twice, beeping once at the end of each spin": the beep after each
+        return [clause[:gerund.start()], _from_gerund(gerund.group("ger").lower()) + gerund.group("rest")]
     ending = re.search(r"\s+and\s+(?=(?:end|finish)\s+(?:up\s+)?facing\b)", clause, re.IGNORECASE)  # "... and finish facing it"
     return [clause[:ending.start()], clause[ending.end():]] if ending else [clause]
 

@@ -212,7 +212,7 @@ def _quotes(text: str) -> list[tuple[int, int, str]]:
     """Quoted spans (start, end, inner text): double quotes, curly quotes, and single quotes not inside words."""
     spans = []
     for pattern in (r'"([^"]+)"', r"\u201c([^\u201d]+)\u201d", r"\u2018([^\u2019]+)\u2019",
-                    r"(?<![A-Za-z])'([^']+?)'(?![A-Za-z])"):
+                    r"(?<![A-Za-z])'((?:[^']|(?<=[A-Za-z])'(?=[A-Za-z]))+?)'(?![A-Za-z])"):
         spans += [(m.start(), m.end(), m.group(1).strip()) for m in re.finditer(pattern, text)]
     return sorted(spans)
 
@@ -244,8 +244,10 @@ def _speech(text: str, reported: list[str] | None = None) -> list[str]:
             if not question and re.match(r"(?:before|when|once|after|as\s+soon\s+as|while|until|if|now|right\s+away|"
                                          r"quickly|immediately|straight\s+away)\b", words, re.IGNORECASE):
                 words = ""  # "let them know before they get too far away": when, not what
-            if re.match(r"(?:with|by|using|through|via)\b", words, re.IGNORECASE):
-                words = ""  # "let them know with a quick nod that ...": a gesture carries it, not words
+            if re.match(r"(?:with|by|using|through|via)\b", words, re.IGNORECASE) or re.search(
+                    r"\b(?:with|using|by\s+giving)\s+(?:exactly\s+|just\s+|only\s+)?(?:a|an|one|two|three|\d+|a\s+single|a\s+couple\s+of)\s+"
+                    r"(?:\w+\s+)?(?:beeps?|chimes?|sounds?|flash(?:es)?|blinks?|nods?|gestures?|waves?|glow|light)\b", words, re.IGNORECASE):
+                words = ""  # "let them know with a quick nod that ...", "ask them ... with one beep": no words
             if asking and not question and not words.lower().startswith("to "):
                 words = ""  # "ask them what...": no words to say as written
             about = (m.group("about") or "").strip().lower() == "about"
@@ -259,6 +261,8 @@ def _speech(text: str, reported: list[str] | None = None) -> list[str]:
     if not out:  # speech acts named, not quoted: "wish them a happy birthday", "say goodbye", "apologise"
         for pattern, words in SPEECH_ACTS:
             m = re.search(pattern, low)
+            if m and re.match(r"\s+(?:with|using|by)\s+(?:nothing\s+but|only|just|no\s+more\s+than)\b", low[m.end():]):
+                continue  # "say hello with nothing but a soft glow": the glow says it, no words
             if m and not PARTICIPLE.search(_same_sentence(low, m.start())) and not _purpose(low, m.start()):
                 out.append(words(m) if callable(words) else words)
                 break
@@ -287,6 +291,8 @@ def _speech(text: str, reported: list[str] | None = None) -> list[str]:
             out.append("Can I help you?")
     if not out:  # "then say excuse me", "say that you are ready": short unquoted words after "say"
         m = UNQUOTED_SAY.search(low)
+        if m and re.search(r"\b(?:with|using|by)\s+(?:nothing|only|just)\b", m.group("words")):
+            m = None  # "say hello with nothing but a soft glow": the glow says it
         if m and not PARTICIPLE.search(_same_sentence(low, m.start())) and not _purpose(low, m.start()):
             words = _bare_words(m.group("words"))
             if m.group("that"):
@@ -428,6 +434,8 @@ def _same_sentence(low: str, start: int) -> str:
 
 
 # conventional words for speech acts an instruction names without quoting them
+_COUNT_TO = {w: i for i, w in enumerate(["", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"])
+             if w} | {str(i): i for i in range(2, 11)}
 SPEECH_ACTS = [
     (r"\bwish\s+(?:them|him|her|everyone|the\s+\w+)\s+(?:a\s+|an\s+)?([a-z' ]+?)(?=[.,;!?]|\s+and\b|\s+then\b|$)",
      lambda m: m.group(1).strip().capitalize() + "!"),
@@ -439,6 +447,15 @@ SPEECH_ACTS = [
     (r"\bapologi[sz]e\b", "I am sorry."),
     (r"\bexcuse\s+(?:yourself|itself)\b", "Excuse me, I have to go."),
     (r"\bthank\s+(?:them|him|her|the\s+\w+)\b", "Thank you!"),
+    # "pay them a compliment on their new look": the compliment itself
+    (r"\b(?:pay|give)\s+(?:them|him|her|the\s+\w+)\s+a\s+compliment\s+(?:on|about)\s+(?:their|his|her)\s+([a-z ]+?)"
+     r"(?=[.,;!?]|\s+as\b|\s+and\b|\s+before\b|\s+when\b|$)", lambda m: f"I love your {m.group(1).strip()}!"),
+    (r"\bcompliment\s+(?:them|him|her|the\s+\w+)\s+on\s+(?:their|his|her)\s+([a-z ]+?)(?=[.,;!?]|\s+as\b|\s+and\b|$)",
+     lambda m: f"I love your {m.group(1).strip()}!"),
+    # "count to three for them": the numbers, said
+    (r"\bcount\s+(?:up\s+)?(?:from\s+(?:one|1)\s+)?to\s+(two|three|four|five|six|seven|eight|nine|ten|[2-9]|10)\b",
+     lambda m: ", ".join(["One", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"][:_COUNT_TO[
+         m.group(1)]]) + "!"),
     # "ask them for help", "ask someone for a hand": the everyday words for it
     (r"\bask\s+(?:(?:them|him|her|someone|somebody|anyone|the\s+\w+)\s+)?for\s+(?:some\s+)?(?:help|a\s+hand|assistance)\b",
      "Could you help me, please?"),
@@ -458,6 +475,10 @@ def _prepare_numbers(text: str) -> str:
     t = re.sub(r"\b(left|right)\s+(\d{2,3})\b(?!\s*(?:%|percent|m\b|cm\b|metres?|meters?|centimet|seconds?|times|degrees?))",
                r"\1 \2 degrees", t)
     t = re.sub(r"\b(\d+)\s*[x\u00d7](?=\s|[.,;!?]|$)", r"\1 times", t)  # "3x", "4 ×"
+    t = re.sub(r"\b(?:one|a)\s+(?:last|final)\s+time\b", "1 times", t)  # "and nod one last time"
+    # "turn left until you're facing backwards": half a turn
+    t = re.sub(r"\buntil\s+you(?:'re|\s+are)?\s+fac(?:e|es|ing)\s+(?:backwards|the\s+other\s+way|the\s+way\s+you\s+came|"
+               r"behind\s+you|the\s+opposite\s+(?:way|direction))\b", "180 degrees", t)
     t = re.sub(r"\btwice\b", "2 times", t)
     t = re.sub(r"\bthrice\b", "3 times", t)
     t = re.sub(r"(?<!\bat\s)\bonce\b(?!\s+(?:they|the|you|he|she|it|a|an|everyone|someone|people|we|i)\b)",
@@ -878,16 +899,20 @@ def _prohibited(t: str) -> set[str]:
     # "stay completely still and quiet for five seconds, then say 'ready'", "wait quietly until they hang up, then
     # remind them", "don't say a word until they have finished": a stillness or a silence with a time or an end of
     # its own is a pause in the behaviour, not a rule for all of it
+    # "keep still while they move aside, then carry on past them": still for that while only, a pause in the behaviour
+    t = re.sub(r"\b(?:keep|stay|remain|hold|be)\s+(?:perfectly\s+|completely\s+|very\s+)?(?:still|quiet|silent|motionless)\s+"
+               r"(?:while|until|till|as)\s+(?:they|he|she|the\s+\w+)\s+[^;.,]*", " , ", t)
     # "while the person is talking, stay perfectly still; once they have finished, nod": a rule for that while only
     t = re.sub(r"\bwhile\s+(?:they|he|she|the\s+\w+(?:\s+\w+){0,4}?)\s+(?:is|are)\s+\w+ing\b[^;.]*?"
                r"(?=;|\.|\bonce\b|\bthen\b|\buntil\b|$)", " , ", t)
     t = " , ".join(seg for seg in re.split(r"[,;]|\bthen\b", t) if not (
         re.search(r"\b(?:still|quiet|quietly|silent|silently|silence|motionless)\b|"
-                  r"\b(?:don't|do\s+not|never|not)\s+(?:\w+\s+){0,3}?(?:say|speak|talk|interrupt|make)\b", seg)
+                  r"\b(?:don't|do\s+not|never|not)\s+(?:\w+\s+){0,3}?(?:say|speak|talk|interrupt|make|move|budge|stir)\b", seg)
         and re.search(r"\bfor\s+(?:at\s+least\s+|about\s+|around\s+|roughly\s+|a\s+good\s+|another\s+|up\s+to\s+|"
                       r"at\s+most\s+|just\s+|a\s+full\s+)?(?:\d+(?:\.\d+)?\s+(?:seconds?|minutes?)|"
                       r"a\s+(?:moment|while|bit|second|minute|couple\s+of\s+seconds|few\s+seconds))\b|"
-                      r"\b(?:until|till|yet)\b|\bwhile\s+(?:they|he|she|the\s+\w+(?:\s+\w+){0,4}?)\s+(?:is|are)\s+\w+ing\b",
+                      r"\b(?:until|till|yet)\b|\bbefore\s+(?:the|your|they|he|she|you|it)\b|"
+                      r"\bwhile\s+(?:they|he|she|the\s+\w+(?:\s+\w+){0,4}?)\s+(?:is|are)\s+\w+ing\b",
                       seg)))
     # "if you can't talk, a happy noise will do": a condition, not a rule; "the person walked off without saying
     # goodbye": what someone else did, not a rule for the robot
