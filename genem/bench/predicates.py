@@ -2328,3 +2328,206 @@ def signals_once_upright(b: Body, kinds: list[str] | None = None, min: int = 1, 
     seen = ", ".join(f"{k}@{t:.1f}" for k, t in found[:8]) or "none"
     return ok, f"upright from {t_up:.1f} s; {kinds}: {seen} (want >= {min} from then" + \
                (", none before)" if none_before else ")")
+
+
+# --- part T ---------------------------------------------------------------------------------------------------------
+# Predicates added for cases_t: plain two- or three-step commands whose checks need a little more than the existing
+# predicates give: which front paw waves, in order ("your left paw once, then your right paw twice"); the body leaned
+# to a side and held ("lean to the right for two seconds"); a path through a point on the way ("zigzag: 45 left,
+# half a metre, ..."); shuttling forward and back ("forward and back three times"); the spacing of each gap between
+# occurrences of something, start to start or as a pause ("beep, wait three seconds, then beep twice more"); a look
+# to a side before something else starts ("turn your head right, then turn your body to follow it"); the gaze kept
+# fixed while the base turns ("keep your eyes fixed on the spot ahead"); the body raised and held ("stretch up as tall
+# as you can"); the light's colour during each occurrence of something ("a different colour each time"); where the
+# base is at each occurrence of a gesture or signal ("nod, drive 40 cm, nod again"); and how many times a phrase is
+# said ("say it twice").
+
+_T_LEG_SIDES = {"leg_fl_lift": "left", "leg_fr_lift": "right"}
+_T_ROLL = "body_roll"  # + leans to the right
+
+
+@predicate
+def t_paw_sequence(b: Body, legs: list[str]) -> Verdict:
+    """The front-leg waves (up-down cycles of a front foot of at least 0.1 m, as ``leg_waves``), in the order they
+    start, come from exactly ``legs`` (left, right), one entry per wave ("wave your left paw once, then your right
+    paw twice": left, right, right); a robot without legs has none."""
+    bad = [leg for leg in legs if leg not in ("left", "right")]
+    if bad:
+        raise ValueError(f"t_paw_sequence: legs must be left or right, not {bad}")
+    waves = []
+    for name in b.body_signals.legs:
+        if name in b.traj.channels and name in _T_LEG_SIDES:
+            x = b.traj.channel(name)
+            waves += [(float(b.t[_rise_start(x, a, p)]), _T_LEG_SIDES[name]) for a, p, _ in down_up_cycles(x, 0.1)]
+    got = [side for _, side in sorted(waves)]
+    return got == list(legs), f"paw waves in order {got} (want exactly {list(legs)})"
+
+
+@predicate
+def t_lean_holds(b: Body, sides: list[str], seconds: float, tol: float = 0.6, min_deg: float = 8.0) -> Verdict:
+    """The body (quadruped: its roll) is leaned to each of ``sides`` (left, right) by at least ``min_deg`` for about
+    ``seconds`` in one go, within ``tol``, in that order: each hold is the first run of leaning that way lasting at
+    least ``seconds - tol`` that starts once the previous one is over ("lean to the right for two seconds, then to
+    the left"); a robot whose body cannot roll never leans."""
+    bad = [s for s in sides if s not in ("left", "right")]
+    if bad:
+        raise ValueError(f"t_lean_holds: sides must be left or right, not {bad}")
+    if _T_ROLL not in b.traj.channels:
+        return False, "this robot's body cannot lean (no body roll)"
+    roll = b.traj.channel(_T_ROLL) - b.traj.channel(_T_ROLL)[0]
+    rate = b.traj.rate_hz
+    t_prev, said, ok = -1.0, [], True
+    for side in sides:
+        reach = roll if side == "right" else -roll
+        runs = [(a, z) for a, z in intervals(reach >= math.radians(min_deg) - 1e-9)
+                if b.t[a] > t_prev and (z - a + 1) / rate >= seconds - tol - 1e-6]
+        if not runs:
+            said.append(f"{side} never held >= {seconds - tol:.1f} s")
+            ok = False
+            break
+        a, z = runs[0]
+        held = (z - a + 1) / rate
+        ok = ok and held <= seconds + tol + 1e-6
+        said.append(f"{side} {held:.1f} s from {b.t[a]:.1f} s")
+        t_prev = float(b.t[z])
+    return ok, f"leaned {', then '.join(said)} (want {' then '.join(sides)}, {seconds} +- {tol} s each, " \
+               f">= {min_deg} deg)"
+
+
+@predicate
+def t_passes_through(b: Body, forward: float, left: float, tol: float = 0.12) -> Verdict:
+    """At some moment the base's centre comes within ``tol`` m of the spot ``forward`` m ahead and ``left`` m to the
+    left of its start (start frame; negative: behind / to the right) ("zigzag: 45 degrees left and half a metre,
+    then ...": the first leg's corner is on the way)."""
+    fs, ls = _start_frame(b)
+    d = np.hypot(fs - forward, ls - left)
+    i = int(d.argmin())
+    return float(d[i]) <= tol + 1e-9, f"closest to ({forward:+.2f}, {left:+.2f}) m: {d[i]:.2f} m at " \
+                                      f"{b.t[i]:.1f} s, at ({fs[i]:+.2f}, {ls[i]:+.2f}) (want within {tol})"
+
+
+@predicate
+def t_shuttles(b: Body, count: int, min_m: float = 0.1, max_m: float | None = None) -> Verdict:
+    """The base goes forward and comes back ``count`` times along its start heading: excursions ahead of at least
+    ``min_m`` followed by a return of at least as much (turning points found with that hysteresis), each at most
+    ``max_m`` long (if given) ("shuffle forward and back three times, 20 cm each way")."""
+    f = _forward(b)
+    pts = zigzag(f, min_m)
+    lens, prev = [], float(f[0])
+    for i, kind, _ in pts:
+        if kind == +1:
+            lens.append(float(f[i]) - prev)
+        else:
+            prev = float(f[i])
+    ok = len(lens) == count and (max_m is None or all(x <= max_m + 1e-6 for x in lens))
+    cap = f", each <= {max_m} m" if max_m is not None else ""
+    return ok, f"{len(lens)} forward-and-back excursion(s) of {[round(x, 2) for x in lens]} m (want exactly {count}" \
+               f", each >= {min_m} m{cap})"
+
+
+@predicate
+def t_spacing(b: Body, marker: str, gaps: list[list[float]], measure: str = "start") -> Verdict:
+    """The occurrences of ``marker`` (nod, shake, say[:WORDS], sound[:KIND], light[:COLOUR], leg_wave) number exactly
+    one more than ``gaps``, and the i-th gap between consecutive ones lies in ``gaps[i]`` = [min, max] seconds,
+    measured from start to start (``measure`` start) or from the end of one to the start of the next (pause) ("beep,
+    wait three seconds, then beep twice more in quick succession"; "twice, with a two-second pause in between")."""
+    if measure not in ("start", "pause"):
+        raise ValueError(f"t_spacing: measure must be start or pause, not {measure!r}")
+    occ = _n_occurrences(b, marker)
+    got = [(s2 - (s1 if measure == "start" else e1)) for (s1, e1), (s2, _) in zip(occ, occ[1:])]
+    ok = len(occ) == len(gaps) + 1 and all(lo - 1e-6 <= g <= hi + 1e-6 for g, (lo, hi) in zip(got, gaps))
+    return ok, f"{len(occ)} {marker} (want {len(gaps) + 1}), gaps ({measure}) {[round(g, 2) for g in got]} s " \
+               f"(want {[list(g) for g in gaps]})"
+
+
+@predicate
+def t_looks_before(b: Body, side: str, then: str, min_deg: float = 20.0) -> Verdict:
+    """The gaze turns to ``side`` (left, right, up, down) by at least ``min_deg`` from where it started before
+    ``then`` (a marker, e.g. turn) first happens; both must happen ("turn your head right, then turn your body to
+    follow it": the head is round before the base turns)."""
+    t2 = marker_time(b, then)
+    hit = np.flatnonzero(_reach(b, side) >= math.radians(min_deg) - 1e-9)
+    t1 = float(b.t[hit[0]]) if hit.size else None
+    ok = t1 is not None and t2 is not None and t1 < t2
+    return ok, f"looked {side} (>= {min_deg} deg) at {_t(t1)} s, {then} at {_t(t2)} s (want the look first)"
+
+
+@predicate
+def t_gaze_steady(b: Body, max_deg: float = 20.0) -> Verdict:
+    """The gaze (the base heading plus the head's pan, or the quadruped's body yaw) never points more than
+    ``max_deg`` away from where it pointed at the start, however the base turns ("turn left but keep your eyes fixed
+    on the spot ahead")."""
+    dev = math.degrees(float(np.abs(b.gaze_unwrapped - b.gaze_unwrapped[0]).max())) if len(b.t) else 0.0
+    return dev <= max_deg + 1e-6, f"gaze at most {dev:.0f} deg from where it started (want <= {max_deg})"
+
+
+@predicate
+def t_tall_hold(b: Body, seconds: float, min_rise: float = 0.06, tol: float = 0.7) -> Verdict:
+    """The body (quadruped) is raised at least ``min_rise`` m above its starting height for about ``seconds`` in one
+    go (the longest such stretch), within ``tol`` ("stretch up as tall as you can for three seconds"); a robot
+    without a body height never is."""
+    if b.height is None:
+        return False, "this robot has no body height"
+    runs = intervals(b.height - b.height[0] >= min_rise - 1e-9)
+    longest = max(((z - a + 1) / b.traj.rate_hz for a, z in runs), default=0.0)
+    top = float((b.height - b.height[0]).max())
+    return abs(longest - seconds) <= tol + 1e-6, f"body >= {min_rise} m up for {longest:.1f} s in one go (want " \
+                                                 f"{seconds} +- {tol}); highest {top:+.2f} m"
+
+
+@predicate
+def t_colours_at(b: Body, marker: str, distinct: bool = True) -> Verdict:
+    """During each occurrence of ``marker`` (nod, shake, say[:WORDS], sound[:KIND], leg_wave; at least one) the light
+    shows a named colour (the one it shows most over that time), and with ``distinct`` every occurrence has a colour
+    of its own ("play the happy sound three times, with your light a different colour each time")."""
+    occ = _n_occurrences(b, marker)
+    if not occ:
+        return False, f"{marker} never happened"
+    col = colour_names(b)
+    shown = []
+    for s, e in occ:
+        names = [c for c in col[b.window(s, e)] if c not in ("off", "other")]
+        shown.append(max(set(names), key=names.count) if names else None)
+    ok = None not in shown and (not distinct or len(set(shown)) == len(shown))
+    return ok, f"colours during each {marker}: {shown} (want a named colour each" + \
+               (", all different)" if distinct else ")")
+
+
+@predicate
+def t_where_each(b: Body, marker: str, forwards_m: list[float] | None = None, lefts_m: list[float] | None = None,
+                 headings_deg: list[float] | None = None, tol_m: float = 0.12, tol_deg: float = 20.0) -> Verdict:
+    """Where the base is when each occurrence of ``marker`` (nod, shake, say[:WORDS], sound[:KIND], light[:COLOUR],
+    leg_wave) starts, in time order: as many occurrences as values, each ``forwards_m`` ahead and/or ``lefts_m`` to
+    the left of the start (start frame) within ``tol_m``, and/or turned ``headings_deg`` (+ left, counting whole
+    turns) within ``tol_deg`` ("nod once, drive forward 40 cm, and nod once more": nods at 0 and 0.4 m)."""
+    starts = [s for s, _ in _n_occurrences(b, marker)]
+    idx = [b.idx(t) for t in starts]
+    fs, ls = _start_frame(b)
+    yaw = np.degrees(_yaw(b))
+    ok, text = True, [f"{len(starts)} {marker}"]
+    for name, want, series, tol in (("forward", forwards_m, fs, tol_m), ("left", lefts_m, ls, tol_m),
+                                    ("heading", headings_deg, yaw, tol_deg)):
+        if want is None:
+            continue
+        got = [float(series[i]) for i in idx]
+        ok = ok and len(got) == len(want) and all(abs(g - w) <= tol + 1e-6 for g, w in zip(got, want))
+        text.append(f"{name} {[round(g, 2) for g in got]} (want {list(want)} +- {tol})")
+    return ok, ", ".join(text)
+
+
+@predicate
+def t_phrase_count(b: Body, text: str, count: int | None = None, min: int | None = None,
+                   max: int | None = None) -> Verdict:
+    """How many times the phrase ``text`` is said in all (non-overlapping occurrences in everything said, joined in
+    time order; case and punctuation aside), in one utterance or several ("say 'testing, testing' twice": four
+    'testing's, as two of the phrase)."""
+    said = [e["text"] for e in sorted(b.events("say"), key=lambda e: e["t"])]
+    words, want = _norm(" ".join(said)).split(), _norm(text).split()
+    n, i = 0, 0
+    while want and i <= len(words) - len(want):
+        if words[i:i + len(want)] == want:
+            n, i = n + 1, i + len(want)
+        else:
+            i += 1
+    ok, need = _count_ok(n, count, min, max)
+    return ok, f"{text!r} said {n} time(s) (want {need}); said {said}"

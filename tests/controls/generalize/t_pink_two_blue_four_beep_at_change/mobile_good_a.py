@@ -1,0 +1,8 @@
+def t_pink_two_blue_four_beep_at_change():
+    """Pink 2 s, then blue with a beep at the switch, 4 s, then off."""
+    set_light(color="pink")
+    wait(seconds=2.0)
+    set_light(color="blue")
+    play_sound(sound="beep")
+    wait(seconds=4.0)
+    lights_off()

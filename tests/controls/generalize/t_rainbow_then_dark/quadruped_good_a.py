@@ -1,0 +1,15 @@
+def t_rainbow_then_dark():
+    """Each colour for 0.6 s, back to back, then off."""
+    set_leds(color="red")
+    wait(seconds=0.6)
+    set_leds(color="orange")
+    wait(seconds=0.6)
+    set_leds(color="yellow")
+    wait(seconds=0.6)
+    set_leds(color="green")
+    wait(seconds=0.6)
+    set_leds(color="blue")
+    wait(seconds=0.6)
+    set_leds(color="purple")
+    wait(seconds=0.6)
+    leds_off()

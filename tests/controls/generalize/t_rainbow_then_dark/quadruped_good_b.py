@@ -1,0 +1,15 @@
+def t_rainbow_then_dark():
+    """Dimmer colours for a second each, then off."""
+    set_leds(color="red", brightness=0.5)
+    wait(seconds=1.0)
+    set_leds(color="orange", brightness=0.5)
+    wait(seconds=1.0)
+    set_leds(color="yellow", brightness=0.5)
+    wait(seconds=1.0)
+    set_leds(color="green", brightness=0.5)
+    wait(seconds=1.0)
+    set_leds(color="blue", brightness=0.5)
+    wait(seconds=1.0)
+    set_leds(color="purple", brightness=0.5)
+    wait(seconds=1.0)
+    leds_off()

@@ -1,0 +1,5 @@
+def t_zigzag_forward():
+    """Navigate to the corners, then face the start heading."""
+    navigate_to(x=0.354, y=0.354, speed=0.4)
+    navigate_to(x=0.707, y=0.0, speed=0.4)
+    face_heading(heading=0.0)
