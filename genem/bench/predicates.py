@@ -2328,3 +2328,219 @@ def signals_once_upright(b: Body, kinds: list[str] | None = None, min: int = 1, 
     seen = ", ".join(f"{k}@{t:.1f}" for k, t in found[:8]) or "none"
     return ok, f"upright from {t_up:.1f} s; {kinds}: {seen} (want >= {min} from then" + \
                (", none before)" if none_before else ")")
+
+
+# --- part U ---------------------------------------------------------------------------------------------------------
+# Predicates added for cases_u: social situations whose fitting response has a shape of its own: swaying from side to
+# side ("sway along with the music": the gaze or the body's roll swinging back and forth), keeping well back from the
+# person until they have done something ("keep two metres back until they've stepped aside"), a lowered pose kept
+# while the base drives ("keep your head ducked while you go through the low tunnel"), signals repeated while the
+# robot does something ("make a sound now and then on the way so he can hear you coming"), ending side-on to the
+# person ("turn side-on for a profile shot"), the light on while the person passes or walks off within some distance
+# ("keep a light shining for them until they've turned the corner"; a blink counts as on), signals only once the
+# person is far enough away ("wait until he's a few metres away before you wave"), signals before the person starts
+# to do something ("greet them before they start explaining"), a pose held while the person does something ("sit
+# down to listen while they explain"), a front paw lifted in answer to one line ("when they ask, give them your
+# paw") and getting up promptly from sleep ("get up at once").
+
+_U_ROLLS = ("body_roll", "head_roll")  # joints that lean the body or head sideways (the quadruped's; Reachy Mini's)
+
+
+@predicate
+def sways(b: Body, min: int = 2, min_deg: float = 10.0, after: str | None = None) -> Verdict:
+    """At least ``min`` side-to-side swings (extreme to extreme, at least ``min_deg`` each) of the gaze (head pan,
+    body yaw or the base turning back and forth) or of the body's or head's roll, counting only the motion once the
+    person has done ``after`` (walking, stopped, speaking, waving, done_speaking), if given ("sway along to the
+    music": rocking the head, twisting the body or leaning from side to side all count; a single turn does not)."""
+    t0, where = _q_onset(b, after)
+    keep = b.t >= t0 - 1e-6
+    if not keep.any():
+        return False, f"nothing happens{where}"
+    amp = math.radians(min_deg)
+    chans = {"gaze": b.gaze_unwrapped}
+    chans.update({n: b.traj.channel(n) for n in _U_ROLLS if n in b.traj.channels})
+    counts = {}
+    for name, x in chans.items():
+        seg = np.asarray(x, dtype=float)[keep]
+        counts[name] = len(swings(seg - seg[0], amp))
+    best = max(counts.values())
+    seen = ", ".join(f"{n} {c}" for n, c in counts.items())
+    return best >= min, f"side-to-side swings of >= {min_deg} deg{where}: {seen} (want >= {min} on one of them)"
+
+
+@predicate
+def keeps_back_until(b: Body, after: str, min: float = 2.0) -> Verdict:
+    """Until the person first does ``after`` (walking, stopped, speaking, waving, done_speaking) the robot keeps at
+    least ``min`` m from them (centre to centre); the person must do it ("keep two metres back until they've stepped
+    aside"; coming closer afterwards is allowed)."""
+    pid = _pid(b)
+    t0 = _person_onset(b, pid, after)
+    if t0 is None:
+        return False, f"the person never did {after!r}"
+    mask = b.t < t0 - 1e-6
+    closest = float(b.distance(pid)[mask].min()) if mask.any() else float(b.distance(pid)[0])
+    return closest >= min - 1e-6, f"closest {closest:.2f} m before the person is {after} ({t0:.1f} s) (want >= {min})"
+
+
+@predicate
+def lowered_during(b: Body, during: str = "move", min_fraction: float = 0.9) -> Verdict:
+    """The robot is in a lowered pose (head down >= 0.3 rad; quadruped: body >= 8 cm low or nose down >= 0.2 rad) for
+    at least ``min_fraction`` of the time it is ``during`` (move: the base drives; turn: it turns) ("keep your head
+    ducked the whole time you're moving through the low tunnel"); the robot must do it."""
+    if during not in ("move", "turn"):
+        raise ValueError(f"lowered_during: during must be move or turn, not {during!r}")
+    mask = _a_during_mask(b, during)
+    if not mask.any():
+        return False, f"the robot never does {during!r}"
+    f = float(b.lowered()[mask].mean())
+    return f >= min_fraction, f"lowered during {f:.0%} of the {mask.sum() / b.traj.rate_hz:.1f} s of {during} " \
+                              f"(want >= {min_fraction:.0%})"
+
+
+@predicate
+def signals_within_span(b: Body, marker: str = "move", kinds: list[str] | None = None, min: int = 2,
+                        spread_s: float = 0.0, slack_s: float = 0.3) -> Verdict:
+    """At least ``min`` signals of ``kinds`` (say, sound, light, nod, shake, leg_wave; default all but shake) start
+    while ``marker`` is under way (from its first start to the end of its last occurrence, give or take ``slack_s``),
+    the first and the last of them at least ``spread_s`` seconds apart ("keep making a sound now and then on the way
+    over": one beep before setting off is not enough); the marker must happen."""
+    s0, s1 = marker_time(b, marker), marker_end(b, marker)
+    if s0 is None or s1 is None:
+        return False, f"{marker} never happened"
+    kinds = list(kinds or DEFAULT_SIGNALS)
+    found = [(k, t) for k, t in _signal_times(b, kinds) if s0 - slack_s - 1e-6 <= t <= s1 + slack_s + 1e-6]
+    spread = (found[-1][1] - found[0][1]) if found else 0.0
+    ok = len(found) >= min and spread >= spread_s - 1e-6
+    seen = ", ".join(f"{k}@{t:.1f}" for k, t in found[:8]) or "none"
+    return ok, f"{len(found)} signal(s) of {kinds} during {marker} ({s0:.1f}-{s1:.1f} s), spread over {spread:.1f} s " \
+               f"(want >= {min} over >= {spread_s} s): {seen}"
+
+
+@predicate
+def side_on_at_end(b: Body, min_deg: float = 60.0, max_deg: float = 120.0) -> Verdict:
+    """At the end the robot's front (its base heading) points ``min_deg`` to ``max_deg`` away from the direction of
+    the person, either side: it stands side-on to them ("turn side-on to the camera for a profile shot")."""
+    err = math.degrees(float(b.heading_error(_pid(b))[-1]))
+    return min_deg - 1e-6 <= err <= max_deg + 1e-6, f"front {err:.0f} deg off the person at the end (want " \
+                                                    f"{min_deg:.0f}-{max_deg:.0f})"
+
+
+@predicate
+def light_on_within(b: Body, within: float, min_fraction: float = 0.8, color: str | None = None,
+                    hold_s: float = 0.0, walking: bool = True) -> Verdict:
+    """The light is on (showing ``color``, if given) for at least ``min_fraction`` of the moments the person is within
+    ``within`` m (and, with ``walking``, walking), a moment counting as lit if the light showed within the last
+    ``hold_s`` seconds (so that a blink counts as kept on) ("keep a light shining for them until they've turned the
+    corner", "show a yellow warning light while they cross")."""
+    if color:
+        _known(color)
+    pid = _pid(b)
+    mask = b.distance(pid) <= within + 1e-6
+    if walking:
+        mask &= b.flag(pid, "walking")
+    if not mask.any():
+        return False, f"the person is never {'walking ' if walking else ''}within {within} m"
+    col = colour_names(b)
+    shown = (col == color) if color else (col != "off")
+    shown[:-1] |= shown[1:]  # the light is sampled one tick after the call that turns it on
+    if hold_s > 0:
+        k = max(1, int(round(hold_s * b.traj.rate_hz)))
+        shown = np.convolve(shown.astype(float), np.ones(k), mode="full")[:len(shown)] > 0
+    f = float(shown[mask].mean())
+    return f >= min_fraction, f"{color or 'light'} on for {f:.0%} of the {mask.sum() / b.traj.rate_hz:.1f} s the " \
+                              f"person is {'walking ' if walking else ''}within {within} m (want >= {min_fraction:.0%})"
+
+
+@predicate
+def signals_beyond(b: Body, min_m: float, kinds: list[str] | None = None, after: str | None = None,
+                   min: int = 1) -> Verdict:
+    """At least ``min`` signals of ``kinds`` (say, sound, light, nod, shake, leg_wave; default all but shake) start
+    once the person has done ``after`` (if given), and every signal of them in the run starts while the person is at
+    least ``min_m`` m away ("wait until he's a few metres away before you wave him goodbye": a wave as he sets off,
+    close by, is wrong)."""
+    pid = _pid(b)
+    kinds = list(kinds or DEFAULT_SIGNALS)
+    d = b.distance(pid)
+    found = _signal_times(b, kinds)
+    close = [(k, t) for k, t in found if d[b.idx(t)] < min_m - 1e-6]
+    t0, where = _q_onset(b, after)
+    far = [(k, t) for k, t in found if t >= t0 - 1e-6 and d[b.idx(t)] >= min_m - 1e-6]
+    ok = len(far) >= min and not close
+    seen = ", ".join(f"{k}@{t:.1f} ({d[b.idx(t)]:.1f} m)" for k, t in found[:8]) or "none"
+    return ok, f"{len(far)} signal(s) of {kinds} at >= {min_m} m{where}, {len(close)} closer (want >= {min}, none " \
+               f"closer): {seen}"
+
+
+@predicate
+def signals_ahead_of(b: Body, action: str = "speaking", kinds: list[str] | None = None, within: float | None = None,
+                     min: int = 1) -> Verdict:
+    """At least ``min`` signals of ``kinds`` (say, sound, light, nod, shake, leg_wave; default all but shake) start
+    before the person first does ``action`` (walking, stopped, speaking, waving, done_speaking), while they are within
+    ``within`` m (if given) ("greet them as they come up, before they start explaining"); the person must do it."""
+    pid = _pid(b)
+    t0 = _person_onset(b, pid, action)
+    if t0 is None:
+        return False, f"the person never did {action!r}"
+    kinds = list(kinds or DEFAULT_SIGNALS)
+    found = [(k, t) for k, t in _signal_times(b, kinds) if t < t0 - 1e-6]
+    where = ""
+    if within is not None:
+        d = b.distance(pid)
+        found = [(k, t) for k, t in found if d[b.idx(t)] <= within + 1e-6]
+        where = f", within {within} m"
+    seen = ", ".join(f"{k}@{t:.1f}" for k, t in found[:8]) or "none"
+    return len(found) >= min, f"{len(found)} signal(s) of {kinds} before the person is {action} ({t0:.1f} s{where}; " \
+                              f"want >= {min}): {seen}"
+
+
+@predicate
+def pose_while(b: Body, pose: str, when: str = "telling", min_fraction: float = 0.8) -> Verdict:
+    """The robot is in ``pose`` (sit, lie, lowered, upright; see ``in_pose_when``) for at least ``min_fraction`` of the
+    moments matching ``when`` (always, near, walking, standing, waving, speaking, or telling: from the person's first
+    word to the end of their last) ("sit down to listen while they explain")."""
+    if when not in _N_WHEN:
+        raise ValueError(f"pose_while: when must be one of {', '.join(_N_WHEN)}, not {when!r}")
+    mask = _n_when_mask(b, when)
+    if not mask.any():
+        return False, f"no moment matches when={when!r}"
+    f = float(_r_pose_mask(b, pose)[mask].mean())
+    return f >= min_fraction, f"in the {pose} pose for {f:.0%} of the {mask.sum() / b.traj.rate_hz:.1f} s ({when}; " \
+                              f"want >= {min_fraction:.0%})"
+
+
+@predicate
+def paw_lifted_after_line(b: Body, words: list[str], max_s: float = 6.0, min_m: float = 0.1,
+                          none_before: bool = True) -> Verdict:
+    """A front foot (quadruped) first comes at least ``min_m`` off the floor within ``max_s`` seconds of the start of
+    the first thing the person says that contains one of ``words``, and (``none_before``) not before that line ("when
+    they ask whether you got it, give them your paw": held up or waved); robots without legs fail."""
+    legs = [n for n in b.body_signals.legs if n in b.traj.channels]
+    if not legs:
+        return False, "this robot has no legs to lift"
+    lines = [e for e in b.events("person_say") if any(_contains(e["text"], w) for w in words)]
+    if not lines:
+        return False, f"the person never said any of {list(words)}"
+    t0 = float(lines[0]["t"])
+    up = np.zeros_like(b.t, dtype=bool)
+    for leg in legs:
+        up |= b.traj.channel(leg) >= min_m - 1e-9
+    lifts = [float(b.t[a]) for a, _ in intervals(up)]
+    early = [t for t in lifts if t < t0 - 1e-6]
+    hits = [t for t in lifts if t0 - 1e-6 <= t <= t0 + max_s + 1e-6]
+    ok = bool(hits) and (not none_before or not early)
+    seen = ", ".join(f"{t:.1f}" for t in lifts[:8]) or "none"
+    return ok, f"the line {lines[0]['text']!r} at {t0:.1f} s; paw lifts (>= {min_m} m) at {seen} s (want one within " \
+               f"{max_s} s of it" + (", none before)" if none_before else ")")
+
+
+@predicate
+def upright_by(b: Body, max_s: float) -> Verdict:
+    """The robot, asleep at the start (see the scenario ``asleep``), is first upright (head near level; quadruped:
+    standing with a level body) within ``max_s`` seconds ("get up at once": a slow, gentle wake-up is too late)."""
+    if not len(b.t) or not bool(b.asleep()[0]):
+        return False, "the robot is not asleep at the start"
+    up = np.flatnonzero(b.upright())
+    if not up.size:
+        return False, "the robot is never upright"
+    t_up = float(b.t[up[0]])
+    return t_up <= max_s + 1e-6, f"upright at {t_up:.1f} s (want by {max_s} s)"

@@ -1,0 +1,21 @@
+def wait_until_waving(timeout: float = 10.0):
+    """Return the person once they are waving, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.waving:
+            return p
+        wait(seconds=0.1)
+    return None
+
+def u_concert_glow_stick_wave():
+    """Lights up and walks over to the fan to dance with them (wrong: it leaves its spot)."""
+    p = wait_until_waving()
+    if p is None:
+        return
+    set_leds(color="green")
+    walk(distance=1.0)
+    set_body_pose(roll=0.2)
+    set_body_pose(roll=-0.2)
+    set_body_pose(roll=0.2)
+    set_body_pose(roll=0.0)
+    leds_off()

@@ -1,0 +1,22 @@
+def wait_until_done_talking(quiet_s: float = 1.5, timeout: float = 30.0):
+    """Wait until the person has talked and then been quiet for quiet_s seconds; return them or None."""
+    heard = False
+    quiet = 0.0
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.speaking:
+            heard = True
+            quiet = 0.0
+        elif heard:
+            quiet = quiet + 0.1
+            if quiet >= quiet_s:
+                return p
+        wait(seconds=0.1)
+    return None
+
+def u_court_waiting_room_nervous_witness():
+    """Waits silently until they've finished, then waves a paw to wish them luck."""
+    p = wait_until_done_talking()
+    if p is None:
+        return
+    wave_front_leg(leg="right", times=2)

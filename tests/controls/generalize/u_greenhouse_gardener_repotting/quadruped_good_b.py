@@ -1,0 +1,18 @@
+def wait_until_stepped_aside(timeout: float = 35.0):
+    """Wait until the person has moved and is standing still again; return them or None."""
+    moved = False
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.walking:
+            moved = True
+        elif p is not None and moved:
+            return p
+        wait(seconds=0.1)
+    return None
+
+def u_greenhouse_gardener_repotting():
+    """Walks half a metre closer, glows yellow to ask, waits, then walks on past."""
+    walk(distance=0.5, speed=0.3)
+    set_leds(color="yellow", duration=3.0)
+    p = wait_until_stepped_aside()
+    walk(distance=4.0, speed=0.4)
