@@ -1614,3 +1614,41 @@ def test_a_pause_while_they_move_is_no_rule_and_waiting_till_they_are_round_the_
     legs = paw.plan("Raise your right front paw, hold it up for 3 seconds, then put it down.", allowed_q)
     assert [(m.name, g.durations_s, g.directions) for _, m, g in legs] == [
         ("raise_front_leg", [], ["right"]), ("hold_still", [3.0], []), ("lower_front_leg", [], ["right"])]
+
+
+def test_speeds_spelling_listeners_and_parts_kept_still():
+    g = ground("Drive back two metres at no more than 15 cm per second.")
+    assert g.speeds_mps == [0.15] and g.distances_m == [2.0] and g.durations_s == []
+    assert ground("Spell 'hi' for them.").speech == ["H", "I"]
+    assert ground("Let me know that the door is open.").speech == ["The door is open."]
+    assert set(ground("Keep your head and your base completely still.").prohibited) == {"head", "base"}
+    assert ground("Make two turns of 45 degrees to the right.").angles_deg == [45.0]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_elided_units_changes_lists_of_colours_and_going_on_by(robot):
+    composer, allowed = _composer(robot)
+    plan = composer.plan("Glow green for three seconds, then red for five, with one chime right when the colour changes.",
+                         allowed)
+    assert [(m.name, g.durations_s) for _, m, g in plan][1:] == [("chime", []), (plan[2][1].name, [5.0])]
+    assert plan[1][2].sounds == ["chime"]
+    hues = composer.plan("Show three colours in turn (green, yellow and white).", allowed)
+    assert [g.colours for _, _, g in hues] == [["green"], ["yellow"], ["white"]]
+    slow = composer.compose("Drive forward 80 cm, no faster than 10 centimetres a second.", allowed, "b")[1]
+    assert slow["drive_forward_speed"] == 0.1
+    past = composer.plan("Someone is in your way in the hall. Greet them, and only after that ask them to move; then go "
+                         "on by.", allowed)
+    assert [m.name for _, m, _ in past][-1] == "get_past"
+    assert "only" not in [c.lower() for c, _, _ in past]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_light_shown_while_someone_does_something_stays_on_until_they_are_done(robot):
+    composer, allowed = _composer(robot)
+    crossing = composer.plan("A cyclist rides across in front of you. Show an orange light while they're passing.", allowed)
+    assert [m.name for _, m, _ in crossing][-1] == "let_them_pass" and crossing[0][2].colours == ["orange"]
+    source = composer.compose("A cyclist rides across in front of you. Show an orange light while they're passing.",
+                              allowed, "b")[0]
+    assert "await_person()" not in source  # lit at once, not once they are nearest
+    talking = composer.plan("A guest is telling you a story. Keep a blue light on the whole time they're talking.", allowed)
+    assert [m.name for _, m, _ in talking][-1] == "let_them_finish"

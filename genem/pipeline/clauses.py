@@ -226,6 +226,7 @@ PHRASAL = [(r"\bback\s+to\s+(?:where\s+you\s+(?:were|started|began|came\s+from)|
            (r"\b(?:lower|drop)\s+(?:your\s+)?body\b", "crouch low"),
            (r"\bimpatien(?:ce|tly)\b", "impatient"),  # "show a bit of impatience"
            (r"\bdanc(?:e|es|ing)\b", "dance wiggle celebrate"),  # "dance for them for a few seconds"
+           (r"\b(?:go|carry|move|roll|walk|head)\s+on\s+(?:by|past)\b|\bgo\s+(?:by|past)\s+(?:them|him|her)\b", "get past"),
            # "greet them as they pass": the greeting, while they go by (no waiting for them to pass)
            (r"\s+as\s+(?:they|he|she)\s+(?:pass(?:\s+by)?|go\s+(?:by|past)|walk\s+(?:by|past)|stroll\s+(?:by|past))\b", " "),
            (r"\bcheer(?:s|ing)?\b(?!\s+(?:\w+\s+)?up\b)", "celebrate cheer happy"),  # "cheer with them" (not "cheer them up")
@@ -335,7 +336,8 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
     # "I'd like you to nod", "Could you please nod?", "Please nod": a polite request is an order too
     text = re.sub(r"(^|[.;!?:]\s+)(?:(?:i'd|i\s+would)\s+like\s+you\s+to|i\s+want\s+you\s+to|(?:could|can|would|will)"
                   r"\s+you(?:\s+please)?|please)\s+", lambda m: m.group(1), text, flags=re.IGNORECASE)
-    text = re.sub(r"\b(?:and\s+)?only\s+then\b", "then", text, flags=re.IGNORECASE)  # "..., and only then flash"
+    text = re.sub(r"\b(?:and\s+)?only\s+(?:then|after\s+that|afterwards|after\s+this)\b", "then", text,
+                  flags=re.IGNORECASE)  # "..., and only then flash", "and only after that ask them"
     # "spin with your light red, only while you spin": how long the light lasts (the composer reads it), no step
     text = re.sub(r"\s*(?:,|[\u2014\u2013]|\s-)?\s*\bonly\s+(?:while|as\s+long\s+as|during|when)\s+you(?:'re|\s+are)?\s+\w+"
                   r"(?:\s+(?:round|around|about|on\s+the\s+spot))?(?=\s*[.,;!?]|$)", "", text, flags=re.IGNORECASE)

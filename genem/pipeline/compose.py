@@ -179,7 +179,7 @@ class Composer:
         self._verbs = frozenset(verbs)
         # "two beeps and one long blink": so does an "and" before a counted action
         counted = "|".join(sorted({w for w in ACTIONS if len(w) > 2} | {"glow", "light"}))  # ("a beep and a red glow")
-        self._and_verb = re.compile(rf"\s+and\s+(?=(?:{'|'.join(verbs)})\b|(?:one|two|three|four|five|a|an|\d+)\s+"
+        self._and_verb = re.compile(rf"(?<!\bforward)(?<!\bforwards)\s+and\s+(?=(?:{'|'.join(verbs)})\b|(?:one|two|three|four|five|a|an|\d+)\s+"
                                     rf"(?:\w+\s+)?(?:{counted})\b)", re.IGNORECASE) if verbs else None
 
     def pick(self, clause: str, allowed: set[str], g: Grounding | None = None) -> Skill | None:
@@ -362,6 +362,12 @@ class Composer:
             if not clause:
                 continue
             low = clause.lower()
+            capped = ground(clause, self.robot).speeds_mps
+            if capped and steps and re.match(r"(?:and\s+)?(?:no|not|never)\s+(?:faster|quicker|more)\s+than|(?:and\s+)?(?:at|under|below|"
+                                             r"at\s+most|up\s+to|max(?:imum)?)\b", low):
+                c, m, gs = steps[-1]  # "roll forward one metre, no faster than 20 centimetres a second"
+                steps[-1] = (f"{c}, {clause}", m, gs.model_copy(update={"speeds_mps": capped}))
+                continue
             if NEGATED.match(low) or NO_REACTION.match(low):  # "don't follow them when they go", "ignore it": a
                 negated_before = True  # prohibition (grounded), not a step
                 continue
@@ -607,7 +613,22 @@ class Composer:
             during = low.startswith("while ")
             if during:
                 clause, low = clause[6:].strip(), low[6:].strip()
+            change = AT_THE_CHANGE.search(clause)
+            if change and steps:  # "then blue for four, with a single beep right when the colour changes"
+                what = change.group("what")
+                clause, low = (clause[:change.start()] + clause[change.end():]).strip(" ,"), \
+                    (low[:change.start()] + low[change.end():]).strip(" ,")
+                between = self.pick(what, pickable, ground(what, self.robot))
+                if between is not None and not re.search(r"[a-z]", low):  # (said after the colour it comes before)
+                    steps.insert(len(steps) - 1, (what, between, ground(what, self.robot)))
+                    continue
+                if between is not None:
+                    steps.append((what, between, ground(what, self.robot)))
             g = ground(clause, self.robot)
+            elided = ELIDED_TIME.search(low)
+            if elided and not g.durations_s and steps and steps[-1][2].durations_s:
+                # "glow pink for two seconds and then blue for four": the unit of the time before
+                g = g.model_copy(update={"durations_s": [float(_times(elided.group(1)) or elided.group(1))]})
             acting_too = (during or alongside) and bool(steps) and self._own_action(low) and not CONSTRAINT.fullmatch(low)
             alongside = False
             if acting_too:  # "say 'hi' while you turn around": two steps at once, the one that can go on alone first
@@ -815,6 +836,12 @@ class Composer:
                 if first is not None and not first.name.startswith(("wait_", "await_")):
                     steps += [(act, first, act_g), (clause, self._motif("wait_until_leaving"), Grounding(still=True))]
                     continue
+            counting = COUNT_TO.search(low)
+            if counting and "beep" in pickable and not any(_speaks(self.by_name[a]) for a in pickable if a in self.by_name):
+                # "count to three for them", without a voice: that many beeps
+                n = min(_times(counting.group(1)) or 3, 10)
+                steps.append((clause, self._motif("beep"), Grounding(counts=[("beep", n)], sounds=["beep"])))
+                continue
             motif = self.pick(clause, pickable, g)
             if UNTIL_GONE.search(low) and re.match(r"(?:and\s+|then\s+)*(?:wait|hold\s+on)\b", low) and \
                     "watch_person" in pickable:
@@ -937,6 +964,27 @@ class Composer:
             if raised is not None and not {"left", "right"} & set(gs.directions):
                 steps[j] = (c, m, gs.model_copy(update={"directions": [d for d in raised[2].directions
                                                                         if d in ("left", "right")]}))
+        out = []
+        for j, (c, m, gs) in enumerate(steps):  # "show a yellow light while they're crossing": on until they are across
+            out.append((c, m, gs))
+            during_them = WHILE_THEY.search(c)
+            if during_them and self._light_only(m) and not gs.durations_s:
+                verb = during_them.group("verb").lower()
+                waiter = "let_them_finish" if re.match(r"talk|speak|tell|explain|chat|say|read", verb) else \
+                    "let_them_pass" if re.match(r"cross|pass|walk|go|stroll|feel|make|get|com", verb) else None
+                nxt = steps[j + 1][1].name if j + 1 < len(steps) else ""
+                if waiter in allowed and nxt != waiter:
+                    out.append((c, self._motif(waiter), Grounding(still=True)))
+        steps = out
+        hues = "|".join(COLORS)
+        listed = re.compile(rf"\s*\(?\s*(?:(?:{hues})\s*(?:,|and|then|,\s*and|,\s*then)\s*)+(?:{hues})\s*\)?\s*[.,]?\s*", re.IGNORECASE)
+        out = []
+        for c, m, gs in steps:  # "(red, orange, ..., blue and purple)": the last two of a list of colours, one each
+            if len(gs.colours) >= 2 and listed.fullmatch(c) and any(p.name == "color" for p in m.params):
+                out += [(c, m, gs.model_copy(update={"colours": [h]})) for h in gs.colours]
+            else:
+                out.append((c, m, gs))
+        steps = out
         out = []
         for c, m, gs in steps:  # "five flashes in all, alternating red and blue": one flash of each colour in turn
             if re.search(r"\balternat", c, re.IGNORECASE) and len(set(gs.colours)) >= 2 and {"color", "times"} <= {
@@ -1166,6 +1214,9 @@ class Composer:
             if TAKES.search(clause):  # "one slow bow that takes about three seconds": all of it, down, held and up
                 fixed.update(_whole_time(motif, g, keys, fixed, step_defaults))
             fixed.update(_paced(motif, g, keys, fixed, step_defaults))
+            for p in motif.params:  # "no faster than 20 centimetres a second": the base's speed said outright
+                if g.speeds_mps and p.name == "speed" and p.unit == "m/s" and "speed" in keys:
+                    fixed[keys["speed"]] = round(min(p.max or 9.0, max(p.min or 0.0, g.speeds_mps[0])), 3)
             fixed.update(_amounts(motif, g, keys, fixed, step_defaults))
             fixed.update(_toward(motif, g, keys, fixed, step_defaults))
             fixed.update(_distance_from_time(motif, g, keys, fixed, step_defaults))
@@ -1247,6 +1298,8 @@ class Composer:
             body[:0] = ["    # 0. watch the person until they wave, then face them",
                         "    wait_for_wave(still=True)" if frozen else "    wait_for_wave()", *([] if frozen else first)]
             lines.insert(0, "0. Wait for the person's wave and face them (`wait_for_wave`).")
+        elif someone and WHILE_THEY.search(steps[0][0]) and self._light_only(steps[0][1]):
+            pass  # "show a yellow light while they're crossing": lit at once, kept on while they do it
         elif someone and PASSING_BY.search(unquoted(situation)) and self._travels(steps[0][1]):
             pass  # "someone is about to cross in front of you: back up": making room comes first, not waiting for them
         elif someone and CALLED_OVER.search(unquoted(situation)) and "turn_to_person" in allowed and not {
@@ -1254,7 +1307,13 @@ class Composer:
             # someone who calls the robot over waits where they are: no waiting for them to come near; face them
             body[:0] = ["    # 0. face the person who called", "    turn_to_person()"]
             lines.insert(0, "0. Face the person (`turn_to_person`).")
-        elif someone and "await_person" in allowed:
+        elif someone and TALKING.search(unquoted(situation)) and not ARRIVING.search(unquoted(situation)) and \
+                "turn_to_person" in allowed and not {
+                TRAVEL, "base"} & set(ground(instruction, self.robot).prohibited) and steps[0][1].name != "let_them_finish":
+            # someone talking to the robot is there already: face them, no waiting for them to come near
+            body[:0] = ["    # 0. face the person", "    turn_to_person()"]
+            lines.insert(0, "0. Face the person (`turn_to_person`).")
+        elif someone and "await_person" in allowed and not TALKING.search(unquoted(situation)):
             # acting towards a person: wait until they are near and as close as they will come, and face them
             body[:0] = ["    # 0. wait until the person is near and as close as they will come, then face them",
                         "    await_person()"]
@@ -1264,6 +1323,10 @@ class Composer:
                         "    wait_for_person(max_distance=3.0, timeout=10.0)", "    turn_to_person()"]
             lines.insert(0, "0. Wait for the person to come near and face them (`wait_for_person`, "
                             "`turn_to_person`).")
+        elif someone and any(s.name == "wait_for_person" for s in self.robot.skills):
+            # (told to keep still: no turning to them, but still waiting for them to come near)
+            body[:0] = ["    # 0. wait until the person is near", "    wait_for_person(max_distance=2.5, timeout=10.0)"]
+            lines.insert(0, "0. Wait for the person to come near (`wait_for_person`).")
         return self._source(name, instruction, defaults, types, body), defaults, choices, pinned, lines
 
     @staticmethod
@@ -1388,6 +1451,16 @@ PASSING_BY = re.compile(r"\b(?:cross(?:es|ing)?|walk(?:s|ing)?\s+(?:past|by)|pas
 STILL_BEFORE = re.compile(r"\b(?:(?:don't|do\s+not|never)\s+(?:move|budge|stir)(?:\s+(?:a\s+(?:thing|muscle|bit)|at\s+all))?|"
                           r"(?:stay|keep|remain|be)\s+(?:perfectly\s+|completely\s+|totally\s+)?(?:still|motionless|frozen))\s+"
                           r"(?:before|until|till)\b", re.IGNORECASE)
+# "while they're crossing", "the whole time they're talking": a step kept up during what the person does
+WHILE_THEY = re.compile(r"(?:\b(?:while|whilst|as\s+long\s+as|the\s+whole\s+time|all\s+the\s+time|for\s+as\s+long\s+as)|,)\s+(?:they|he|she)"
+                        r"(?:'re|\s+are|'s|\s+is|\s+keep|\s+keeps)?\s+(?:still\s+)?(?P<verb>[a-z]+)", re.IGNORECASE)
+# "with a single beep right when the colour changes": that step between the two colours
+AT_THE_CHANGE = re.compile(r",?\s*(?:and\s+)?with\s+(?P<what>(?:a|an|one)\s+(?:single\s+|short\s+|quick\s+|little\s+)?\w+)\s+"
+                           r"(?:right\s+|just\s+|exactly\s+)?(?:when|as|at\s+the\s+moment)\s+(?:the\s+|your\s+)?(?:colou?rs?|lights?)\s+"
+                           r"(?:changes?|switch(?:es)?)\b", re.IGNORECASE)
+# "and then blue for four": a number with the unit of the time before it
+ELIDED_TIME = re.compile(r"\b(?:for|another)\s+(\d+(?:\.\d+)?|one|two|three|four|five|six|seven|eight|nine|ten)\s*(?:more\s*)?$")
+COUNT_TO = re.compile(r"\bcount\s+(?:up\s+)?(?:from\s+(?:one|1)\s+)?to\s+(two|three|four|five|six|seven|eight|nine|ten|\d+)\b")
 # "someone calls you over", "beckons you": they wait where they are for the robot to come
 CALLED_OVER = re.compile(r"\b(?:calls?|calling|waves?|waving|beckons?|beckoning|gestures?|motions?)\s+(?:you|to\s+you)\s+(?:over|across)\b|"
                          r"\bbeckons?\b|\basks?\s+you\s+to\s+come\b", re.IGNORECASE)

@@ -133,6 +133,7 @@ class Grounding(BaseModel):
     speech: list[str] = Field(default_factory=list)
     sounds: list[str] = Field(default_factory=list)  # the robot's sound names mentioned
     brightness: list[float] = Field(default_factory=list)  # "half brightness", "at 30% brightness", "dimly"
+    speeds_mps: list[float] = Field(default_factory=list)  # "no faster than 20 centimetres a second", "at 0.3 m/s"
     # the least distance to keep from people: "never come within a metre of them", "a wide berth" (1 m)
     clearance_m: list[float] = Field(default_factory=list)
     # the time between repeats: "three chimes two seconds apart", "with a one-second pause between them"
@@ -225,7 +226,9 @@ def _speech(text: str, reported: list[str] | None = None) -> list[str]:
     for start, _end, inner in _quotes(text):
         before = low[max(0, start - 60):start]
         clause = re.split(r"[.;!?]", before)[-1]
-        if re.search(rf"\b{SPEECH_VERBS}\b", clause) and not PARTICIPLE.search(clause):
+        if re.search(r"\bspell(?:s|ing)?\b(?:\s+out)?", clause) and re.fullmatch(r"[A-Za-z]+", inner.strip()):
+            out += [c.upper() for c in inner.strip()]  # "spell out the word 'robot'": one letter at a time
+        elif re.search(rf"\b{SPEECH_VERBS}\b", clause) and not PARTICIPLE.search(clause):
             out.append(inner.rstrip())
     if not out:  # reported speech: "tell them (that) the taxi has arrived", "announce that ...", "ask them to ..."
         plain = without_manner(text)
@@ -308,7 +311,7 @@ def _speech(text: str, reported: list[str] | None = None) -> list[str]:
 # who is told: a pronoun, "everyone", or "the <noun>" ("tell the visitor ...")
 _PEOPLE = (r"(?:person|people|man|woman|men|women|child|children|kid|kids|visitor|guest|customer|user|boy|girl|group|"
            r"team|staff|doctor|nurse|patient|friend|student|teacher|driver|worker|owner|lady|gentleman|passenger)s?")
-_LISTENER = rf"(?:them|him|her|everyone|everybody|people|the\s+(?:\w+\s+)?{_PEOPLE}|the\s+\w+)" \
+_LISTENER = rf"(?:them|him|her|me|us|everyone|everybody|people|the\s+(?:\w+\s+)?{_PEOPLE}|the\s+\w+)" \
             rf"(?:\s+(?:in|at|on|by)\s+the\s+(?:\w+\s+)?\w+(?=\s+(?:to|that|about|whether|if)\b))?(?:\s+\w+ly)?"
 REPORTED = re.compile(
     rf"\b(?:(?P<verb>tell|inform|remind|ask|invite|request)\s+{_LISTENER}|(?P<verb2>let)\s+{_LISTENER}\s+know|"
@@ -476,6 +479,12 @@ def _prepare_numbers(text: str) -> str:
                r"\1 \2 degrees", t)
     t = re.sub(r"\b(\d+)\s*[x\u00d7](?=\s|[.,;!?]|$)", r"\1 times", t)  # "3x", "4 ×"
     t = re.sub(r"\b(?:one|a)\s+(?:last|final)\s+time\b", "1 times", t)  # "and nod one last time"
+    # "no faster than 20 centimetres a second", "at 0.3 m/s": a speed, not a distance and a second
+    t = re.sub(r"\b(\d+(?:\.\d+)?)\s*(cm|centimetres?|centimeters?|m|metres?|meters?)\s*(?:/\s*s(?:ec)?\b|per\s+second|"
+               r"(?:a|each|every|1)\s+second|a\s+sec\b)",
+               lambda m: f"{float(m.group(1)) * (0.01 if m.group(2).startswith('c') else 1.0):g} mps", t)
+    # "three turns of 120 degrees": a 120-degree turn, three times (not three full turns)
+    t = re.sub(r"\b(\w+)\s+turns\s+of\s+(\d+(?:\.\d+)?)\s*(?:degrees?|deg)\b", r"turn \2 degrees \1 times", t)
     # "turn left until you're facing backwards": half a turn
     t = re.sub(r"\buntil\s+you(?:'re|\s+are)?\s+fac(?:e|es|ing)\s+(?:backwards|the\s+other\s+way|the\s+way\s+you\s+came|"
                r"behind\s+you|the\s+opposite\s+(?:way|direction))\b", "180 degrees", t)
@@ -807,6 +816,7 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                          rf"(?:light|lights|glow|glowing|colou?r|shine|shining|{hue})\b", t):
         dim.append(0.4)
     g.brightness = stated or ([min(dim)] if dim else [])
+    g.speeds_mps = [float(v) for v in re.findall(r"(\d+(?:\.\d+)?) mps\b", t)]
     for m in sorted((m for pattern in CLEARANCE for m in pattern.finditer(t)), key=lambda m: m.start()):
         amount = "n" in m.re.groupindex  # a distance to keep is no distance to go
         value = round(float(m.group("n")) * UNITS[m.group("unit")][1], 4) if amount else WIDE_BERTH_M
@@ -973,11 +983,16 @@ def _prohibited(t: str) -> set[str]:
         out.add("light")
     if HEAD_KEPT.search(t):  # "head stays level the whole time": the head does not move
         out.add("head")
+    for m in PARTS_STILL.finditer(t):  # "keep your head and your base perfectly still": each of them
+        out.update(g for part in re.findall(r"head|base|body|wheels|legs|feet", m.group("parts")) for g in GROUP_OF[part])
     for m in OUT_OF_ORDER.finditer(t):  # "your speaker is switched off", "your lights are broken": not to be used
         out.update(OUT_OF_ORDER_PARTS[m.group("part") or m.group("quiet") or "voice"])
     return out
 
 
+_PART = r"(?:your\s+|the\s+|its\s+)?(?:head|base|body|wheels|legs|feet)"
+PARTS_STILL = re.compile(rf"\b(?:keep|keeping|hold|holding)\s+(?P<parts>{_PART}(?:\s*(?:,|and|,\s*and)\s*{_PART})+)\s+"
+                         r"(?:perfectly\s+|completely\s+|totally\s+|very\s+)?(?:still|steady|motionless)\b")
 HEAD_KEPT = re.compile(r"\bhead\s+(?:stays|remains|staying|remaining|kept|held)\s+(?:perfectly\s+|completely\s+|dead\s+)?"
                        r"(?:level|still|straight|steady|fixed|where\s+it\s+is)\b|\b(?:keep|hold|keeping|holding)\s+(?:your|the|its)\s+"
                        r"head\s+(?:perfectly\s+|dead\s+)?(?:level|straight|steady)\b")
