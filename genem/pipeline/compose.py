@@ -362,9 +362,8 @@ class Composer:
             if not clause:
                 continue
             low = clause.lower()
-            capped = ground(clause, self.robot).speeds_mps
-            if capped and steps and re.match(r"(?:and\s+)?(?:no|not|never)\s+(?:faster|quicker|more)\s+than|(?:and\s+)?(?:at|under|below|"
-                                             r"at\s+most|up\s+to|max(?:imum)?)\b", low):
+            capped = ground(clause, self.robot).speeds_mps if steps and SPEED_CAP.match(low) else []
+            if capped:
                 c, m, gs = steps[-1]  # "roll forward one metre, no faster than 20 centimetres a second"
                 steps[-1] = (f"{c}, {clause}", m, gs.model_copy(update={"speeds_mps": capped}))
                 continue
@@ -560,7 +559,7 @@ class Composer:
                     steps += [steps[j]] * n
                     continue
             turns = ALTERNATE.match(low)
-            both = ground(clause, self.robot)
+            both = ground(clause, self.robot) if turns else None
             if turns and not {"left", "right"} <= set(both.directions) and len(set(both.colours)) < 2:
                 rest = turns.group("rest") or ""
                 for j in range(k + 1, len(parts)):  # ", three of each, starting with the flash"
@@ -618,12 +617,13 @@ class Composer:
                 what = change.group("what")
                 clause, low = (clause[:change.start()] + clause[change.end():]).strip(" ,"), \
                     (low[:change.start()] + low[change.end():]).strip(" ,")
-                between = self.pick(what, pickable, ground(what, self.robot))
+                what_g = ground(what, self.robot)
+                between = self.pick(what, pickable, what_g)
                 if between is not None and not re.search(r"[a-z]", low):  # (said after the colour it comes before)
-                    steps.insert(len(steps) - 1, (what, between, ground(what, self.robot)))
+                    steps.insert(len(steps) - 1, (what, between, what_g))
                     continue
                 if between is not None:
-                    steps.append((what, between, ground(what, self.robot)))
+                    steps.append((what, between, what_g))
             g = ground(clause, self.robot)
             elided = ELIDED_TIME.search(low)
             if elided and not g.durations_s and steps and steps[-1][2].durations_s:
@@ -1014,7 +1014,8 @@ class Composer:
         starting with the one said to start; [] when they are not two different motifs (colours take turns in the
         light step, sides in a glance)."""
         said = [turns.group("a"), turns.group("b")]
-        made = [(c, self.pick(c, pickable, ground(c, self.robot)), ground(c, self.robot)) for c in said]
+        grounded = [(c, ground(c, self.robot)) for c in said]
+        made = [(c, self.pick(c, pickable, g), g) for c, g in grounded]
         if any(m is None for _, m, _ in made) or made[0][1].name == made[1][1].name:
             return []
         rest = rest.lower()
@@ -1454,6 +1455,9 @@ STILL_BEFORE = re.compile(r"\b(?:(?:don't|do\s+not|never)\s+(?:move|budge|stir)(
 # "while they're crossing", "the whole time they're talking": a step kept up during what the person does
 WHILE_THEY = re.compile(r"(?:\b(?:while|whilst|as\s+long\s+as|the\s+whole\s+time|all\s+the\s+time|for\s+as\s+long\s+as)|,)\s+(?:they|he|she)"
                         r"(?:'re|\s+are|'s|\s+is|\s+keep|\s+keeps)?\s+(?:still\s+)?(?P<verb>[a-z]+)", re.IGNORECASE)
+# "no faster than 20 centimetres a second", "at most 0.3 m/s": a cap on the step before's speed
+SPEED_CAP = re.compile(r"(?:and\s+)?(?:no|not|never)\s+(?:faster|quicker|more)\s+than|(?:and\s+)?(?:at|under|below|at\s+most|up\s+to|"
+                       r"max(?:imum)?)\b")
 # "with a single beep right when the colour changes": that step between the two colours
 AT_THE_CHANGE = re.compile(r",?\s*(?:and\s+)?with\s+(?P<what>(?:a|an|one)\s+(?:single\s+|short\s+|quick\s+|little\s+)?\w+)\s+"
                            r"(?:right\s+|just\s+|exactly\s+)?(?:when|as|at\s+the\s+moment)\s+(?:the\s+|your\s+)?(?:colou?rs?|lights?)\s+"
