@@ -2747,3 +2747,159 @@ def upright_by(b: Body, max_s: float) -> Verdict:
         return False, "the robot is never upright"
     t_up = float(b.t[up[0]])
     return t_up <= max_s + 1e-6, f"upright at {t_up:.1f} s (want by {max_s} s)"
+
+
+# --- part V ---------------------------------------------------------------------------------------------------------
+# Predicates added for cases_v: plain two- or three-step commands whose checks need a little more than the existing
+# predicates give: two things started together each time ("three times over, flash white and beep at the same
+# moment"); separate looks to one side, each back to the front in between ("look left and back three times"); how
+# long a motion goes on ("rotate to your right for three seconds", "a full circle taking about ten seconds"); a light
+# stepped up through brightness levels ("dimly, then brighter, then full"); the colour the light shows while
+# something is said or played ("say 'Stop' with your light red"); a count spoken out loud (as words or digits) and
+# nothing else standing in for it; and how long lying down takes ("lie down slowly, taking about five seconds").
+
+_V_LEVEL_STEP = 0.04  # brightness: samples within this of a level's first sample belong to that level
+_V_LEVEL_MIN_S = 0.25  # s: a level held shorter than this is a transition, not a level
+
+
+@predicate
+def v_paired_starts(b: Body, first: str, then: str, max_s: float = 0.25, count: int | None = None) -> Verdict:
+    """Each occurrence of ``first`` (nod, shake, say[:WORDS], sound[:KIND], light[:COLOUR], leg_wave) has one of
+    ``then`` of its own starting within ``max_s`` seconds of its start, either side, and there are as many of each
+    (``count``: exactly that many) ("three times over, flash white and beep at the same moment": a beep after each
+    flash is not at the same moment)."""
+    a = [s for s, _ in _n_occurrences(b, first)]
+    z = [s for s, _ in _n_occurrences(b, then)]
+    ok = bool(a) and len(a) == len(z) and (count is None or len(a) == count)
+    offs = [round(y - x, 2) for x, y in zip(a, z)] if len(a) == len(z) else []
+    ok = ok and all(abs(d) <= max_s + 1e-6 for d in offs)
+    want = f"exactly {count}" if count is not None else "as many"
+    return ok, f"{len(a)} {first} at {[round(x, 1) for x in a]} s, {len(z)} {then} at {[round(x, 1) for x in z]} s, " \
+               f"offsets {offs} s (want {want}, each pair within {max_s} s)"
+
+
+@predicate
+def v_excursions(b: Body, side: str, count: int | None = None, min: int | None = None, max: int | None = None,
+                 min_deg: float = 15.0, back_deg: float = 8.0) -> Verdict:
+    """Separate looks to ``side`` (left, right, up, down): the gaze turned that way by at least ``min_deg`` from where
+    it started, a look being over once it is back within ``back_deg`` of the start ("look to your left and back to
+    the front three times": three looks; staying turned with a wobble is one)."""
+    reach = _reach(b, side)
+    lim, back = math.radians(min_deg), math.radians(back_deg)
+    n, out = 0, False
+    for v in reach:
+        if not out and v >= lim - 1e-9:
+            n, out = n + 1, True
+        elif out and v <= back + 1e-9:
+            out = False
+    ok, want = _count_ok(n, count, min, max)
+    return ok, f"{n} look(s) {side} of >= {min_deg} deg, back within {back_deg} deg in between (want {want})"
+
+
+@predicate
+def v_motion_span(b: Body, marker: str, min_s: float, max_s: float) -> Verdict:
+    """From when ``marker`` (see the module docstring; e.g. turn, move, head) first happens to when its last
+    occurrence is over lasts ``min_s`` to ``max_s`` seconds ("rotate to your right for three seconds", "turn a full
+    circle slowly, so that it takes about ten seconds")."""
+    t0, t1 = marker_time(b, marker), marker_end(b, marker)
+    if t0 is None or t1 is None:
+        return False, f"{marker} never happened"
+    d = t1 - t0
+    return min_s - 1e-6 <= d <= max_s + 1e-6, f"{marker} from {t0:.1f} s to {t1:.1f} s: {d:.1f} s (want " \
+                                              f"{min_s}-{max_s})"
+
+
+def _v_levels(b: Body, color: str) -> list[tuple[float, float]]:
+    """The brightness levels the light holds while showing ``color``, in time order, as ``(brightness, seconds)``:
+    runs of samples within _V_LEVEL_STEP of the run's first one, held at least _V_LEVEL_MIN_S (shorter ones are
+    transitions), with neighbouring runs of the same level merged (a dark gap between them aside)."""
+    rate = b.traj.rate_hz
+    on = np.flatnonzero(colour_names(b) == color)
+    runs: list[list[float]] = []  # [level, samples]
+    for i in on:
+        v = float(b.intensity[i])
+        if runs and abs(v - runs[-1][0]) <= _V_LEVEL_STEP:
+            runs[-1][1] += 1
+        else:
+            runs.append([v, 1])
+    kept = [(v, n / rate) for v, n in runs if n / rate >= _V_LEVEL_MIN_S - 1e-9]
+    merged: list[tuple[float, float]] = []
+    for v, s in kept:
+        if merged and abs(v - merged[-1][0]) <= _V_LEVEL_STEP:
+            merged[-1] = (merged[-1][0], merged[-1][1] + s)
+        else:
+            merged.append((v, s))
+    return merged
+
+
+@predicate
+def v_brightness_steps(b: Body, color: str, count: int, min_s: float = 0.5, max_s: float | None = None,
+                       min_step: float = 0.1, first_max: float = 1.0, last_min: float = 0.0) -> Verdict:
+    """The light, showing ``color``, holds exactly ``count`` brightness levels in time order, each brighter than the
+    one before by at least ``min_step``, each held ``min_s`` to ``max_s`` seconds, the first at most ``first_max``
+    and the last at least ``last_min`` ("glow yellow dimly, then brighter, then at full brightness, about a second at
+    each level"; one steady glow, or the levels the wrong way round, is wrong)."""
+    _known(color)
+    levels = _v_levels(b, color)
+    ok = len(levels) == count
+    ok = ok and all(y[0] - x[0] >= min_step - 1e-6 for x, y in zip(levels, levels[1:]))
+    ok = ok and all(s >= min_s - 1e-6 and (max_s is None or s <= max_s + 1e-6) for _, s in levels)
+    ok = ok and bool(levels) and levels[0][0] <= first_max + 1e-6 and levels[-1][0] >= last_min - 1e-6
+    seen = ", ".join(f"{v:.2f} for {s:.1f} s" for v, s in levels) or "none"
+    return ok, f"{color} levels {seen} (want {count} rising by >= {min_step}, each {min_s}-" \
+               f"{max_s if max_s is not None else 'any'} s, the first <= {first_max}, the last >= {last_min})"
+
+
+@predicate
+def v_light_during(b: Body, marker: str, color: str, min_fraction: float = 0.8) -> Verdict:
+    """While each occurrence of ``marker`` (say[:WORDS], sound[:KIND], nod, shake, leg_wave; at least one) is under way
+    the light shows ``color`` for at least ``min_fraction`` of that occurrence's time ("say 'Stop' with your light
+    red, then say 'Go' with it green")."""
+    _known(color)
+    occ = _n_occurrences(b, marker)
+    if not occ:
+        return False, f"{marker} never happened"
+    shown = colour_names(b) == color
+    shown[:-1] |= shown[1:]  # the light is sampled one tick after the call that turns it on
+    fr = []
+    for s, e in occ:
+        w = b.window(s, e)
+        fr.append(float(shown[w].mean()) if w.any() else 0.0)
+    ok = all(f >= min_fraction - 1e-9 for f in fr)
+    return ok, f"{color} during each {marker}: {[f'{f:.0%}' for f in fr]} (want >= {min_fraction:.0%} each)"
+
+
+@predicate
+def v_counts_aloud(b: Body, n: int) -> Verdict:
+    """The robot says the numbers 1 to ``n`` in order (as words or digits, among other words, in one utterance or
+    several) and never goes on to ``n + 1`` after them ("count out loud from one to five"; beeps or flashes alone are
+    no count out loud)."""
+    nums = _s_spoken_numbers(b)
+    pos, ok = 0, True
+    for k in range(1, n + 1):
+        nxt = next((i for i in range(pos, len(nums)) if nums[i] == k), None)
+        if nxt is None:
+            ok = False
+            break
+        pos = nxt + 1
+    ok = ok and (n + 1) not in nums[pos:]
+    return ok, f"spoke the numbers {nums[:12]} (want 1 to {n} in order, and no {n + 1} after)"
+
+
+@predicate
+def v_lies_down_over(b: Body, min_s: float, max_s: float) -> Verdict:
+    """The quadruped lies down (body height <= 0.2 m), and the way down, from when the body first sinks 2 cm below
+    its starting height to when it is within 2 cm of the lowest it gets, takes ``min_s`` to ``max_s`` seconds ("lie
+    down slowly, taking about five seconds"); a robot without a body height never lies down."""
+    if b.height is None:
+        return False, "this robot has no body height (it cannot lie down)"
+    h = b.height
+    low = float(h.min())
+    if low > LIE_MAX_HEIGHT + 1e-9:
+        return False, f"lowest body height {low:.2f} m (want lying, <= {LIE_MAX_HEIGHT} m)"
+    start = np.flatnonzero(h <= h[0] - 0.02)
+    end = np.flatnonzero(h <= low + 0.02)
+    t0, t1 = float(b.t[start[0]]), float(b.t[end[0]])
+    d = t1 - t0
+    return min_s - 1e-6 <= d <= max_s + 1e-6, f"went down from {t0:.1f} s to {t1:.1f} s: {d:.1f} s (want " \
+                                              f"{min_s}-{max_s})"

@@ -1,0 +1,6 @@
+def v_flash_white_and_beep_together_three():
+    """Flash and beep called together, three times."""
+    for i in range(3):
+        set_light(color="white", duration=0.3)
+        play_sound(sound="beep")
+        wait(seconds=0.8)

@@ -1,0 +1,5 @@
+def v_rotate_right_three_seconds_then_chime():
+    """Three radians at 1 rad/s to the right, then the chime."""
+    rotate(angle=-3.0, speed=1.0)
+    play_sound(sound="chime")
+    wait(seconds=0.8)
