@@ -2747,3 +2747,165 @@ def upright_by(b: Body, max_s: float) -> Verdict:
         return False, "the robot is never upright"
     t_up = float(b.t[up[0]])
     return t_up <= max_s + 1e-6, f"upright at {t_up:.1f} s (want by {max_s} s)"
+
+
+# --- part W ---------------------------------------------------------------------------------------------------------
+# Predicates added for cases_w: social situations whose fitting response needs a little more than the existing
+# predicates give: not moving towards the person (backing off or staying is fine) ("don't move towards them"),
+# words said at a moment fixed by what the person does or by what the robot has just done ("tell them before
+# they've finished", "once you're there, tell them"), stretching upwards ("copy her stretch"), a look to a side once
+# the robot has done something ("once you're beside them, look up at the sky"), a glance in answer to one line of
+# the person's ("when she says where the parcels go, glance at the shelf"), a bow (a deep nod or a lowered pose),
+# being upright when something starts ("get up, then sweep round") and staying in the sleeping pose throughout
+# ("glow for them, but don't get up").
+
+
+@predicate
+def w_no_advance(b: Body, max_m: float = 0.15) -> Verdict:
+    """The robot's own motion never brings it more than ``max_m`` m closer to the person than it would be had it
+    stayed on its starting spot (compared at each moment, so the person coming or going does not count) ("don't move
+    towards them": backing off, turning or staying put are all fine)."""
+    pid = _pid(b)
+    px, py = b.pxy(pid)
+    d = b.distance(pid)
+    d_start = np.hypot(px - b.x[0], py - b.y[0])
+    gain = float((d_start - d).max()) if len(d) else 0.0
+    return gain <= max_m + 1e-6, f"at most {gain:+.2f} m closer to the person than from its starting spot " \
+                                 f"(want <= {max_m})"
+
+
+@predicate
+def w_says_when(b: Body, any_of: list[str], after: str | None = None, before: str | None = None,
+                within: float | None = None, after_marker: str | None = None, slack_s: float = 0.0) -> Verdict:
+    """An utterance containing one of the phrases ``any_of`` (case and punctuation aside) starts once the person has
+    done ``after`` and before they first do ``before`` (walking, stopped, speaking, waving, done_speaking; each if
+    given), while they are within ``within`` m (if given), and once the last occurrence of ``after_marker`` (a
+    marker, e.g. move: the robot has arrived) is over, give or take ``slack_s`` (if given) ("tell them their stop is
+    next before they've finished", "once you're there, tell them to look under the rug")."""
+    pid = _pid(b) if (after or before or within is not None) else None
+    lo, hi, cond = -math.inf, math.inf, []
+    if after is not None:
+        t0 = _person_onset(b, pid, after)
+        if t0 is None:
+            return False, f"the person never did {after!r}"
+        lo = max(lo, t0 - 1e-6)
+        cond.append(f"after the person is {after} ({t0:.1f} s)")
+    if before is not None:
+        t1 = _person_onset(b, pid, before)
+        if t1 is None:
+            return False, f"the person never did {before!r}"
+        hi = t1 - 1e-6
+        cond.append(f"before the person is {before} ({t1:.1f} s)")
+    if after_marker is not None:
+        tm = marker_end(b, after_marker)
+        if tm is None:
+            return False, f"{after_marker} never happened"
+        lo = max(lo, tm - slack_s - 1e-6)
+        cond.append(f"once {after_marker} is over ({tm:.1f} s, {slack_s} s slack)")
+    said = [e for e in b.events("say") if any(_contains(e["text"], p) for p in any_of)]
+    hits = [e for e in said if lo <= float(e["t"]) < hi]
+    if within is not None:
+        d = b.distance(pid)
+        hits = [e for e in hits if d[b.idx(float(e["t"]))] <= within + 1e-6]
+        cond.append(f"within {within} m")
+    where = f" ({', '.join(cond)})" if cond else ""
+    return bool(hits), f"{len(hits)} utterance(s) with one of {list(any_of)[:6]}{where} (want >= 1); said " \
+                       f"{[(round(float(e['t']), 1), e['text']) for e in b.events('say')][:6]}"
+
+
+@predicate
+def w_stretches_up(b: Body, after: str | None = None, min_deg: float = 12.0, min_m: float = 0.05) -> Verdict:
+    """At some moment once the person has done ``after`` (walking, stopped, speaking, waving, done_speaking; if given)
+    the head (quadruped: the nose, by body pitch) is tilted up by at least ``min_deg`` from where it started, or
+    (quadruped) the body is raised at least ``min_m`` above its starting height ("copy her: stretch upwards")."""
+    t0, where = _q_onset(b, after)
+    keep = b.t >= t0 - 1e-6
+    if not keep.any():
+        return False, f"nothing happens{where}"
+    up = float((-(b.nod - b.nod[0]))[keep].max())
+    ok = up >= math.radians(min_deg) - 1e-9
+    text = f"head/nose up by at most {math.degrees(up):.0f} deg{where} (want >= {min_deg})"
+    if b.height is not None and len(b.height):
+        rise = float((b.height - b.height[0])[keep].max())
+        ok = ok or rise >= min_m - 1e-9
+        text += f", body raised by at most {rise:+.2f} m (want >= {min_m})"
+    return ok, text
+
+
+@predicate
+def w_looks_after_marker(b: Body, side: str, marker: str = "move", min_deg: float = 10.0) -> Verdict:
+    """Once the last occurrence of ``marker`` (e.g. move: the base has stopped for good) is over, the gaze is turned to
+    ``side`` (left, right, up, down; quadruped: up and down are the body's pitch) by at least ``min_deg`` from where
+    it started, at some moment ("once you're beside them, look up at the sky"); the marker must happen."""
+    t1 = marker_end(b, marker)
+    if t1 is None:
+        return False, f"{marker} never happened"
+    reach = _reach(b, side)[b.t >= t1 - 1e-6]
+    most = math.degrees(float(reach.max())) if reach.size else 0.0
+    return most >= min_deg - 1e-6, f"after the last {marker} (over at {t1:.1f} s) the gaze went at most {most:.0f} " \
+                                   f"deg {side} (want >= {min_deg})"
+
+
+@predicate
+def w_looks_after_line(b: Body, words: list[str], side: str, min_deg: float = 20.0, max_s: float = 5.0,
+                       none_before: bool = True) -> Verdict:
+    """The gaze turns to ``side`` (left, right, up, down) by at least ``min_deg`` from where it started within
+    ``max_s`` seconds of the start of the first thing the person says that contains one of ``words``, and
+    (``none_before``) not before that line ("when she says where the parcels go, glance at the shelf on your
+    right")."""
+    lines = [e for e in b.events("person_say") if any(_contains(e["text"], w) for w in words)]
+    if not lines:
+        return False, f"the person never said any of {list(words)}"
+    t0 = float(lines[0]["t"])
+    hit = np.flatnonzero(_reach(b, side) >= math.radians(min_deg) - 1e-9)
+    times = [float(b.t[i]) for i in hit]
+    early = [t for t in times if t < t0 - 1e-6]
+    late = [t for t in times if t0 - 1e-6 <= t <= t0 + max_s + 1e-6]
+    ok = bool(late) and (not none_before or not early)
+    return ok, f"the line {lines[0]['text']!r} at {t0:.1f} s; gaze >= {min_deg} deg {side} first at " \
+               f"{_t(times[0] if times else None)} s (want within {max_s} s of the line" + \
+               (", not before)" if none_before else ")")
+
+
+@predicate
+def w_bows(b: Body, after: str | None = None, min_deg: float = 15.0, lowered_s: float = 0.5,
+           within: float | None = None) -> Verdict:
+    """A bow starts once the person has done ``after`` (walking, stopped, speaking, waving, done_speaking; if given),
+    while they are within ``within`` m (if given): a nod (head, or the quadruped's body pitch) whose deepest point is at
+    least ``min_deg`` below where the head (body pitch) was at the start, or a lowered pose (head down >= 0.3 rad;
+    quadruped: body >= 8 cm low or nose down >= 0.2 rad) held for at least ``lowered_s`` ("return the greeting with a
+    bow": a small nod is not a bow)."""
+    t0, where = _q_onset(b, after)
+    found = [("nod", float(b.t[_rise_start(b.nod, a, p)])) for a, p, _ in down_up_cycles(b.nod, NOD_AMPLITUDE)
+             if math.degrees(float(b.nod[p] - b.nod[0])) >= min_deg - 1e-6]
+    need = lowered_s * b.traj.rate_hz
+    found += [("lowered", float(b.t[a])) for a, z in intervals(b.lowered()) if z - a + 1 >= need - 1e-6]
+    found = [(k, t) for k, t in found if t >= t0 - 1e-6]
+    if within is not None:
+        d = b.distance(_pid(b))
+        found = [(k, t) for k, t in found if d[b.idx(t)] <= within + 1e-6]
+        where += f" within {within} m of the person"
+    found.sort(key=lambda s: s[1])
+    seen = ", ".join(f"{k}@{t:.1f}" for k, t in found[:8]) or "none"
+    return bool(found), f"{len(found)} bow(s) (a nod >= {min_deg} deg or lowered >= {lowered_s} s){where} " \
+                        f"(want >= 1): {seen}"
+
+
+@predicate
+def w_upright_when(b: Body, marker: str) -> Verdict:
+    """The robot is upright (head near level; quadruped: standing with a level body) at the moment ``marker`` first
+    happens ("get up, then sweep round": not turning while still lying down); the marker must happen."""
+    t = marker_time(b, marker)
+    if t is None:
+        return False, f"{marker} never happened"
+    i = b.idx(t)
+    return bool(b.upright()[i]), f"{marker} first at {t:.1f} s, the robot then {b.posture_text(i)} (want upright)"
+
+
+@predicate
+def w_stays_in_sleep_pose(b: Body) -> Verdict:
+    """The robot stays in its sleeping pose (head hanging, tilt >= 0.45 rad; quadruped: body down near the floor,
+    height <= 0.25 m) from start to end ("glow for them, but don't get up")."""
+    asleep = b.asleep()
+    awake = float((~asleep).sum() / b.traj.rate_hz) if len(asleep) else 0.0
+    return bool(len(asleep)) and bool(asleep.all()), f"out of the sleeping pose for {awake:.1f} s (want never)"

@@ -1,0 +1,18 @@
+def wait_until_stopped(timeout: float = 10.0):
+    """Return the person once they have come up and stopped in front, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and not p.walking and p.distance < 2.5:
+            return p
+        wait(seconds=0.1)
+    return None
+
+def w_blood_donor_looks_faint():
+    """A gentle chime, then it sits down itself, as an invitation to sit."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    face_person(person=p)
+    play_sound(sound="chime")
+    sit()
+    wait(seconds=1.5)

@@ -1,0 +1,17 @@
+def w_market_shopper_forgot_change():
+    """Waits until the shopper stops, walks over and holds up a paw from a respectful distance."""
+    moved = False
+    for i in range(250):
+        p = nearest_person()
+        if p is not None and p.walking:
+            moved = True
+        elif p is not None and moved:
+            break
+        wait(seconds=0.1)
+    p = nearest_person()
+    if p is None:
+        return
+    navigate_to_person(person=p, distance=1.5, speed=0.9)
+    raise_front_leg(leg="right")
+    wait(seconds=1.0)
+    lower_front_leg(leg="right")

@@ -1,0 +1,18 @@
+def wait_until_stopped(timeout: float = 10.0):
+    """Return the person once they have come up and stopped in front, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and not p.walking and p.distance < 2.5:
+            return p
+        wait(seconds=0.1)
+    return None
+
+def w_play_area_child_asks_for_a_spin():
+    """A happy sound, a spin to the right in two halves, then faces the child again."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    play_sound(sound="happy")
+    rotate(angle=-3.2, speed=1.2)
+    rotate(angle=-3.2, speed=1.2)
+    face_person(person=p)
