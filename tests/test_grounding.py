@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import math
 import re
 
 import pytest
@@ -21,7 +22,7 @@ def _composer(robot: str, **kw) -> tuple[Composer, set[str]]:
     """The robot's composer over all its motifs, and the names of every motif (nothing ruled out)."""
     desc = load_robot(robot)
     composer = Composer(desc, motif_skills(robot), learned_uses(motif_code(robot), desc), **kw)
-    return composer, {m.name for m in composer.motifs}
+    return composer, {m.name for m in composer.all_motifs}
 
 
 @pytest.mark.parametrize("text, field, value", [
@@ -1341,7 +1342,7 @@ def test_equal_steps_mirrors_things_of_the_situation_and_after_each_as_its_own_p
 def test_a_wait_said_after_its_step_adjectives_before_a_comma_and_answering_with_a_means(robot):
     composer, allowed = _composer(robot)
     names = [m.name for _, m, _ in composer.plan("Your guest is on his way out. Two quick bows as he goes.", allowed)]
-    assert names == ["wait_until_leaving", "bow"], names
+    assert names == ["wait_until_leaving", "bow", "bow"], names  # (two bows: the motif has no count of its own)
     slow = composer.plan("Give one long, gentle nod, then chime.", allowed)
     assert [m.name for _, m, _ in slow] == ["nod", "chime"]
     assert [c for c, _ in clauses("Give one long, gentle nod, then chime.")][0] == "Give one long, gentle nod"
@@ -1652,3 +1653,61 @@ def test_a_light_shown_while_someone_does_something_stays_on_until_they_are_done
     assert "await_person()" not in source  # lit at once, not once they are nearest
     talking = composer.plan("A guest is telling you a story. Keep a blue light on the whole time they're talking.", allowed)
     assert [m.name for _, m, _ in talking][-1] == "let_them_finish"
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_turn_with_a_time_turns_that_long(robot):
+    composer, allowed = _composer(robot)
+    source, defaults, *_ = composer.compose("Spin to your left for two seconds.", allowed, "b")
+    speed = next(v for k, v in defaults.items() if k.endswith("_speed"))
+    amount = next(v for k, v in defaults.items() if k.endswith(("_degrees", "_turns")))
+    turned = amount if any(k.endswith("_degrees") for k in defaults) else amount * 360
+    assert abs(turned - math.degrees(speed * 2.0)) < 2 or amount in (1, 1.0)  # (whole turns round to one)
+    plan = composer.plan("Make a quarter turn to the right, so that it takes about five seconds.", allowed)
+    assert len(plan) == 1 and plan[0][2].durations_s == [5.0]
+    slow = composer.compose("Make a quarter turn to the right, so that it takes about five seconds.", allowed, "b")[1]
+    assert abs(slow["turn_speed"] - math.radians(90) / 5) < 0.01
+    assert "hold_still" not in [m.name for _, m, _ in composer.plan("Turn right for four seconds.", allowed)]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_repeats_moments_and_ways_back(robot):
+    composer, allowed = _composer(robot)
+    names = [m.name for _, m, _ in composer.plan("Twice over, blink green and chime at the same time.", allowed)]
+    assert len(names) == 4 and names[0] != names[1] and names[:2] == names[2:]
+    glances = composer.plan("Look to your right and back again, twice.", allowed)
+    assert len(glances) == 2 and all(g.directions == ["right"] for _, _, g in glances)
+    stop = composer.plan("Roll forward half a metre, then stop and beep.", allowed)
+    assert [m.name for _, m, _ in stop][1] == "hold_still" and stop[1][2].durations_s == [0.5]
+
+
+def test_words_to_finish_with_are_said_and_a_colour_does_not_make_them_a_farewell():
+    composer, allowed = _composer("mobile")
+    plan = composer.plan("Nod once and finish with 'All done!'", allowed)
+    assert plan[-1][2].speech == ["All done!"]
+    lit = composer.plan("Say 'Ready' with your light blue.", allowed)
+    assert "say_goodbye" not in [m.name for _, m, _ in lit]
+    assert ground("Shine gently for the baby.", MOBILE).brightness == [0.4]
+
+
+def test_stretching_up_is_a_rise_and_back_to_normal_is_what_it_does_itself():
+    composer, allowed = _composer("quadruped")
+    plan = composer.plan("Stretch up high for two seconds, then go back to your normal height.", allowed)
+    assert [m.name for _, m, _ in plan] == ["stand_tall"]
+
+
+@pytest.mark.parametrize("text, said", [
+    ("Warn them that the floor is slippery.", "The floor is slippery."),
+    ("Ask whether she'd like a glass of water.", "Would you like a glass of water?"),
+    ("Check that he is the plumber.", "Are you the plumber?"),
+    ("Find out if they're feeling better.", "Are you feeling better?"),
+    ("Make sure that they have their keys.", "Do you have your keys?"),
+    ("Suggest they sit in the shade.", "Maybe you could sit in the shade."),
+    ("Suggest a cup of tea.", "How about a cup of tea?"),
+    ("Ask him for his badge.", "Could I have your badge, please?"),
+    ("Wish her luck.", "Good luck!"),
+    ("Wish them a pleasant evening.", "Have a pleasant evening!"),
+    ("Agree to it and stay where you are.", "Yes, of course!"),
+])
+def test_speech_acts_reported_without_quotes_become_the_words_said(text, said):
+    assert ground(text, MOBILE).speech == [said]

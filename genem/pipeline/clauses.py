@@ -304,9 +304,10 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
         return f"QUOTED{len(protected) - 1}X"
 
     text = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|' + SINGLE_QUOTED, keep, instruction)
-    # "Three times over: beep, then nod": the steps after the colon, done that many times
+    # "Three times over: beep, then nod" (or "Three times over, ..."): the steps after it, done that many times
     text = re.sub(r"(^|[.;!?]\s+)(?:(?P<n>\d+|two|three|four|five|six|seven|eight|nine|ten)\s+times|(?P<n2>twice|thrice))"
-                  r"(?:\s+over|\s+in\s+a\s+row|\s+in\s+all|\s+in\s+total)?\s*:\s+(?P<rest>[^.;!?]+)",
+                  r"(?:(?:\s+over|\s+in\s+a\s+row|\s+in\s+all|\s+in\s+total)?\s*:|(?:\s+over|\s+in\s+a\s+row|\s+in\s+all|"
+                  r"\s+in\s+total)\s*,)\s+(?P<rest>[^.;!?]+)",
                   lambda m: f"{m.group(1)}{m.group('rest')}, and do all of that "
                             f"{m.group('n') + ' times' if m.group('n') else m.group('n2')} in all", text,
                   flags=re.IGNORECASE)
@@ -342,6 +343,9 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
     text = re.sub(r"\s*(?:,|[\u2014\u2013]|\s-)?\s*\bonly\s+(?:while|as\s+long\s+as|during|when)\s+you(?:'re|\s+are)?\s+\w+"
                   r"(?:\s+(?:round|around|about|on\s+the\s+spot))?(?=\s*[.,;!?]|$)", "", text, flags=re.IGNORECASE)
     text = MEANS_LIST.sub(_means_steps, text)
+    # "spin round and finish with 'Ta-da!'", "start by saying 'hi'": the words, said
+    text = re.sub(r"\b(?:finish|end|close|wrap\s+up|start|begin|open|sign\s+off)(?:\s+(?:off|up))?\s+(?:with|by\s+saying)\s+"
+                  r"(?=QUOTED\d+X)", "say ", text, flags=re.IGNORECASE)
     # "nod twice and finish with a chime", "start off with a beep": the chime, the beep
     text = re.sub(r"\b(?:finish|end|close|wrap\s+up|start|begin|open)(?:\s+(?:off|up))?\s+(?:with|by)\s+(?=(?:a|an|the|one|two|"
                   r"three|your|some)\b|[a-z]+ing\b)", "give ", text, flags=re.IGNORECASE)
@@ -389,6 +393,10 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
         if during and len(parts) > 1 and imperative(parts[1]):
             # "While you turn round, keep your light yellow": the step said next, with the turn alongside it
             parts = [parts[1], f"while you {parts[0][during.end():]}", *parts[2:]]
+        doing = re.match(r"(?:while|whilst)\s+(?:still\s+)?(?=[a-z]+ing\b)", parts[0], re.IGNORECASE)
+        if doing and len(parts) > 1 and imperative(parts[1]):
+            # "While looking to your left, beep twice": the same, said with the robot's own participle
+            parts = [parts[1], f"while {parts[0][doing.end():]}", *parts[2:]]
         wait = re.match(r"(?:after|in)\s+(?P<time>(?:\d+(?:\.\d+)?|a|one|two|three|four|five|six|ten|a\s+few|a\s+couple\s+of)"
                         r"\s+(?:more\s+)?(?:seconds?|minutes?))$", parts[0], re.IGNORECASE)
         if opening and wait and len(parts) > 1:  # "After three seconds, turn it off": a wait, then the step

@@ -12,6 +12,7 @@ calls for (genem/pipeline/social/reactions.toml). The program is one call per st
 from __future__ import annotations
 
 import ast
+import math
 import re
 from functools import cache
 
@@ -25,6 +26,8 @@ from genem.pipeline.clauses import (AGAIN, ARRIVING, CONCURRENT, CONSTRAINT, ELL
                                     unquoted)
 from genem.pipeline.grounding import (NO_VOICE, NO_VOICE_AFTER, REPORTED, TOP_SPEED, TRAVEL, Grounding, bind, corrected, for_voice, ground,
                                       speaks, turns_in_place, without_manner)
+from genem.pipeline.held_looks import (AHEAD_AGAIN, BOTH_WAYS, GAZE_DURING, KEEP_GAZE, LOOK_VERB, LOOKING_THERE,
+                                       WITH_GAZE, held_look, holds_of)
 from genem.pipeline.retrieval import TextIndex
 from genem.robots.common import COLORS, SOUNDS
 from genem.robots.description import Param, RobotDescription, Skill
@@ -141,10 +144,18 @@ class Composer:
         self.uses = uses or {}
         own = [s for s in robot.skills if s.group != "perception"
                and not any(p.type == "person" and p.required for p in s.params)]
-        self.motifs = [*motifs, *own]
+        everything = [*motifs, *own]
         self.by_name: dict[str, Skill] = {}
-        for m in self.motifs:  # a learned or built-in motif before a robot skill of the same name
+        for m in everything:  # a learned or built-in motif before a robot skill of the same name
             self.by_name.setdefault(m.name, m)
+        # looks that stay put while other steps run, and what undoes each (genem.pipeline.held_looks): used only
+        # for a look held during a step, never picked by their words, so not ranked (nor the undo of a hold that
+        # exists only for it, turning back by as much)
+        self.holds = holds_of(everything)
+        self.undo_only = {u for u in self.holds.values() if u in self.by_name and any(
+            h in self.by_name[u].doc for h in self.holds)}
+        self.motifs = [m for m in everything if m.name not in self.holds and m.name not in self.undo_only]
+        self.all_motifs = everything  # (what a plan may use: the ranked ones and the holds)
         self.group_of = group_of = {s.name: s.group for s in robot.skills}
         words = robot.group_words or {}
 
@@ -223,7 +234,15 @@ class Composer:
         if not re.search(r"\b(?:away|avert\w*|aside|off\s+to|not\s+at|(?:don't|never)\s+(?:\w+\s+)?(?:look|stare))\b",
                          clause.lower()):
             allowed = allowed - {"look_away"}  # "look left" is a glance; looking away is picked by its words
-        if re.match(r"(?:\w+ly\s+)?(?:look|looks|glance|peek|gaze|stare|peer)\b", clause.strip().lower()):
+        if g.speech and re.search(r"[\"'\u201c\u2018]", clause) and not re.search(r"\b(?:good\s*-?\s*bye|bye|farewell|see\s+you|so\s+long|take\s+care|leav\w*|left|going|goes|go\s+home|"
+                         r"off\s+you\s+go|until\s+next|later|nice\s+day|safe\s+(?:trip|journey)|part\w*|cheerio)\b",
+                         clause.lower()):
+            allowed = allowed - {"say_goodbye"}  # words to say are a farewell by their words, not for being in a colour
+        if re.search(r"\bstretch\w*\s+(?:\w+\s+){0,2}(?:up|upwards|tall|taller|high|higher)\b", clause.lower()):
+            allowed = allowed - {"stretch"}  # "stretch up as tall as you can": not a play bow, front end down
+            allowed = {a for a in allowed if re.search(r"tall|up", a)} or allowed  # but a rise, or a look up
+        if re.match(r"(?:\w+ly\s+)?(?:look|looks|glance|peek|gaze|stare|peer|(?:turn|move|shift)\s+your\s+(?:gaze|eyes))\b",
+                    clause.strip().lower()):
             # "look right": the gaze moves (head, or a body that looks with itself), not only the base
             gazing = {m.name for m in self.motifs if self._moves_gaze(m)}
             allowed = (allowed & gazing) or allowed
@@ -300,7 +319,12 @@ class Composer:
         negated_before = False  # the clause before was a prohibition
         only_if_near = 0.0  # the steps from here on run only if someone comes this near (m)
         first_guarded = None  # the index of the first step they wait for
+        release: tuple[int, list] | None = None  # a held look's undo, due once the steps have grown past the index
+        released_at = -1  # len(steps) just after a held look was undone
         for k, (clause, acting) in enumerate(parts):
+            if release is not None and len(steps) > release[0]:
+                steps += release[1]
+                release, released_at = None, len(steps)
             if branch:
                 steps[marked:] = [(c, m, gs.model_copy(update={"when": branch})) for c, m, gs in steps[marked:]]
             if labels[k] != branch:
@@ -362,6 +386,26 @@ class Composer:
             if not clause:
                 continue
             low = clause.lower()
+            if released_at == len(steps) and (AHEAD_AGAIN.fullmatch(low.strip(" ,.")) or FACE_FRONT.fullmatch(
+                    low.strip(" ,."))):
+                continue  # "nod twice while looking left, then face the front again": the held look is undone
+            looked = self._held_look_step(instruction, clause, low, k, parts, steps, allowed)
+            if looked is not None:
+                clause, low, release, done = looked
+                if done:
+                    released_at = len(steps) if release is None else released_at
+                    continue
+            if steps and TAKES_ONLY.fullmatch(low.strip(" ,.")) and not steps[-1][2].durations_s:
+                taken = ground(clause, self.robot)
+                if taken.durations_s:  # "turn a full circle, slowly enough that it takes about ten seconds"
+                    c, m, gs = steps[-1]
+                    steps[-1] = (f"{c}, {clause}", m, gs.model_copy(update={
+                        "durations_s": taken.durations_s[:1], "pace": gs.pace or taken.pace}))
+                    continue
+            if steps and STOP_ONLY.fullmatch(low.strip(" ,.")) and self._uses_group(steps[-1][1], "base") and \
+                    "hold_still" in allowed:  # "rotate right for three seconds, then stop and chime": a moment's stop
+                steps.append((clause, self._motif("hold_still"), Grounding(durations_s=[STOP_S])))
+                continue
             capped = ground(clause, self.robot).speeds_mps if steps and SPEED_CAP.match(low) else []
             if capped:
                 c, m, gs = steps[-1]  # "roll forward one metre, no faster than 20 centimetres a second"
@@ -604,6 +648,17 @@ class Composer:
                 continue
             if OWN_WORDS_DONE.fullmatch(low):
                 continue  # "only when you've finished saying it": the words are said before the next step anyway
+            at_once = SAME_MOMENT.search(low)
+            if at_once and steps and at_once.start() > 0 and self._own_action(low[:at_once.start()].strip(" ,")):
+                # "flash white and beep at the same moment": the beep with the flash, not after it
+                clause, low = clause[:at_once.start()].strip(" ,"), low[:at_once.start()].strip(" ,")
+                alongside = True
+            back = LOOK_BACK.fullmatch(low.strip(" ,."))
+            if back and steps and self._is_look(steps[-1]) and RETURNS.search(steps[-1][1].doc):
+                # "look to your left and back to the front three times": the glance comes back by itself
+                n = _times(back.group("n").split()[0]) if back.group("n") else 1
+                steps += [steps[-1]] * (min(n or 1, 10) - 1)
+                continue
             as_you = AS_YOU_DO_IT.search(low)
             if as_you and steps and as_you.start() > 0:  # "nod twice at the same time as you say it": with the step before
                 clause, low = clause[:as_you.start()].strip(" ,"), low[:as_you.start()].strip(" ,")
@@ -629,6 +684,10 @@ class Composer:
             if elided and not g.durations_s and steps and steps[-1][2].durations_s:
                 # "glow pink for two seconds and then blue for four": the unit of the time before
                 g = g.model_copy(update={"durations_s": [float(_times(elided.group(1)) or elided.group(1))]})
+            if during and steps and steps[-1][1].name in self.holds:
+                # "keep your eyes on the floor while you say ...": done while the look is held, not beside it
+                during, concurrent = False, False
+                clause, low = re.sub(r"^you\s+", "", clause), re.sub(r"^you\s+", "", low)
             acting_too = (during or alongside) and bool(steps) and self._own_action(low) and not CONSTRAINT.fullmatch(low)
             alongside = False
             if acting_too:  # "say 'hi' while you turn around": two steps at once, the one that can go on alone first
@@ -656,6 +715,9 @@ class Composer:
                     update["counts"] = [("", 1)]
                 steps[-1] = (f"{c}, {clause}", m, gs.model_copy(update=update))
                 continue
+            if steps and BACK_TO_NORMAL.fullmatch(low.strip(" ,.")) and not self._travels(steps[-1][1]) and re.search(
+                    r"\b(?:back|again|settles?|returns?)\b", steps[-1][1].doc):
+                continue  # "stretch up tall for three seconds, then drop back to your normal height": it does by itself
             if steps and RISE_AGAIN.fullmatch(low) and RISES.search(steps[-1][1].doc):
                 continue  # "... before you straighten up": the bow before it rises again of itself
             hold_each = HOLD_EACH.match(low)
@@ -907,10 +969,16 @@ class Composer:
                                              "counts": [("", n)]})
                 steps.append((clause, motif, g))
                 if len(g.durations_s) == 1 and "hold_still" in allowed and motif.name != "hold_still" and not (
-                        _param_kinds(motif) & {"duration", "distance"}) and not any(p.unit == "s" for p in motif.params):
+                        _param_kinds(motif) & {"duration", "distance"}) and not any(p.unit == "s" for p in motif.params) \
+                        and not _turn_speed(motif):  # ("rotate right for three seconds": the turn's own time)
                     # "lie down for two seconds": the step has no time of its own, so the pose is held that long
                     steps.append((f"hold it for {g.durations_s[0]:g} s", self._motif("hold_still"),
                                   Grounding(durations_s=g.durations_s)))
+        if release is not None:
+            steps += release[1]
+        steps = self._repeated(steps)
+        # "reverse one metre, beeping every half second": a sound at each stretch of the way
+        steps = [st for c, m, g in steps for st in (self._sounded_along(c, m, g, allowed) or [(c, m, g)])]
         if branch:
             steps[marked:] = [(c, m, gs.model_copy(update={"when": branch})) for c, m, gs in steps[marked:]]
         # "count down out loud: 'three', 'two', 'one'": a telling without words of its own, the quoted words after it
@@ -1079,6 +1147,80 @@ class Composer:
         return any(v in self._verbs for v in (w, w[:-3], w[:-3] + "e", w[:-4]) if v) if w.endswith("ing") \
             else w in self._verbs
 
+    def _held_look_step(self, instruction: str, clause: str, low: str, k: int, parts: list, steps: list,
+                        allowed: set[str]) -> tuple[str, str, tuple[int, list] | None, bool] | None:
+        """A look held while something else happens (see genem.pipeline.held_looks), added to ``steps``: returns
+        the clause left to plan, in lower case too, the undo due once the next step is made (or None), and whether
+        the clause is done with; None when the clause holds no look."""
+        if not self.holds:
+            return None
+        nxt = parts[k + 1][0].strip().lower() if k + 1 < len(parts) else ""
+        before = steps[-1] if steps else None
+        looked_before = before is not None and self._is_look(before)
+        there = LOOKING_THERE.search(clause)
+        # ("look left for 2.5 s while glowing blue": a look with a time of its own goes on beside a light as it is)
+        with_look = re.match(r"(?:while|whilst)\s+(?!.*\b(?:they|he|she|someone|people|them|her|him)\b)", low) and \
+            not GAZE_DURING.match(low) and before is not None and not before[2].durations_s and not (
+                re.match(r"(?:while|whilst)\s+(?:glowing|shining|lit|lighting|showing|keeping\s+(?:your|the)\s+light)", low))
+        if there and there.start() == 0:  # "while you're looking there": the look before it is held
+            if looked_before and nxt:  # ("look right and, while you look there, blink blue"): for the next step
+                made = held_look(before[0], before[2], self.by_name, self.holds, allowed)
+                if made:
+                    steps[-1:] = made[0]
+                    return clause, low, (len(steps), made[1]), True
+            if len(steps) >= 2 and self._is_look(steps[-2]):  # ("look right, play a chime while you're looking there")
+                made = held_look(steps[-2][0], steps[-2][2], self.by_name, self.holds, allowed)
+                if made:
+                    done = steps.pop()
+                    steps[-1:] = [*made[0], done, *made[1]]
+                    return clause, low, None, True
+        if looked_before and ((there and there.start() > 0) or with_look):
+            # "look over your right shoulder, play a chime while you're looking there": the look before is held
+            made = held_look(before[0], before[2], self.by_name, self.holds, allowed)
+            if made:
+                steps[-1:] = made[0]
+                rest = clause[:there.start()].strip(" ,") if there and there.start() > 0 else \
+                    re.sub(r"^(?:while|whilst)\s+(?:you\s+)?", "", clause.strip(), flags=re.IGNORECASE)
+                return rest, rest.lower(), (len(steps), made[1]), False
+        gazing = WITH_GAZE.search(clause)
+        if gazing and gazing.start() > 0:  # "beep twice with your head turned right": held for the rest
+            rest = clause[:gazing.start()].strip(" ,")
+            made = held_look(gazing.group(0), ground(gazing.group(0), self.robot), self.by_name, self.holds, allowed,
+                             self._moves_base, travelling=bool(re.search(TRAVEL_WORDS, rest, re.IGNORECASE)))
+            if made:
+                steps += made[0]
+                return rest, rest.lower(), (len(steps), made[1]), False
+        g = ground(clause, self.robot)
+        if KEEP_GAZE.match(low) and re.match(r"(?:while|whilst|as)\s+(?!(?:they|he|she|someone|people|the\s+\w+)\b)", nxt):
+            # "keep your eyes on the floor while you say ...": held until the next step is done
+            made = held_look(clause, g, self.by_name, self.holds, allowed, self._moves_base,
+                             travelling=bool(re.search(TRAVEL_WORDS, nxt)))
+            if made:
+                steps += made[0]
+                return clause, low, (len(steps), made[1]), True
+        if GAZE_DURING.match(low):
+            made = held_look(clause, g, self.by_name, self.holds, allowed, self._moves_base,
+                             travelling=bool(steps) and self._travels(steps[-1][1]))
+            opening = re.search(r"(?:^|[.!?;:]\s*)" + re.escape(parts[k][0].strip()[:30]), instruction.strip())
+            if made and steps and not opening:  # "nod twice while looking to your left": held around the step before
+                done = steps.pop()
+                steps += [*made[0], done, *made[1]]
+                return clause, low, None, True
+            if made and nxt:  # "while looking to your left, nod twice": held until the next step is done
+                steps += made[0]
+                return clause, low, (len(steps), made[1]), True
+        if LOOK_VERB.match(low) and BOTH_WAYS.search(low):
+            # "look down and to your left at the same time, hold it for two seconds": one look two ways, held
+            made = held_look(clause, g, self.by_name, self.holds, allowed)
+            if made and len(made[0]) == 2 and "hold_still" in allowed:
+                steps += made[0]
+                if HOLD_IT.match(nxt) and not g.durations_s:
+                    return clause, low, (len(steps), made[1]), True
+                steps.append((clause, self._motif("hold_still"), Grounding(durations_s=g.durations_s or [1.5])))
+                steps += made[1]
+                return clause, low, None, True
+        return None
+
     def _alongside(self, steps: list, clause: str, g: Grounding, allowed: set[str]) -> None:
         """Add ``clause`` to run at the same time as the last step: words, a sound or a colour start first without
         waiting (say(wait=False), play_sound, the light); a motion beside words already planned goes after them,
@@ -1109,6 +1251,46 @@ class Composer:
     def _uses_group(self, m: Skill, group: str) -> bool:
         """The step is a skill of ``group`` or a motif that calls one."""
         return m.group == group or any(self.group_of.get(u) == group for u in self.uses.get(m.name, set()))
+
+    def _sounded_along(self, clause: str, motif: Skill, g: Grounding, allowed: set[str]) -> list:
+        """"Reverse one metre, beeping every half second": a move with a sound at a stated interval is cut into
+        stretches that long, each begun with the sound (which plays on while the robot moves); [] otherwise."""
+        sound = self.by_name.get("play_sound")
+        if sound is None or "play_sound" not in allowed or not (g.sounds and g.gaps_s and len(g.distances_m) == 1) \
+                or not self._travels(motif) or "sound" in g.prohibited:
+            return []
+        dist = next((p for p in motif.params if p.name in ("metres", "distance")), None)
+        speed = next((p for p in motif.params if p.name == "speed" and p.unit == "m/s"), None)
+        if dist is None or speed is None or not speed.default:
+            return []
+        n = max(2, min(12, round(g.distances_m[0] / float(speed.default) / max(g.gaps_s[0], 0.2))))
+        stretch = g.model_copy(update={"distances_m": [round(g.distances_m[0] / n, 3)], "sounds": [], "gaps_s": [],
+                                       "counts": []})
+        beep = Grounding(sounds=g.sounds[:1], counts=[(g.sounds[0], 1)])
+        return [(clause, sound, beep), (clause, motif, stretch)] * n
+
+    def _repeated(self, steps: list) -> list:
+        """"Look to your right and back again, twice": a step counted more than once whose motif has no count of its
+        own is made that many times (the count must be of the step itself: "turn left with three beeps" is not)."""
+        out = []
+        for c, m, g in steps:
+            n = g.counts[0][1] if len(g.counts) == 1 else 1
+            what = g.counts[0][0] if g.counts else ""
+            own = not what or what in m.name.split("_") or (what in ("look", "glance") and self._moves_gaze(m))
+            if 1 < n <= 10 and own and "count" not in _param_kinds(m) and m.group == "motif" and not m.name.startswith(
+                    ("wait_", "await_", "hold_")):
+                out += [(c, m, g.model_copy(update={"counts": [(what, 1)]}))] * n
+            else:
+                out.append((c, m, g))
+        return out
+
+    def _is_look(self, step: tuple) -> bool:
+        """The step is a look said as one ("look over your right shoulder"), not yet held."""
+        return self._moves_gaze(step[1]) and not self._travels(step[1]) and bool(LOOK_VERB.match(step[0].strip())) \
+            and step[1].name not in self.holds
+
+    def _moves_base(self, m: Skill) -> bool:
+        return self._uses_group(m, "base")
 
     def _travels(self, m: Skill) -> bool:
         """The step goes somewhere: a base skill (or a motif calling one) that does more than turn in place."""
@@ -1221,6 +1403,7 @@ class Composer:
             fixed.update(_amounts(motif, g, keys, fixed, step_defaults))
             fixed.update(_toward(motif, g, keys, fixed, step_defaults))
             fixed.update(_distance_from_time(motif, g, keys, fixed, step_defaults))
+            fixed.update(_angle_from_time(motif, g, keys, fixed, step_defaults))
             fixed.update(_count_from_duration(motif, g, keys, fixed, {**step_defaults, **fixed}))
             fixed = {k: v for k, v in fixed.items() if _in_range(params.get(k), v)}
             pinned.update(fixed)
@@ -1378,6 +1561,11 @@ HOLD_IT = re.compile(r"(?:(?P<once>(?:just|only)\s+(?:the\s+)?once|once\s+only|a
 RISE_AGAIN = re.compile(r"(?:and\s+)?(?:then\s+|before\s+|until\s+)?(?:you\s+)?(?:straighten(?:\s+(?:up|back\s+up))?|"
                         r"stand\s+(?:back\s+)?up(?:\s+straight)?|come\s+(?:back\s+)?up|rise(?:\s+again)?|get\s+back\s+up|"
                         r"lift\s+(?:your\s+)?head\s+(?:back\s+)?up)(?:\s+again)?")
+# "then drop back to your normal height", "go back to how you were": what a pose held for a time does by itself
+BACK_TO_NORMAL = re.compile(r"(?:and\s+|then\s+)*(?:drop|come|go|get|settle|sink|return|lower\s+yourself|relax)\s+(?:back\s+)?"
+                            r"(?:down\s+)?(?:to\s+)?(?:your\s+)?(?:normal|usual|regular|ordinary|standing|original|resting)\s+"
+                            r"(?:height|pose|position|self|stance|posture|level)(?:\s+again)?|(?:and\s+|then\s+)*(?:relax|"
+                            r"go\s+back\s+to\s+(?:normal|how\s+you\s+were))(?:\s+again)?", re.IGNORECASE)
 RISES = re.compile(r"\b(?:rises|and\s+rises|then\s+stands?\s+again|straightens|comes\s+back\s+up|back\s+up)\b")
 # "alternate a yellow flash and a beep, three of each": two steps taking turns
 ALTERNATE = re.compile(r"^(?:and\s+|then\s+)*alternat(?:e|ing)\s+(?:between\s+)?(?P<a>[^,]+?)\s+(?:and|with)\s+(?P<b>[^,]+?)"
@@ -1398,6 +1586,26 @@ AS_YOU_START = re.compile(r"(?:and\s+)?(?:then\s+)?(?P<act>.+?)\s+(?:just\s+|rig
 # "only when you've finished saying it", "once you're done speaking": after the robot's own words, as steps follow
 OWN_WORDS_DONE = re.compile(r"(?:and\s+)?(?:then\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+as)\s+you(?:'ve|\s+have|'re|\s+are)?\s+"
                             r"(?:finished|done|stopped|through)\s+(?:with\s+)?(?:saying|speaking|talking|the\s+words)(?:\s+(?:it|that|them))?")
+# "beep at the same moment", "... simultaneously": at once with the step before
+SAME_MOMENT = re.compile(r",?\s+(?:at\s+the\s+(?:same|very\s+same)\s+(?:time|moment|instant)|simultaneously|in\s+the\s+same\s+"
+                         r"moment)\s*$", re.IGNORECASE)
+# "... and back to the front three times": a look's own way back (and how often the look is made)
+LOOK_BACK = re.compile(r"(?:and\s+)?(?:then\s+)?(?:look\s+|turn\s+|come\s+|glance\s+)?back(?:\s+to\s+(?:the\s+)?(?:front|centre|"
+                       r"center|middle|ahead)|\s+ahead|\s+again)*(?:,?\s+(?P<n>(?:\d+|two|three|four|five|six|seven|eight|"
+                       r"nine|ten)\s+times|twice|thrice))?(?:\s+(?:in\s+all|over|in\s+a\s+row))?", re.IGNORECASE)
+RETURNS = re.compile(r"\b(?:and\s+back|then\s+back|back\s+ahead|and\s+level\s+again|comes?\s+back)\b", re.IGNORECASE)
+# "slowly enough that it takes about ten seconds", "taking about three seconds": how long the step before takes
+TAKES_ONLY = re.compile(r"(?:and\s+)?(?:(?:\w+ly|slow|fast)\s+)?(?:enough\s+)?(?:so\s+)?(?:that\s+)?(?:it\s+|the\s+whole\s+thing\s+|"
+                        r"the\s+(?:turn|circle|spin|move|drive)\s+)?(?:takes?|taking|lasts?|lasting|over)\s+(?:about\s+|around\s+|"
+                        r"roughly\s+|some\s+|just\s+|a\s+good\s+)?[\w.]+\s+(?:seconds?|secs?|s|minutes?)(?:\s+(?:in\s+all|altogether|"
+                        r"in\s+total|or\s+so))?", re.IGNORECASE)
+STOP_S = 0.5  # s: "drive forward one metre, stop, and beep": the stop is a moment's pause, not a wait
+# "then stop": a motion's end
+STOP_ONLY = re.compile(r"(?:and\s+|then\s+)*(?:stop|halt|come\s+to\s+a\s+(?:stop|halt)|stop\s+there|stop\s+turning|"
+                       r"stop\s+moving)", re.IGNORECASE)
+# "... while you drive one metre forward": a step that goes somewhere (said before it is planned)
+TRAVEL_WORDS = r"\b(?:drive|drives|driving|walk|walks|walking|roll|rolling|move|moving|go|going|travel|head|back\s+up|" \
+               r"reverse|reversing|trot|trotting|cross|crossing|forwards?|backwards?)\b"
 # "nod twice at the same time as you say it", "... while you do it": at once with the step before
 AS_YOU_DO_IT = re.compile(r",?\s+(?:at\s+the\s+same\s+time\s+as|while|as|whilst)\s+you\s+(?:say|speak|do|play|sing|make)\s+"
                           r"(?:it|that|this|them|those\s+words|the\s+words)\s*$")
@@ -1636,6 +1844,51 @@ def _distance_from_time(motif: Skill, g: Grounding, keys: dict[str, str], fixed:
     lo = dist.min if dist.min is not None else value
     hi = dist.max if dist.max is not None else value
     return {keys[dist.name]: round(min(hi, max(lo, value)), 3)}
+
+
+def _turn_speed(motif: Skill) -> tuple[Param, Param, float] | None:
+    """A turn's amount (degrees, or whole turns) and its speed in rad/s, with how many degrees one unit of the
+    amount is; None for a motif that is no such turn (or has a time of its own)."""
+    speed = next((p for p in motif.params if p.name == "speed" and p.unit == "rad/s"), None)
+    amount = next((p for p in motif.params if p.name in ("degrees", "angle") and p.unit == "deg"), None)
+    per = 1.0
+    if amount is None:  # (a robot's own rotate(angle): radians, + to the left)
+        amount, per = next((p for p in motif.params if p.name == "angle" and p.unit == "rad"), None), math.degrees(1.0)
+    if amount is None:
+        amount, per = next((p for p in motif.params if p.name == "turns"), None), 360.0
+    if speed is None or amount is None or any(p.unit == "s" for p in motif.params) or "depth" in {
+            p.name for p in motif.params}:
+        return None
+    return amount, speed, per
+
+
+def _angle_from_time(motif: Skill, g: Grounding, keys: dict[str, str], fixed: dict, defaults: dict) -> dict:
+    """"Rotate to your right for three seconds": a turn with a time and no angle turns at its speed that long;
+    "a full circle, slowly enough that it takes about ten seconds": with an angle too, the speed that takes that
+    long. Results stay within the motif's ranges."""
+    turning = _turn_speed(motif)
+    if turning is None or len(g.durations_s) != 1 or g.durations_s[0] <= 0:
+        return {}
+    amount, speed, per = turning
+    if amount.name not in keys or speed.name in keys and keys[speed.name] in fixed and not g.angles_deg:
+        return {}
+    t = g.durations_s[0]
+    if g.angles_deg or g.counts and amount.name == "turns":
+        if speed.name not in keys:
+            return {}
+        deg = float(fixed.get(keys[amount.name], defaults.get(keys[amount.name], amount.default))) * per
+        value = math.radians(deg) / t
+        return {keys[speed.name]: round(min(speed.max or value, max(speed.min or 0.0, value)), 3)}
+    v = float(fixed.get(keys[speed.name], defaults.get(keys[speed.name], speed.default))) if speed.name in keys \
+        else float(speed.default)
+    deg = math.degrees(v * t) / per
+    if amount.unit == "rad" and amount.min is not None and amount.min < 0:  # signed: right is negative
+        if not {"left", "right"} & set(g.directions):
+            return {}
+        deg = -deg if "right" in g.directions else deg
+    lo, hi = amount.min if amount.min is not None else deg, amount.max if amount.max is not None else deg
+    value = min(hi, max(lo, deg))
+    return {keys[amount.name]: round(value) if amount.type == "int" else round(value, 3)}
 
 
 def _fresh(key: str, taken: dict) -> str:

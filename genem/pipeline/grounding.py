@@ -242,8 +242,25 @@ def _speech(text: str, reported: list[str] | None = None) -> list[str]:
             words = re.split(r",?\s+(?:and\s+)?then\b|,\s+(?!(?:at|in|on|by|from|until|around|tomorrow|today|tonight|"
                              r"this|next|near|beside|behind|opposite|across|past|outside|inside|under|just|right)\b)",
                              m.group("words").strip())[0].strip()
-            asking = (m.group("verb") or "").lower() in ("ask", "invite", "request")
+            checking = bool(m.group("verb4"))  # "check that she is Ms Okafor": asked, as a question
+            if checking and not re.match(r"(?:whether|if)\b", words, re.IGNORECASE):
+                words = "whether " + re.sub(r"^that\s+", "", words, flags=re.IGNORECASE)
+            asking = (m.group("verb") or "").lower() in ("ask", "invite", "request") or checking
             question = asking and re.match(r"(?:whether|if)\s+(?:they|he|she|you)\b", words, re.IGNORECASE)
+            suggesting = re.match(r"suggest|propose", m.group("verb") or m.group("verb3") or "", re.IGNORECASE)
+            if suggesting and len(words.split()) >= 2:  # "suggest they take a coffee break": a suggestion
+                out.append(_suggested(words))
+                if reported is not None:
+                    reported.append(words)
+                continue
+            if asking and re.match(r"for\s+\w", words, re.IGNORECASE) and not re.match(
+                    r"for\s+(?:some\s+)?(?:help|a\s+hand|assistance)\b", words, re.IGNORECASE):
+                # "ask them for their ticket": what they are asked to give
+                thing = re.sub(r"^(?:his|her)\b", "your", _to_listener(words[4:].strip()))
+                out.append(f"Could I have {thing}, please?")
+                if reported is not None:
+                    reported.append(words)
+                continue
             if not question and re.match(r"(?:before|when|once|after|as\s+soon\s+as|while|until|if|now|right\s+away|"
                                          r"quickly|immediately|straight\s+away)\b", words, re.IGNORECASE):
                 words = ""  # "let them know before they get too far away": when, not what
@@ -314,8 +331,9 @@ _PEOPLE = (r"(?:person|people|man|woman|men|women|child|children|kid|kids|visito
 _LISTENER = rf"(?:them|him|her|me|us|everyone|everybody|people|the\s+(?:\w+\s+)?{_PEOPLE}|the\s+\w+)" \
             rf"(?:\s+(?:in|at|on|by)\s+the\s+(?:\w+\s+)?\w+(?=\s+(?:to|that|about|whether|if)\b))?(?:\s+\w+ly)?"
 REPORTED = re.compile(
-    rf"\b(?:(?P<verb>tell|inform|remind|ask|invite|request)\s+{_LISTENER}|(?P<verb2>let)\s+{_LISTENER}\s+know|"
-    rf"(?P<verb3>announce|explain))\s+(?:(?:right|straight)\s+away\s+|at\s+once\s+|now\s+|(?=\w+ly\s+(?:that|about)\b)\w+ly\s+)?"
+    rf"\b(?:(?P<verb>tell|inform|remind|ask|invite|request|warn|alert|suggest\s+to)\s+{_LISTENER}|(?P<verb2>let)\s+{_LISTENER}\s+know|"
+    rf"(?P<verb3>announce|explain|suggest|propose)|(?P<verb4>ask|check|find\s+out|make\s+sure)(?=\s+(?:whether|if|that)\s+"
+    rf"(?:they|he|she|you)\b))\s+(?:(?:right|straight)\s+away\s+|at\s+once\s+|now\s+|(?=\w+ly\s+(?:that|about)\b)\w+ly\s+)?"
     rf"(?P<about>(?:that|about)\s+)?"
     # (the words end where the next telling starts: "ask them to sit, and tell them the doctor is coming")
     rf"(?P<words>(?:(?!(?:,\s*(?:and\s+)?|\s+and\s+)(?:then\s+)?(?:tell|ask|remind|inform|let\s+\w+\s+know|invite|"
@@ -337,6 +355,18 @@ def _to_listener(text: str) -> str:
     return re.sub("\x00(\\d+)\x00", lambda m: _VIEWPOINT[int(m.group(1))][1], text)
 
 
+def _suggested(words: str) -> str:
+    """"(that) they take a coffee break" -> "Maybe you could take a coffee break."; "a short walk" or "going for a
+    walk" -> "How about a short walk?"."""
+    said = _to_listener(re.sub(r"^that\s+", "", words.strip(), flags=re.IGNORECASE)).rstrip(" .")
+    said = re.sub(r"\b(?:his|her)\b", "your", said)
+    subject = re.match(r"(?:you|he|she)\s+(?:should\s+|could\s+|might\s+|try\s+)?(\w+?)(?:s)?\b(.*)$", said)
+    if subject and subject.group(1) not in ("a", "an", "the"):
+        verb = subject.group(1) if not said.split()[0] in ("he", "she") else subject.group(1)
+        return f"Maybe you could {verb}{subject.group(2)}."
+    return f"How about {said}?"
+
+
 def _as_said(words: str, asking: bool = False, reminding: bool = False) -> str:
     """Reported words as the robot would say them: from the listener's point of view, a request as a question."""
     said = _to_listener(words.strip())
@@ -346,12 +376,20 @@ def _as_said(words: str, asking: bool = False, reminding: bool = False) -> str:
     question = re.match(r"(?:whether|if)\s+(?P<rest>.+)$", said, re.IGNORECASE)
     if question:  # "ask them whether they need directions" -> "Do you need directions?"
         rest = question.group("rest").rstrip(" ?.")
+        rest = re.sub(r"^(?:you|he|she)'d\b", "you would", rest)  # "whether they'd like to sit down"
+        rest = re.sub(r"^you're\b", "you are", rest)
+        rest = re.sub(r"^you've\b", "you have", rest)
+        rest = re.sub(r"^you'll\b", "you will", rest)
+        rest = re.sub(r"^(?:he|she)'s\b", "you are", rest)
         rest = re.sub(r"^(?:he|she)\s+is\b", "you are", rest)
         rest = re.sub(r"^(?:he|she)\s+has\b", "you have", rest)
         rest = re.sub(r"^(?:he|she)\s+(can|could|will|would|should|may|might|was|had)\b", r"you \1", rest)
         rest = re.sub(r"^(?:he|she)\s+(\w+?)s\b", r"you \1", rest)
         rest = re.sub(r"\b(?:his|her)\b", "your", rest)
         aux = re.match(r"you\s+(are|can|could|will|would|have|had|were|should|may|might|want\s+to)\b(.*)$", rest)
+        if aux and aux.group(1) == "have" and not re.match(r"\s+(?:\w+ed|\w+en|been|got|seen|done|had|made|met|left|lost|"
+                                                            r"found|brought|bought|heard|read|come|gone)\b", aux.group(2)):
+            return f"Do you have{aux.group(2)}?"  # "whether they have their ticket": have is the verb itself
         if aux:
             return f"{aux.group(1).split()[0].capitalize()} you{' to' if aux.group(1).startswith('want') else ''}{aux.group(2)}?" \
                 if not aux.group(1).startswith("want") else f"Do you want to{aux.group(2)}?"
@@ -441,7 +479,7 @@ _COUNT_TO = {w: i for i, w in enumerate(["", "one", "two", "three", "four", "fiv
              if w} | {str(i): i for i in range(2, 11)}
 SPEECH_ACTS = [
     (r"\bwish\s+(?:them|him|her|everyone|the\s+\w+)\s+(?:a\s+|an\s+)?([a-z' ]+?)(?=[.,;!?]|\s+and\b|\s+then\b|$)",
-     lambda m: m.group(1).strip().capitalize() + "!"),
+     lambda m: _wished(m.group(1))),
     (r"\bsay\s+(?:a\s+)?(hello|hi|goodbye|good\s?bye|bye|sorry|thank\s+you|thanks|yes|no|good\s+night|"
      r"good\s+morning|welcome)\b", lambda m: m.group(1).capitalize() + "!"),
     # "bid them good night", "bid the guests farewell": the greeting named is said
@@ -459,10 +497,24 @@ SPEECH_ACTS = [
     (r"\bcount\s+(?:up\s+)?(?:from\s+(?:one|1)\s+)?to\s+(two|three|four|five|six|seven|eight|nine|ten|[2-9]|10)\b",
      lambda m: ", ".join(["One", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"][:_COUNT_TO[
          m.group(1)]]) + "!"),
+    # "agree to it", "say you'll do it": yes, in everyday words
+    (r"\b(?:agree|agrees|consent)(?:\s+to\s+(?:it|that|this|do\s+it|help))?\b(?!\s+with\b)", "Yes, of course!"),
     # "ask them for help", "ask someone for a hand": the everyday words for it
     (r"\bask\s+(?:(?:them|him|her|someone|somebody|anyone|the\s+\w+)\s+)?for\s+(?:some\s+)?(?:help|a\s+hand|assistance)\b",
      "Could you help me, please?"),
 ]
+
+
+def _wished(what: str) -> str:
+    """"wish them luck" -> "Good luck!", "wish her a safe trip" -> "Have a safe trip!", "wish them a happy
+    birthday" -> "Happy birthday!"."""
+    what = what.strip()
+    if re.fullmatch(r"(?:the\s+)?(?:best\s+of\s+)?luck|well", what, re.IGNORECASE):
+        return "Good luck!" if "luck" in what.lower() else "All the best!"
+    if re.match(r"(?:happy|merry|good|bon)\b", what, re.IGNORECASE):
+        return what.capitalize() + "!"
+    return f"Have a {what}!" if re.match(r"(?:nice|great|safe|lovely|good|wonderful|pleasant|fun|relaxing)\b", what,
+                                         re.IGNORECASE) else what.capitalize() + "!"
 
 
 AT_LEAST_MARGIN = 1.25  # "at least 2 seconds" is held 2.5 s: past the least, not just at it
@@ -814,6 +866,9 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
     hue = "|".join(COLORS)
     for m in re.finditer(rf"\b(soft|softly|gentle|gently|subtle|subtly|muted|pale|low)\s+(?:(?:{hue})\s+)?"
                          rf"(?:light|lights|glow|glowing|colou?r|shine|shining|{hue})\b", t):
+        dim.append(0.4)
+    for m in re.finditer(rf"\b(?:glow|glows|glowing|shine|shines|shining|light\s+up|lit\s+up)\s+(?:(?:{hue})\s+)?"
+                         rf"(?:soft|softly|gently|subtly|faintly)\b", t):  # "glow softly for them"
         dim.append(0.4)
     g.brightness = stated or ([min(dim)] if dim else [])
     g.speeds_mps = [float(v) for v in re.findall(r"(\d+(?:\.\d+)?) mps\b", t)]

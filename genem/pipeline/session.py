@@ -461,7 +461,7 @@ class Session:
             assembled = kind == "assembled"
             if kind == "composed":
                 task = codegen.compose_task(text, r, *composed, constrained=self.constrained, robot=self.robot,
-                                            callable_skills={m.name: m for m in self.composer.motifs},
+                                            callable_skills={m.name: m for m in self.composer.all_motifs},
                                             agent="end_to_end" if self.mode == "end-to-end" else "codegen")
             elif assembled:
                 task = codegen.assemble_task(text, r, self.robot, [s.as_skill() for s in self.learned] + self.motifs,
@@ -525,7 +525,7 @@ class Session:
     def _allowed_motifs(self, refused: set[str]) -> set[str]:
         """The motifs the composer may pick: those that use nothing ``refused``, and those that use it only in
         passing (``_stripped_motifs``)."""
-        return {m.name for m in self.composer.motifs if m.name not in refused
+        return {m.name for m in self.composer.all_motifs if m.name not in refused
                 and not (self.motif_uses.get(m.name, set()) & refused)} | set(self._stripped_motifs(refused))
 
     def _stripped_motifs(self, refused: set[str] | frozenset[str]) -> dict[str, str]:
@@ -537,7 +537,7 @@ class Session:
         if key not in self._stripped:
             out: dict[str, str] = {}
             names = {lc.name for lc in self.learned_code}  # motifs and learned skills (the composer also picks skills)
-            pickable = {m.name for m in self.composer.motifs}
+            pickable = {m.name for m in self.composer.all_motifs}
             acting = {s.name for s in self.robot.skills if s.group != "perception"} - key
             for lc in self.learned_code if key else []:
                 if lc.name not in pickable or not (self.motif_uses.get(lc.name, set()) & key):
@@ -554,7 +554,7 @@ class Session:
         """The compose strategy's program for ``text`` (genem.pipeline.compose), or None if no clause acts; a
         motif it uses without a ruled-out capability is defined after the behaviour function, stripped."""
         allowed = self._allowed_motifs(refused)
-        name = behaviour_name(text, self.robot, {s.name for s in self.composer.motifs}
+        name = behaviour_name(text, self.robot, {s.name for s in self.composer.all_motifs}
                               | {e.name for e in self.by_robot.examples})
         made = self.composer.compose(text, allowed, name, steps)
         if made is None:
