@@ -1711,3 +1711,15 @@ def test_stretching_up_is_a_rise_and_back_to_normal_is_what_it_does_itself():
 ])
 def test_speech_acts_reported_without_quotes_become_the_words_said(text, said):
     assert ground(text, MOBILE).speech == [said]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_state_shown_a_means_after_a_colon_and_a_light_kept_on(robot):
+    composer, allowed = _composer(robot)
+    shown = composer.plan("A child shows you a magic trick. Show them you're amazed.", allowed)
+    assert [m.name for _, m, _ in shown] == ["celebrate"]
+    means = composer.plan("A neighbour waves from the garden. Answer the polite way: with a nod, not a wave.", allowed)
+    assert [m.name for _, m, _ in means] == ["nod"]
+    lit = composer.plan("Keep a light on while you drive forward one metre.", allowed)
+    assert lit[0][2].colours == ["white"] and "lights_off_now" not in [m.name for _, m, _ in lit]
+    assert ground("When she asks whether you are ready, nod.", MOBILE).speech == []

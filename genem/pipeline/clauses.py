@@ -304,6 +304,9 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
         return f"QUOTED{len(protected) - 1}X"
 
     text = re.sub(r'"[^"]*"|\u201c[^\u201d]*\u201d|' + SINGLE_QUOTED, keep, instruction)
+    # "return the greeting the formal way: with a bow, not a wave": the means after a colon is the step
+    text = re.sub(r":\s+with\s+(?=(?:a|an|one|two|three|a\s+single|a\s+couple\s+of)\s+[a-z]+(?:\s+[a-z]+)?\s*(?:[,.;!?]|$))",
+                  ": give ", text, flags=re.IGNORECASE)
     # "Three times over: beep, then nod" (or "Three times over, ..."): the steps after it, done that many times
     text = re.sub(r"(^|[.;!?]\s+)(?:(?P<n>\d+|two|three|four|five|six|seven|eight|nine|ten)\s+times|(?P<n2>twice|thrice))"
                   r"(?:(?:\s+over|\s+in\s+a\s+row|\s+in\s+all|\s+in\s+total)?\s*:|(?:\s+over|\s+in\s+a\s+row|\s+in\s+all|"

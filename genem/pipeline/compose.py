@@ -74,7 +74,14 @@ FEELING_WORDS = {"lost": "confused puzzled", "confused": "confused puzzled", "pu
                  "unsure": "confused puzzled", "busy": "think busy working", "occupied": "think busy working",
                  "sorry": "apologise sorry", "happy": "happy", "glad": "happy", "pleased": "happy", "sad": "sad",
                  "tired": "tired sleepy", "sleepy": "tired sleepy", "fine": "nod yes", "ok": "nod yes", "okay": "nod yes",
-                 "ready": "nod yes", "listening": "listen nod", "here": "nod acknowledge"}
+                 "ready": "nod yes", "listening": "listen nod", "here": "nod acknowledge",
+                 "impressed": "celebrate happy amazed", "amazed": "celebrate happy amazed", "excited": "celebrate happy",
+                 "delighted": "celebrate happy", "thrilled": "celebrate happy", "proud": "perk up proud",
+                 "surprised": "startle surprised", "shocked": "startle surprised", "scared": "startle afraid back away",
+                 "afraid": "startle afraid back away", "frightened": "startle afraid back away",
+                 "interested": "tilt curious", "curious": "tilt curious", "grateful": "bow thank", "thankful": "bow thank",
+                 "bored": "sigh bored", "embarrassed": "shy embarrassed", "shy": "shy embarrassed",
+                 "sympathetic": "comfort sympathy", "worried": "confused worried", "impatient": "impatient"}
 # "sit for them until they walk off": a step kept up until the person sets off
 UNTIL_LEAVES = re.compile(r"\b(?:until|till)\s+(?:they|he|she|the\s+\w+)\s+(?:walk|walks|go|goes|leave|leaves|head|heads|move|"
                           r"moves|set|sets)(?:\s+(?:off|away|on|out))?\b", re.IGNORECASE)
@@ -205,6 +212,9 @@ class Composer:
             state = FEELING_TOLD.search(clause)
             # "let them know you're lost": without a voice, the state shown ("lost", "busy"); else catch their eye
             q = FEELING_WORDS.get(state.group("state").lower(), state.group("state")) if state else q + " get attention"
+        shown = re.match(r"(?:\w+ly\s+)?show\b", clause.strip().lower()) and FEELING_TOLD.search(clause)
+        if shown and shown.group("state").lower() in FEELING_WORDS and not g.speech:
+            q = FEELING_WORDS[shown.group("state").lower()]  # "show him you're impressed": the state, shown
         raw = [a + CAPABILITY_WEIGHT * b for a, b in zip(self.index.scores(q, ignore=("not",)),
                                                          self.capability_index.scores(q, ignore=("not",)))]
         # a clause that says a motif's name outright ("nod slowly", "look around") means that motif
@@ -680,6 +690,8 @@ class Composer:
                 if between is not None:
                     steps.append((what, between, what_g))
             g = ground(clause, self.robot)
+            if LIGHT_ON.search(low) and not g.colours and light is not None and "light" not in g.prohibited:
+                g = g.model_copy(update={"colours": ["white"]})  # "keep a light on while you go past": lit, plain white
             elided = ELIDED_TIME.search(low)
             if elided and not g.durations_s and steps and steps[-1][2].durations_s:
                 # "glow pink for two seconds and then blue for four": the unit of the time before
@@ -1586,6 +1598,9 @@ AS_YOU_START = re.compile(r"(?:and\s+)?(?:then\s+)?(?P<act>.+?)\s+(?:just\s+|rig
 # "only when you've finished saying it", "once you're done speaking": after the robot's own words, as steps follow
 OWN_WORDS_DONE = re.compile(r"(?:and\s+)?(?:then\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+as)\s+you(?:'ve|\s+have|'re|\s+are)?\s+"
                             r"(?:finished|done|stopped|through)\s+(?:with\s+)?(?:saying|speaking|talking|the\s+words)(?:\s+(?:it|that|them))?")
+# "keep a light on", "switch your lights on": lit (in no colour said)
+LIGHT_ON = re.compile(r"\b(?:(?:keep|leave|have|switch|turn|put|get)\s+(?:a|the|your|some)\s+(?:\w+\s+)?lights?\s+on|"
+                      r"(?:switch|turn|put)\s+on\s+(?:a|the|your|some)\s+(?:\w+\s+)?lights?)\b", re.IGNORECASE)
 # "beep at the same moment", "... simultaneously": at once with the step before
 SAME_MOMENT = re.compile(r",?\s+(?:at\s+the\s+(?:same|very\s+same)\s+(?:time|moment|instant)|simultaneously|in\s+the\s+same\s+"
                          r"moment)\s*$", re.IGNORECASE)

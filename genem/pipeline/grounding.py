@@ -242,6 +242,9 @@ def _speech(text: str, reported: list[str] | None = None) -> list[str]:
             words = re.split(r",?\s+(?:and\s+)?then\b|,\s+(?!(?:at|in|on|by|from|until|around|tomorrow|today|tonight|"
                              r"this|next|near|beside|behind|opposite|across|past|outside|inside|under|just|right)\b)",
                              m.group("words").strip())[0].strip()
+            if m.group("verb4") and re.search(r"\b(?:they|he|she|someone|somebody|people|who|person|guest|visitor|"
+                                               r"customer|\w+ers?)\s+(?:\w+ly\s+)?$", before):
+                continue  # "when they ask whether you got it": the person asks, not the robot
             checking = bool(m.group("verb4"))  # "check that she is Ms Okafor": asked, as a question
             if checking and not re.match(r"(?:whether|if)\b", words, re.IGNORECASE):
                 words = "whether " + re.sub(r"^that\s+", "", words, flags=re.IGNORECASE)
