@@ -1723,3 +1723,18 @@ def test_a_state_shown_a_means_after_a_colon_and_a_light_kept_on(robot):
     lit = composer.plan("Keep a light on while you drive forward one metre.", allowed)
     assert lit[0][2].colours == ["white"] and "lights_off_now" not in [m.name for _, m, _ in lit]
     assert ground("When she asks whether you are ready, nod.", MOBILE).speech == []
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_sounds_counts_holds_and_distances_said_in_short(robot):
+    composer, allowed = _composer(robot)
+    assert ground("Sound the alert twice.", MOBILE).sounds == ["alert"]
+    assert ground("Count aloud from one to four.", MOBILE).speech == ["One, two, three, four!"]
+    levels = composer.plan("Glow green dimly, then brighter, about two seconds at each level.", allowed)
+    assert [g.durations_s for _, _, g in levels] == [[2.0], [2.0]]
+    back = composer.plan("Sidestep 30 centimetres to the right, chime, then sidestep back to where you started.",
+                         allowed)
+    assert [(m.name, g.directions, g.distances_m) for _, m, g in back][::2] == [
+        ("sidestep", ["right"], [0.3]), ("sidestep", ["left"], [0.3])]
+    legs = composer.plan("Roll forward 40 centimetres, then another 20 with your light blue.", allowed)
+    assert [g.distances_m for _, m, g in legs if "drive" in m.name] == [[0.4], [0.2]]

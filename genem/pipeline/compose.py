@@ -597,6 +597,15 @@ class Composer:
                 other = {"left": "right", "right": "left"}[sides[0] if sides else _side_default(motif)]
                 steps.append((clause, motif, before.model_copy(update={"directions": [other]})))
                 continue
+            started = WHERE_STARTED.search(low)
+            if started and steps and any(_sided(p) for p in steps[-1][1].params) or started and len(steps) > 1 and any(
+                    _sided(p) for p in steps[-2][1].params):
+                # "sidestep half a metre left, beep, then sidestep back to where you started": the same move, mirrored
+                c, m, gs = next(st for st in reversed(steps) if any(_sided(p) for p in st[1].params))
+                sides = [OPPOSITE.get(d, d) for d in gs.directions if d in ("left", "right")]
+                if sides and (m.name.split("_")[0] in low or not self._own_action(low) or low.split()[0] in m.name):
+                    steps.append((clause, m, gs.model_copy(update={"directions": sides, "counts": []})))
+                    continue
             same = {}  # "turn back by the same amount": the values of the step before, for the pick below
             if SAME.search(low) and steps:
                 prev, own = steps[-1][2], ground(clause, self.robot)
@@ -916,11 +925,19 @@ class Composer:
                 n = min(_times(counting.group(1)) or 3, 10)
                 steps.append((clause, self._motif("beep"), Grounding(counts=[("beep", n)], sounds=["beep"])))
                 continue
+            unit_before = ELIDED_DISTANCE.search(low)
+            went = next((st for st in reversed(steps) if st[2].distances_m), None)
+            if unit_before and not g.distances_m and not g.durations_s and not g.angles_deg and went is not None:
+                # "drive 50 centimetres with your light red, another 50 with it yellow": in the unit before
+                said = re.search(r"(\d+(?:\.\d+)?)\s*(?:[a-z]+)", went[0].lower())
+                if said and float(said.group(1)) > 0:
+                    per = went[2].distances_m[0] / float(said.group(1))
+                    g = g.model_copy(update={"distances_m": [round(float(unit_before.group(1)) * per, 3)]})
             motif = self.pick(clause, pickable, g)
             if UNTIL_GONE.search(low) and re.match(r"(?:and\s+|then\s+)*(?:wait|hold\s+on)\b", low) and \
                     "watch_person" in pickable:
                 motif = self._motif("watch_person")  # "wait until they've turned the corner": watching them go, gone
-            if g.distances_m and re.search(r"\b(?:another|a\s+further|one\s+more)\b", low) and not {
+            if g.distances_m and re.search(r"\b(?:another|a\s+further|one\s+more|a\s+last|the\s+last|a\s+final)\b", low) and not {
                     "forward", "backward", "left", "right"} & set(g.directions):
                 # "drive half a metre, turn, then drive another half metre": the same kind of move as before
                 before = next((st[1] for st in reversed(steps) if "distance" in _param_kinds(st[1])), None)
@@ -1598,6 +1615,9 @@ AS_YOU_START = re.compile(r"(?:and\s+)?(?:then\s+)?(?P<act>.+?)\s+(?:just\s+|rig
 # "only when you've finished saying it", "once you're done speaking": after the robot's own words, as steps follow
 OWN_WORDS_DONE = re.compile(r"(?:and\s+)?(?:then\s+)?(?:only\s+)?(?:when|once|after|as\s+soon\s+as)\s+you(?:'ve|\s+have|'re|\s+are)?\s+"
                             r"(?:finished|done|stopped|through)\s+(?:with\s+)?(?:saying|speaking|talking|the\s+words)(?:\s+(?:it|that|them))?")
+# "... back to where you started": where the robot began
+WHERE_STARTED = re.compile(r"\bback\s+(?:again\s+)?to\s+(?:where\s+you\s+(?:started|were|began|set\s+off)|your\s+(?:starting|start|"
+                           r"original|first)\s+(?:spot|place|point|position))\b", re.IGNORECASE)
 # "keep a light on", "switch your lights on": lit (in no colour said)
 LIGHT_ON = re.compile(r"\b(?:(?:keep|leave|have|switch|turn|put|get)\s+(?:a|the|your|some)\s+(?:\w+\s+)?lights?\s+on|"
                       r"(?:switch|turn|put)\s+on\s+(?:a|the|your|some)\s+(?:\w+\s+)?lights?)\b", re.IGNORECASE)
@@ -1645,8 +1665,10 @@ IN_EACH_POSE = re.compile(r"\b(?:for\s+)?(?:about\s+|around\s+|roughly\s+|some\s
                           r"(?:seconds?|secs?|s)\s+(?:in|for|on|at|of)\s+(?:each|every)\s+(?:pose|position|posture|one|step)\b",
                           re.IGNORECASE)
 # "hold each pose for 2 s", "keep each look for a second": every step before it that has a time of its own
-HOLD_EACH = re.compile(r"(?:and\s+)?(?:hold|keep|stay\s+in|pause\s+in|remain\s+in)\s+(?:each|every)\s+(?:one|pose|position|look|"
-                       r"step|of\s+them|glance|direction)\b")
+HOLD_EACH = re.compile(r"(?:and\s+)?(?:(?:hold|keep|stay\s+in|pause\s+in|remain\s+in)\s+(?:each|every)\s+(?:one|pose|position|look|"
+                       r"step|of\s+them|glance|direction|level|colou?r|brightness)\b|(?:for\s+)?(?:about\s+|around\s+|roughly\s+|"
+                       r"some\s+|just\s+)?(?:a|an|one|two|three|four|five|half\s+a|\d+(?:\.\d+)?)\s+(?:\w+\s+)?(?:seconds?|secs?|s)\s+"
+                       r"(?:at|in|on|for)\s+(?:each|every)\s+(?:one|pose|position|look|step|level|colou?r|brightness|stage))")
 # "then speed up for the next metre", "slow down for the last half metre": the step before, again, at that pace
 PACE_CHANGE = re.compile(r"(?:and\s+|then\s+)*(?:speed\s+up|go\s+faster|accelerate|slow\s+down|go\s+slower|decelerate)\b")
 # "then mirror it", "mirror the whole thing": every step so far again, left and right swapped
@@ -1686,8 +1708,11 @@ AT_THE_CHANGE = re.compile(r",?\s*(?:and\s+)?with\s+(?P<what>(?:a|an|one)\s+(?:s
                            r"(?:right\s+|just\s+|exactly\s+)?(?:when|as|at\s+the\s+moment)\s+(?:the\s+|your\s+)?(?:colou?rs?|lights?)\s+"
                            r"(?:changes?|switch(?:es)?)\b", re.IGNORECASE)
 # "and then blue for four": a number with the unit of the time before it
+ELIDED_DISTANCE = re.compile(r"\b(?:another|a\s+further|a\s+last|the\s+last|a\s+final|one\s+more)\s+(\d+(?:\.\d+)?)\b"
+                             r"(?!\s*(?:%|percent|degrees?|deg|seconds?|secs?|s\b|times?|minutes?))")
 ELIDED_TIME = re.compile(r"\b(?:for|another)\s+(\d+(?:\.\d+)?|one|two|three|four|five|six|seven|eight|nine|ten)\s*(?:more\s*)?$")
-COUNT_TO = re.compile(r"\bcount\s+(?:up\s+)?(?:from\s+(?:one|1)\s+)?to\s+(two|three|four|five|six|seven|eight|nine|ten|\d+)\b")
+COUNT_TO = re.compile(r"\bcount\s+(?:out\s+loud\s+|aloud\s+|up\s+|out\s+)*(?:from\s+(?:one|1)\s+)?to\s+(two|three|four|five|six|"
+                      r"seven|eight|nine|ten|\d+)\b")
 # "someone calls you over", "beckons you": they wait where they are for the robot to come
 CALLED_OVER = re.compile(r"\b(?:calls?|calling|waves?|waving|beckons?|beckoning|gestures?|motions?)\s+(?:you|to\s+you)\s+(?:over|across)\b|"
                          r"\bbeckons?\b|\basks?\s+you\s+to\s+come\b", re.IGNORECASE)

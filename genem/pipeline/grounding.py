@@ -497,7 +497,8 @@ SPEECH_ACTS = [
     (r"\bcompliment\s+(?:them|him|her|the\s+\w+)\s+on\s+(?:their|his|her)\s+([a-z ]+?)(?=[.,;!?]|\s+as\b|\s+and\b|$)",
      lambda m: f"I love your {m.group(1).strip()}!"),
     # "count to three for them": the numbers, said
-    (r"\bcount\s+(?:up\s+)?(?:from\s+(?:one|1)\s+)?to\s+(two|three|four|five|six|seven|eight|nine|ten|[2-9]|10)\b",
+    (r"\bcount\s+(?:out\s+loud\s+|aloud\s+|up\s+|out\s+)*(?:from\s+(?:one|1)\s+)?to\s+(two|three|four|five|six|seven|eight|nine|ten|"
+     r"[2-9]|10)\b",
      lambda m: ", ".join(["One", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"][:_COUNT_TO[
          m.group(1)]]) + "!"),
     # "agree to it", "say you'll do it": yes, in everyday words
@@ -842,7 +843,7 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
     hits = [(m.start(), m.group(1)) for m in re.finditer(rf"\b({'|'.join(SOUNDS)})(?:s|ing)?\b", t)
             if m.group(1) in ("beep", "chime") or re.match(r"\s+(?:sounds?|tunes?|noises?|ones?|1|jingles?)\b",
                                                            t[m.end():])
-            or re.search(r"\bplay(?:s|ing)?\s+(?:a\s+|an\s+|the\s+)?$", t[max(0, m.start() - 15):m.start()])]
+            or re.search(r"\b(?:play|sound)(?:s|ing)?\s+(?:a\s+|an\s+|the\s+|your\s+)?$", t[max(0, m.start() - 15):m.start()])]
     g.sounds = [name for _, name in sorted(hits)]  # in the order said, repeats kept
     # a level stated ("half brightness", "30% brightness") wins over the words "dim" and "faint" ("dim your light to
     # half brightness"); of several such words, the lowest ("dim it to a faint blue")
