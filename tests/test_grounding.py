@@ -1738,3 +1738,20 @@ def test_sounds_counts_holds_and_distances_said_in_short(robot):
         ("sidestep", ["right"], [0.3]), ("sidestep", ["left"], [0.3])]
     legs = composer.plan("Roll forward 40 centimetres, then another 20 with your light blue.", allowed)
     assert [g.distances_m for _, m, g in legs if "drive" in m.name] == [[0.4], [0.2]]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_steps_listed_to_start_together_and_lights_kept_on_for_someone(robot):
+    from genem.execution import run_program
+
+    composer, allowed = _composer(robot)
+    source = composer.compose("Do these together: play the happy sound, glow blue and drive forward 40 centimetres.",
+                              allowed, "b")[0]
+    calls = run_program(source, robot, "empty", name="b", learned=motif_code(robot)).trace
+    starts = [c["t_start"] for c in calls if c["skill"] in ("play_sound", "set_light", "set_leds", "move_forward", "walk")]
+    assert len(starts) >= 3 and max(starts) - min(starts) < 0.2
+    gone = composer.plan("Your guest walks away down the drive. Keep a light shining until they've gone round the corner, "
+                         "then turn it off.", allowed)
+    assert [m.name for _, m, _ in gone][1] == "watch_person" and "off" in [m.name for _, m, _ in gone][2]
+    assert ground("Keep the green light on while they talk; when they stop, switch the light off.",
+                  MOBILE).prohibited == []

@@ -330,6 +330,10 @@ class Composer:
         only_if_near = 0.0  # the steps from here on run only if someone comes this near (m)
         first_guarded = None  # the index of the first step they wait for
         release: tuple[int, list] | None = None  # a held look's undo, due once the steps have grown past the index
+        # "All at the same moment: sound the alert, flash red and back up": the steps listed start together
+        together = ALL_AT_ONCE.search(unquoted(instruction))
+        together_text = together.group("rest").lower() if together else ""
+        together_first = True
         released_at = -1  # len(steps) just after a held look was undone
         for k, (clause, acting) in enumerate(parts):
             if release is not None and len(steps) > release[0]:
@@ -667,6 +671,9 @@ class Composer:
                 continue
             if OWN_WORDS_DONE.fullmatch(low):
                 continue  # "only when you've finished saying it": the words are said before the next step anyway
+            if together_text and low.strip(" ,.") and low.strip(" ,.") in together_text:
+                alongside = alongside or not together_first  # (each after the first goes with the one before)
+                together_first = False
             at_once = SAME_MOMENT.search(low)
             if at_once and steps and at_once.start() > 0 and self._own_action(low[:at_once.start()].strip(" ,")):
                 # "flash white and beep at the same moment": the beep with the flash, not after it
@@ -1006,6 +1013,12 @@ class Composer:
         if release is not None:
             steps += release[1]
         steps = self._repeated(steps)
+        quick = self.by_name.get("play_sound")
+        if together_text and quick is not None and "play_sound" in allowed:
+            # (the first of the steps listed to start together, a sound, starts them without waiting for itself)
+            steps = [(c, quick, g) if c.lower().strip(" ,.") in together_text and g.sounds and not g.speech
+                     and len(g.sounds) == 1 and self._uses_group(m, "sound") and m.group == "motif" and not (
+                         self._uses_group(m, "base") or self._moves_gaze(m)) else (c, m, g) for c, m, g in steps]
         # "reverse one metre, beeping every half second": a sound at each stretch of the way
         steps = [st for c, m, g in steps for st in (self._sounded_along(c, m, g, allowed) or [(c, m, g)])]
         if branch:
@@ -1072,6 +1085,10 @@ class Composer:
                 nxt = steps[j + 1][1].name if j + 1 < len(steps) else ""
                 if waiter in allowed and nxt != waiter:
                     out.append((c, self._motif(waiter), Grounding(still=True)))
+            elif UNTIL_GONE.search(c) and self._light_only(m) and not gs.durations_s and "watch_person" in allowed and (
+                    j + 1 >= len(steps) or steps[j + 1][1].name != "watch_person"):
+                # "keep a light shining for them until they've turned the corner": lit while watching them go
+                out.append((c, self._motif("watch_person"), Grounding(durations_s=[WATCH_UNTIL_GONE_S])))
         steps = out
         hues = "|".join(COLORS)
         listed = re.compile(rf"\s*\(?\s*(?:(?:{hues})\s*(?:,|and|then|,\s*and|,\s*then)\s*)+(?:{hues})\s*\)?\s*[.,]?\s*", re.IGNORECASE)
@@ -1620,7 +1637,12 @@ WHERE_STARTED = re.compile(r"\bback\s+(?:again\s+)?to\s+(?:where\s+you\s+(?:star
                            r"original|first)\s+(?:spot|place|point|position))\b", re.IGNORECASE)
 # "keep a light on", "switch your lights on": lit (in no colour said)
 LIGHT_ON = re.compile(r"\b(?:(?:keep|leave|have|switch|turn|put|get)\s+(?:a|the|your|some)\s+(?:\w+\s+)?lights?\s+on|"
+                      r"(?:keep|leave|have)\s+(?:a|the|your|some)\s+(?:\w+\s+)?lights?\s+(?:shining|lit|glowing|burning|going)|"
+                      r"with\s+(?:a|the|your)\s+(?:\w+\s+)?lights?\s+(?:on|shining|lit|glowing)|"
                       r"(?:switch|turn|put)\s+on\s+(?:a|the|your|some)\s+(?:\w+\s+)?lights?)\b", re.IGNORECASE)
+# "All at the same moment: ...", "Do these together: ...": the steps listed after the colon start together
+ALL_AT_ONCE = re.compile(r"(?:^|[.;!?]\s+)[^.;!?:]*\b(?:at\s+the\s+(?:same|very\s+same)\s+(?:time|moment|instant)|all\s+at\s+once|"
+                         r"together|simultaneously)\s*:\s*(?P<rest>[^.;!?]+)", re.IGNORECASE)
 # "beep at the same moment", "... simultaneously": at once with the step before
 SAME_MOMENT = re.compile(r",?\s+(?:at\s+the\s+(?:same|very\s+same)\s+(?:time|moment|instant)|simultaneously|in\s+the\s+same\s+"
                          r"moment)\s*$", re.IGNORECASE)

@@ -1037,7 +1037,9 @@ def _prohibited(t: str) -> set[str]:
         out.add("base")
     if STAY_PUT.search(t) and not re.search(r"\b(?:turn|turns|turning|face|facing|rotate|spin|swivel)\b", t):
         out.add(TRAVEL)  # "stay where you are": no going anywhere; turning on the spot to face someone is staying
-    if re.search(r"\bkeep(?:ing)?\b[^.]*\blights?\s+(?:switched\s+|turned\s+)?off\b|\b(?:keep|stay|remain)(?:ing)?\s+"
+    # ("keep the red light on ...; once they've finished, switch the light off": a step, not a rule)
+    if re.search(r"\bkeep(?:ing)?\b(?:(?!\b(?:switch|turn|then|once|after|when)\b)[^.;!?])*\blights?\s+(?:switched\s+|turned\s+)?off\b|"
+                 r"\b(?:keep|stay|remain)(?:ing)?\s+"
                  r"(?:\w+\s+and\s+)?dark\b", t):
         out.add("light")
     if HEAD_KEPT.search(t):  # "head stays level the whole time": the head does not move
