@@ -1708,6 +1708,8 @@ def test_stretching_up_is_a_rise_and_back_to_normal_is_what_it_does_itself():
     ("Wish her luck.", "Good luck!"),
     ("Wish them a pleasant evening.", "Have a pleasant evening!"),
     ("Agree to it and stay where you are.", "Yes, of course!"),
+    ("Remind her not to forget her scarf.", "Please remember not to forget your scarf."),
+    ("Introduce yourself to the new visitor.", "Hello, I'm a robot. Nice to meet you!"),
 ])
 def test_speech_acts_reported_without_quotes_become_the_words_said(text, said):
     assert ground(text, MOBILE).speech == [said]
@@ -1755,3 +1757,15 @@ def test_steps_listed_to_start_together_and_lights_kept_on_for_someone(robot):
     assert [m.name for _, m, _ in gone][1] == "watch_person" and "off" in [m.name for _, m, _ in gone][2]
     assert ground("Keep the green light on while they talk; when they stop, switch the light off.",
                   MOBILE).prohibited == []
+
+
+def test_silence_while_they_finish_is_no_rule_for_what_comes_after():
+    later = ground("A visitor is telling you about their trip. Let them finish in silence, then thank them.", MOBILE)
+    assert "speech" not in later.prohibited and later.speech == ["Thank you!"]
+    assert "speech" in ground("Let them finish without a word.", MOBILE).prohibited
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_showing_that_you_understand_is_a_nod(robot):
+    composer, allowed = _composer(robot)
+    assert [m.name for _, m, _ in composer.plan("Show her that you understand.", allowed)] == ["nod"]

@@ -215,6 +215,9 @@ class Composer:
         shown = re.match(r"(?:\w+ly\s+)?show\b", clause.strip().lower()) and FEELING_TOLD.search(clause)
         if shown and shown.group("state").lower() in FEELING_WORDS and not g.speech:
             q = FEELING_WORDS[shown.group("state").lower()]  # "show him you're impressed": the state, shown
+        if re.match(r"(?:\w+ly\s+)?(?:show|let)\s+\w+\s+(?:know\s+)?(?:that\s+)?you\s+(?:understand|agree|get\s+it|"
+                    r"got\s+it|heard|hear\s+(?:them|him|her)|see|know|follow)\b", clause.strip().lower()) and not g.speech:
+            q = "nod yes acknowledge"  # "show them you understand": a nod
         raw = [a + CAPABILITY_WEIGHT * b for a, b in zip(self.index.scores(q, ignore=("not",)),
                                                          self.capability_index.scores(q, ignore=("not",)))]
         # a clause that says a motif's name outright ("nod slowly", "look around") means that motif

@@ -373,6 +373,9 @@ def _suggested(words: str) -> str:
 def _as_said(words: str, asking: bool = False, reminding: bool = False) -> str:
     """Reported words as the robot would say them: from the listener's point of view, a request as a question."""
     said = _to_listener(words.strip())
+    if re.match(r"not\s+to\s", said):  # "remind him not to run", "tell them not to touch it"
+        rest = re.sub(r"\b(?:his|her)\b", "your", said[7:])
+        return f"Please remember not to {rest}." if reminding else f"Please don't {rest}."
     if re.match(r"to\s", said):  # "remind them to take an umbrella", "tell them to wait here"
         said = ("please remember " + said) if reminding else said[3:] if asking else ("please " + said[3:])
         said = re.sub(r"\b(?:his|her)\b", "your", said)
@@ -501,6 +504,8 @@ SPEECH_ACTS = [
      r"[2-9]|10)\b",
      lambda m: ", ".join(["One", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"][:_COUNT_TO[
          m.group(1)]]) + "!"),
+    # "introduce yourself in a sentence or two": who the robot is
+    (r"\bintroduce\s+(?:yourself|itself)\b", "Hello, I'm a robot. Nice to meet you!"),
     # "agree to it", "say you'll do it": yes, in everyday words
     (r"\b(?:agree|agrees|consent)(?:\s+to\s+(?:it|that|this|do\s+it|help))?\b(?!\s+with\b)", "Yes, of course!"),
     # "ask them for help", "ask someone for a hand": the everyday words for it
@@ -974,8 +979,12 @@ def _prohibited(t: str) -> set[str]:
     # "while the person is talking, stay perfectly still; once they have finished, nod": a rule for that while only
     t = re.sub(r"\bwhile\s+(?:they|he|she|the\s+\w+(?:\s+\w+){0,4}?)\s+(?:is|are)\s+\w+ing\b[^;.]*?"
                r"(?=;|\.|\bonce\b|\bthen\b|\buntil\b|$)", " , ", t)
+    # "let them finish without a word, then wish them luck": silent while they finish, not afterwards
+    t = re.sub(r"\b(let\s+(?:them|him|her|the\s+\w+)\s+(?:finish|talk|speak|go\s+on))\s+(?:without\s+(?:saying\s+)?(?:a|any)\s+"
+               r"(?:single\s+)?(?:word|sound)s?|in\s+silence|silently|quietly)(?=\s*,?\s*(?:and\s+)?then\b)", r"\1", t)
     t = " , ".join(seg for seg in re.split(r"[,;]|\bthen\b", t) if not (
-        re.search(r"\b(?:still|quiet|quietly|silent|silently|silence|motionless)\b|"
+        re.search(r"\b(?:still|quiet|quietly|silent|silently|silence|motionless)\b|\bwithout\s+(?:saying\s+)?(?:a|any)\s+"
+                  r"(?:single\s+)?(?:word|sound)s?\b|"
                   r"\b(?:don't|do\s+not|never|not)\s+(?:\w+\s+){0,3}?(?:say|speak|talk|interrupt|make|move|budge|stir)\b", seg)
         and re.search(r"\bfor\s+(?:at\s+least\s+|about\s+|around\s+|roughly\s+|a\s+good\s+|another\s+|up\s+to\s+|"
                       r"at\s+most\s+|just\s+|a\s+full\s+)?(?:\d+(?:\.\d+)?\s+(?:seconds?|minutes?)|"
