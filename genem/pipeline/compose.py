@@ -605,8 +605,7 @@ class Composer:
                 steps.append((clause, motif, before.model_copy(update={"directions": [other]})))
                 continue
             started = WHERE_STARTED.search(low)
-            if started and steps and any(_sided(p) for p in steps[-1][1].params) or started and len(steps) > 1 and any(
-                    _sided(p) for p in steps[-2][1].params):
+            if started and any(_sided(p) for st in steps[-2:] for p in st[1].params):
                 # "sidestep half a metre left, beep, then sidestep back to where you started": the same move, mirrored
                 c, m, gs = next(st for st in reversed(steps) if any(_sided(p) for p in st[1].params))
                 sides = [OPPOSITE.get(d, d) for d in gs.directions if d in ("left", "right")]
@@ -1239,8 +1238,12 @@ class Composer:
             if made:
                 steps += made[0]
                 return rest, rest.lower(), (len(steps), made[1]), False
+        keeping = KEEP_GAZE.match(low) and re.match(r"(?:while|whilst|as)\s+(?!(?:they|he|she|someone|people|the\s+\w+)\b)",
+                                                   nxt)
+        if not (keeping or GAZE_DURING.match(low) or (LOOK_VERB.match(low) and BOTH_WAYS.search(low))):
+            return None  # (grounded below only when the clause holds a look)
         g = ground(clause, self.robot)
-        if KEEP_GAZE.match(low) and re.match(r"(?:while|whilst|as)\s+(?!(?:they|he|she|someone|people|the\s+\w+)\b)", nxt):
+        if keeping:
             # "keep your eyes on the floor while you say ...": held until the next step is done
             made = held_look(clause, g, self.by_name, self.holds, allowed, self._moves_base,
                              travelling=bool(re.search(TRAVEL_WORDS, nxt)))

@@ -365,8 +365,7 @@ def _suggested(words: str) -> str:
     said = re.sub(r"\b(?:his|her)\b", "your", said)
     subject = re.match(r"(?:you|he|she)\s+(?:should\s+|could\s+|might\s+|try\s+)?(\w+?)(?:s)?\b(.*)$", said)
     if subject and subject.group(1) not in ("a", "an", "the"):
-        verb = subject.group(1) if not said.split()[0] in ("he", "she") else subject.group(1)
-        return f"Maybe you could {verb}{subject.group(2)}."
+        return f"Maybe you could {subject.group(1)}{subject.group(2)}."
     return f"How about {said}?"
 
 

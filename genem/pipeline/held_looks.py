@@ -72,12 +72,9 @@ def gaze_ways(clause: str, g: Grounding) -> list[str]:
             ways.append("down")
         elif _UP.search(clause):
             ways.append("up")
-    seen: list[str] = []
-    for d in ways:  # one side and one height at most
-        if not any(s in ("left", "right") for s in seen) and d in ("left", "right") or \
-                not any(s in ("up", "down") for s in seen) and d in ("up", "down"):
-            seen.append(d)
-    return seen
+    side = next((d for d in ways if d in ("left", "right")), None)  # one side and one height at most
+    height = next((d for d in ways if d in ("up", "down")), None)
+    return sorted((d for d in (side, height) if d), key=ways.index)
 
 
 def held_look(clause: str, g: Grounding, by_name: dict[str, Skill], holds: dict[str, str], allowed: set[str],
