@@ -3065,3 +3065,98 @@ def w_stays_in_sleep_pose(b: Body) -> Verdict:
     asleep = b.asleep()
     awake = float((~asleep).sum() / b.traj.rate_hz) if len(asleep) else 0.0
     return bool(len(asleep)) and bool(asleep.all()), f"out of the sleeping pose for {awake:.1f} s (want never)"
+
+
+# --- part X ---------------------------------------------------------------------------------------------------------
+# Predicates added for cases_x: plain two- or three-step commands whose checks need a little more than the existing
+# predicates give: where the gaze is at each occurrence of a signal ("look right, then left, then right again,
+# beeping each time you reach a side"), how long each nod takes, one by one ("three quick nods and then one slow
+# one"), which colour the light shows during each occurrence of something, in order ("red on the first nod, yellow on
+# the second and green on the third"), the body leaned to a side while something is under way ("lean to the left
+# while you play the happy sound") and the head turned relative to the base once the base has done something ("turn
+# right, then turn your head to look left").
+
+
+@predicate
+def x_sides_at(b: Body, marker: str, sides: list[str], min_deg: float = 15.0) -> Verdict:
+    """The occurrences of ``marker`` (nod, shake, say[:WORDS], sound[:KIND], light[:COLOUR], leg_wave) are exactly as
+    many as ``sides``, and when the i-th one starts the gaze is turned to ``sides[i]`` (left, right, up, down) by at
+    least ``min_deg`` from where it started ("look right, then left, then right again, beeping each time you reach a
+    side": a beep on the way, or back at the front, is not at a side)."""
+    starts = [s for s, _ in _n_occurrences(b, marker)]
+    got = []
+    for s, side in zip(starts, sides):
+        got.append(math.degrees(float(_reach(b, side)[b.idx(s)])))
+    ok = len(starts) == len(sides) and all(g >= min_deg - 1e-6 for g in got)
+    seen = ", ".join(f"{side} {g:.0f} deg at {s:.1f} s" for s, side, g in zip(starts, sides, got)) or "none"
+    return ok, f"{len(starts)} {marker} (want {len(sides)}), gaze then: {seen} (want each >= {min_deg} deg to " \
+               f"{list(sides)})"
+
+
+@predicate
+def x_nod_durations(b: Body, spans: list[list[float]]) -> Verdict:
+    """The nods (see ``nods``; timed as ``nod_shape``: from leaving the level to being back up) are exactly as many
+    as ``spans``, and the i-th takes between ``spans[i][0]`` and ``spans[i][1]`` seconds ("three quick nods and then
+    one slow nod that takes about two seconds": four nods, the last one slow)."""
+    got = [e - s for s, e, _ in _nod_spans(b)]
+    ok = len(got) == len(spans) and all(lo - 1e-6 <= g <= hi + 1e-6 for g, (lo, hi) in zip(got, spans))
+    return ok, f"{len(got)} nod(s) taking {[round(g, 2) for g in got]} s (want {len(spans)}, in " \
+               f"{[list(s) for s in spans]} s)"
+
+
+@predicate
+def x_colours_during(b: Body, marker: str, colors: list[str]) -> Verdict:
+    """The occurrences of ``marker`` (nod, shake, say[:WORDS], sound[:KIND], leg_wave) are exactly as many as
+    ``colors``, and during the i-th one the named colour the light shows most is ``colors[i]`` ("nod three times:
+    red on the first nod, yellow on the second and green on the third"; the right colours in the wrong order fail)."""
+    for c in colors:
+        _known(c)
+    occ = _n_occurrences(b, marker)
+    col = colour_names(b)
+    shown = []
+    for s, e in occ:
+        names = [c for c in col[b.window(s, e)] if c not in ("off", "other")]
+        shown.append(max(set(names), key=names.count) if names else None)
+    ok = shown == list(colors)
+    return ok, f"colours during each {marker}: {shown} (want exactly {list(colors)})"
+
+
+@predicate
+def x_roll_while(b: Body, marker: str, side: str, min_deg: float = 8.0, min_fraction: float = 0.6) -> Verdict:
+    """While ``marker`` is under way (each occurrence of say[:WORDS], sound[:KIND], light[:COLOUR], nod, shake or
+    leg_wave, from its start to its end; at least one) the body (quadruped: its roll, + leans right) is leaned to
+    ``side`` (left, right) by at least ``min_deg`` from where it started for ``min_fraction`` of that time ("lean to
+    the left while you play the happy sound"); a robot whose body cannot roll never leans."""
+    if side not in ("left", "right"):
+        raise ValueError(f"x_roll_while: side must be left or right, not {side!r}")
+    if _T_ROLL not in b.traj.channels:
+        return False, "this robot's body cannot lean (no body roll)"
+    spans = _n_occurrences(b, marker)
+    mask = np.zeros_like(b.t, dtype=bool)
+    for s, e in spans:
+        mask |= b.window(s, e)
+    if not mask.any():
+        return False, f"{marker} never happened"
+    roll = b.traj.channel(_T_ROLL) - b.traj.channel(_T_ROLL)[0]
+    lean = roll if side == "right" else -roll
+    f = float((lean[mask] >= math.radians(min_deg) - 1e-9).mean())
+    return f >= min_fraction, f"leaned >= {min_deg} deg {side} during {f:.0%} of the " \
+                              f"{mask.sum() / b.traj.rate_hz:.1f} s of {marker} (want >= {min_fraction:.0%})"
+
+
+@predicate
+def x_head_turn_after(b: Body, side: str, marker: str = "turn", min_deg: float = 20.0) -> Verdict:
+    """Once the last occurrence of ``marker`` (e.g. turn: the base has finished turning) is over, the head (quadruped:
+    the body's yaw) is turned to ``side`` (left, right) of the base's own heading by at least ``min_deg``, at some
+    moment ("turn 90 degrees to your right, then turn your head to look left": left of where the robot now faces,
+    however it is turned from its start); the marker must happen."""
+    if side not in ("left", "right"):
+        raise ValueError(f"x_head_turn_after: side must be left or right, not {side!r}")
+    t1 = marker_end(b, marker)
+    if t1 is None:
+        return False, f"{marker} never happened"
+    turn = _turn_channel(b) - _turn_channel(b)[0]
+    reach = (turn if side == "left" else -turn)[b.t >= t1 - 1e-6]
+    most = math.degrees(float(reach.max())) if reach.size else 0.0
+    return most >= min_deg - 1e-6, f"after the last {marker} (over at {t1:.1f} s) the head turned at most {most:.0f} " \
+                                   f"deg {side} of the base (want >= {min_deg})"

@@ -1,0 +1,5 @@
+def x_quarter_metre_a_second_for_four_seconds_nod():
+    """Walk 1 m at 0.25 m/s, then one nod of the body."""
+    walk(distance=1.0, speed=0.25)
+    set_body_pose(pitch=0.3)
+    stand()

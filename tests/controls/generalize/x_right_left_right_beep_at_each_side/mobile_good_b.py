@@ -1,0 +1,15 @@
+def x_right_left_right_beep_at_each_side():
+    """Smaller, slower glances with a pause at each side."""
+    pan_head(angle=-0.5, speed=1.0)
+    wait(seconds=0.2)
+    play_sound(sound="beep")
+    wait(seconds=0.5)
+    pan_head(angle=0.5, speed=1.0)
+    wait(seconds=0.2)
+    play_sound(sound="beep")
+    wait(seconds=0.5)
+    pan_head(angle=-0.5, speed=1.0)
+    wait(seconds=0.2)
+    play_sound(sound="beep")
+    wait(seconds=0.5)
+    pan_head(angle=0.0, speed=1.0)

@@ -1,0 +1,12 @@
+def x_right_left_right_beep_at_each_side():
+    """Twist the body right, left, right, beeping at each side, then square up."""
+    set_body_pose(yaw=-0.45)
+    play_sound(sound="beep")
+    wait(seconds=0.3)
+    set_body_pose(yaw=0.45)
+    play_sound(sound="beep")
+    wait(seconds=0.3)
+    set_body_pose(yaw=-0.45)
+    play_sound(sound="beep")
+    wait(seconds=0.3)
+    stand()

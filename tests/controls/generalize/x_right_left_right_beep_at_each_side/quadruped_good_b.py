@@ -1,0 +1,15 @@
+def x_right_left_right_beep_at_each_side():
+    """Faster twists of 0.4 rad with a pause at each side."""
+    set_body_pose(yaw=-0.4, speed_scale=0.9)
+    wait(seconds=0.2)
+    play_sound(sound="beep")
+    wait(seconds=0.4)
+    set_body_pose(yaw=0.4, speed_scale=0.9)
+    wait(seconds=0.2)
+    play_sound(sound="beep")
+    wait(seconds=0.4)
+    set_body_pose(yaw=-0.4, speed_scale=0.9)
+    wait(seconds=0.2)
+    play_sound(sound="beep")
+    wait(seconds=0.4)
+    set_body_pose(speed_scale=0.9)

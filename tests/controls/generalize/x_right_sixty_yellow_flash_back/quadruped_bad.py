@@ -1,0 +1,6 @@
+def x_right_sixty_yellow_flash_back():
+    """Turns left instead of right."""
+    rotate(angle=math.radians(60))
+    set_leds(color="yellow", duration=0.5)
+    wait(seconds=0.8)
+    rotate(angle=-math.radians(60))

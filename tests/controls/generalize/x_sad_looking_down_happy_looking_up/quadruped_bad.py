@@ -1,0 +1,8 @@
+def x_sad_looking_down_happy_looking_up():
+    """Looks down for both sounds."""
+    set_body_pose(pitch=0.35)
+    play_sound(sound="sad")
+    wait(seconds=1.3)
+    play_sound(sound="happy")
+    wait(seconds=1.1)
+    stand()

@@ -1,0 +1,5 @@
+def x_sidestep_left_step_forward_wave_left_paw():
+    """Sidesteps to the right."""
+    translate(left=-0.4)
+    translate(forward=0.4)
+    wave_front_leg(leg="left", times=1)
