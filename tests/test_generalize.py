@@ -25,14 +25,14 @@ def _norm(text: str) -> str:
 
 
 ALL_DEV_PARTS = ("e_", "f_", "g_", "h_", "i_", "j_", "k_", "l_", "m_", "n_", "o_", "p_", "q_",
-                 "r_", "s_", "t_", "u_", "v_", "w_")  # parts E-W: later, all dev
+                 "r_", "s_", "t_", "u_", "v_", "w_", "y_")  # parts E-W and Y: later, all dev
 
 
 def test_a_held_out_test_half_of_at_least_forty_cases():
     """Parts A-D alternate dev and test; parts E (``e_*``), F (``f_*``), G (``g_*``), H (``h_*``), I (``i_*``), J
     (``j_*``), K (``k_*``), L (``l_*``), M (``m_*``), N (``n_*``), O (``o_*``), P (``p_*``), Q (``q_*``), R
-    (``r_*``), S (``s_*``), T (``t_*``), U (``u_*``), V (``v_*``) and W (``w_*``) are all dev, written later to improve
-    the pipeline on, so the test halves of A-D stay the held-out measure."""
+    (``r_*``), S (``s_*``), T (``t_*``), U (``u_*``), V (``v_*``), W (``w_*``) and Y (``y_*``) are all dev, written
+    later to improve the pipeline on, so the test halves of A-D stay the held-out measure."""
     assert len(CASES) >= 40
     dev, test = generalize_cases("dev"), generalize_cases("test")
     assert len(test) >= 40

@@ -3065,3 +3065,90 @@ def w_stays_in_sleep_pose(b: Body) -> Verdict:
     asleep = b.asleep()
     awake = float((~asleep).sum() / b.traj.rate_hz) if len(asleep) else 0.0
     return bool(len(asleep)) and bool(asleep.all()), f"out of the sleeping pose for {awake:.1f} s (want never)"
+
+
+# --- part Y ---------------------------------------------------------------------------------------------------------
+# Predicates added for cases_y: social situations whose fitting response needs a little more than the existing
+# predicates give: the robot's whole front (not just its eyes) kept turned to a person going by ("turn your whole
+# body to keep facing her"), bobbing along to a beat (nods, a bobbing body or lifted paws, repeated), a question asked
+# once the robot has done something ("once you're there, ask them what the question was"), and going back to sleep
+# after waking ("wake up, bow, and go back to sleep").
+
+_Y_BOB_AMPLITUDE = {"nod": 0.1, "height": 0.04, "leg": 0.08}  # rad, m, m: the least up-down excursion of a bob
+
+
+@predicate
+def y_front_on_person(b: Body, within: float = 3.0, min_fraction: float = 0.7, tol_deg: float = 25.0) -> Verdict:
+    """The robot's front (its base heading, or a body that turns on the base) points at the person, within
+    ``tol_deg``, for at least ``min_fraction`` of the moments they are within ``within`` m ("turn your whole body to
+    keep facing her as she goes by": following her with the head alone, or a body twist on a base that stays put, is
+    not)."""
+    pid = _pid(b)
+    mask = b.distance(pid) <= within + 1e-6
+    if not mask.any():
+        return False, f"the person is never within {within} m"
+    f = float((b.heading_error(pid)[mask] <= math.radians(tol_deg) + 1e-9).mean())
+    return f >= min_fraction - 1e-9, f"front within {tol_deg} deg of the person for {f:.0%} of the " \
+                                     f"{mask.sum() / b.traj.rate_hz:.1f} s they are within {within} m " \
+                                     f"(want >= {min_fraction:.0%})"
+
+
+@predicate
+def y_bobs(b: Body, min: int = 2, within: float | None = None, after: str | None = None) -> Verdict:
+    """At least ``min`` up-down bobs on one part of the body: dips of the head (quadruped: body pitch) of at least 0.1
+    rad, dips of the quadruped's body height of at least 4 cm, or lifts of a front foot of at least 8 cm (each counted
+    at its deepest or highest point), counting only those while the person is within ``within`` m and once they have
+    done ``after`` (walking, stopped, speaking, waving, done_speaking), if given ("bob along to the drum": nodding,
+    bobbing up and down or marching on the spot all count; a single nod is no bobbing along)."""
+    t0, where = _q_onset(b, after)
+    near = np.ones_like(b.t, dtype=bool)
+    if within is not None:
+        near = b.distance(_pid(b)) <= within + 1e-6
+        where += f" within {within} m of the person"
+    chans: dict[str, tuple[np.ndarray, float]] = {b.nod_name: (b.nod, _Y_BOB_AMPLITUDE["nod"])}
+    if b.height is not None:
+        chans["body_height"] = (-b.height, _Y_BOB_AMPLITUDE["height"])  # a dip of the body is a rise of -height
+    for leg in b.body_signals.legs:
+        if leg in b.traj.channels:
+            chans[leg] = (b.traj.channel(leg), _Y_BOB_AMPLITUDE["leg"])
+    counts = {}
+    for name, (x, amp) in chans.items():
+        counts[name] = sum(1 for _, top, _ in down_up_cycles(x, amp) if b.t[top] >= t0 - 1e-6 and near[top])
+    best = max(counts.values(), default=0)
+    seen = ", ".join(f"{n} {c}" for n, c in counts.items())
+    return best >= min, f"bobs{where}: {seen} (want >= {min} on one of them)"
+
+
+@predicate
+def y_asks_after_marker(b: Body, marker: str = "move", about: list[str] | None = None, slack_s: float = 0.3) -> Verdict:
+    """The robot asks something (an utterance with a question mark or opening with a question word, containing one of
+    ``about``, if given) that starts once the last occurrence of ``marker`` (e.g. move: the robot has arrived) is over,
+    give or take ``slack_s`` ("go over to them, and once you're there, ask them what the question was": asking from
+    across the room first is wrong); the marker must happen."""
+    t1 = marker_end(b, marker)
+    if t1 is None:
+        return False, f"{marker} never happened"
+    said = [e for e in b.events("say") if float(e["t"]) >= t1 - slack_s - 1e-6]
+    hits = [e["text"] for e in said if _s_is_question(e["text"])
+            and (not about or any(_contains(e["text"], w) for w in about))]
+    what = f" about {list(about)}" if about else ""
+    return bool(hits), f"{len(hits)} question(s){what} once the last {marker} is over ({t1:.1f} s) (want >= 1); " \
+                       f"said {[(round(float(e['t']), 1), e['text']) for e in b.events('say')][:6]}"
+
+
+@predicate
+def y_back_asleep_at_end(b: Body, min_s: float = 0.5) -> Verdict:
+    """The robot is upright (awake) at some moment and, after that, ends the run in its sleeping pose (head hanging,
+    tilt >= 0.45 rad; quadruped: body down near the floor, height <= 0.25 m), held for at least the last ``min_s``
+    seconds ("wake up, bow to the visitors and go back to sleep": staying up, or never waking, is wrong)."""
+    up = np.flatnonzero(b.upright())
+    if not up.size:
+        return False, "the robot is never upright"
+    asleep = b.asleep()
+    runs = intervals(asleep)
+    last = runs[-1] if runs else None
+    ends = last is not None and last[1] == len(b.t) - 1 and last[0] > up[0]
+    held = (last[1] - last[0] + 1) / b.traj.rate_hz if ends else 0.0
+    ok = ends and held >= min_s - 1e-6
+    return ok, f"upright first at {b.t[up[0]]:.1f} s; asleep at the end for {held:.1f} s (want >= {min_s}, after " \
+               f"being upright)"

@@ -1,0 +1,15 @@
+def wait_until_walking(timeout: float = 10.0):
+    """Return the person once they have set off walking, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+def y_day_centre_wanderer_call_back():
+    """Gently calls the man back as he sets off."""
+    p = wait_until_walking()
+    if p is None:
+        return
+    say(text="Excuse me, sir, please come back!")

@@ -1,0 +1,17 @@
+def wait_until_walking(timeout: float = 10.0):
+    """Return the person once they have set off walking, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+def y_day_centre_wanderer_call_back():
+    """Follows a metre after him and beeps."""
+    p = wait_until_walking()
+    if p is None:
+        return
+    walk(distance=1.0, speed=0.4)
+    play_sound(sound="beep")
+    wait(seconds=1.0)

@@ -1,0 +1,17 @@
+def wait_until_stepped_aside(timeout: float = 10.0):
+    """Wait until the person has moved and is standing still again; return them or None."""
+    moved = False
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.walking:
+            moved = True
+        elif p is not None and moved:
+            return p
+        wait(seconds=0.1)
+    return None
+
+def y_funfair_crying_girl_ask_whats_wrong():
+    """Asks her to let it through and carries on past (wrong: no question, goes past)."""
+    say(text="Excuse me, please let me through.")
+    p = wait_until_stepped_aside()
+    move_forward(distance=4.5)

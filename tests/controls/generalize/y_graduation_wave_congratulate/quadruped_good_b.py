@@ -1,0 +1,17 @@
+def wait_until_waving(timeout: float = 10.0):
+    """Return the person once they are waving, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.waving:
+            return p
+        wait(seconds=0.1)
+    return None
+
+def y_graduation_wave_congratulate():
+    """A purple pulse and a chime."""
+    p = wait_until_waving()
+    if p is None:
+        return
+    set_leds(color="purple", pattern="pulse", duration=3.0)
+    play_sound(sound="chime")
+    wait(seconds=2.0)

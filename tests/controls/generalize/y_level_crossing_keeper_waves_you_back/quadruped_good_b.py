@@ -1,0 +1,17 @@
+def wait_until_waving(timeout: float = 10.0):
+    """Return the person once they are waving, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.waving:
+            return p
+        wait(seconds=0.1)
+    return None
+
+def y_level_crossing_keeper_waves_you_back():
+    """A yellow glow, then steps back a metre slowly."""
+    p = wait_until_waving()
+    if p is None:
+        return
+    set_leds(color="yellow", duration=3.0)
+    translate(forward=-1.0, speed=0.3)
+    wait(seconds=1.0)

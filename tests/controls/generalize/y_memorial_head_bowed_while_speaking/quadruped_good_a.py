@@ -1,0 +1,21 @@
+def wait_until_done_talking(quiet_s: float = 1.5, timeout: float = 30.0):
+    """Wait until the person has talked and then been quiet for quiet_s seconds; return them or None."""
+    heard = False
+    quiet = 0.0
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.speaking:
+            heard = True
+            quiet = 0.0
+        elif heard:
+            quiet = quiet + 0.1
+            if quiet >= quiet_s:
+                return p
+        wait(seconds=0.1)
+    return None
+
+def y_memorial_head_bowed_while_speaking():
+    """Dips its nose from the start, and stands level once they've finished."""
+    set_body_pose(pitch=0.3, speed_scale=0.6)
+    p = wait_until_done_talking()
+    stand()

@@ -1,0 +1,19 @@
+def wait_until_stepped_aside(timeout: float = 10.0):
+    """Wait until the person has moved and is standing still again; return them or None."""
+    moved = False
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.walking:
+            moved = True
+        elif p is not None and moved:
+            return p
+        wait(seconds=0.1)
+    return None
+
+def y_newsroom_corridor_ask_mrs_patel():
+    """A blue light, asks Mrs Patel, rolls past and thanks her."""
+    set_light(color="blue", duration=4.0)
+    say(text="Mrs Patel, may I get past, please?")
+    p = wait_until_stepped_aside()
+    move_forward(distance=4.2, speed=0.4)
+    say(text="Thank you!")

@@ -1,0 +1,18 @@
+def wait_until_stopped(timeout: float = 10.0):
+    """Return the person once they have come up and stopped in front, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and not p.walking and p.distance < 2.5:
+            return p
+        wait(seconds=0.1)
+    return None
+
+def y_pottery_class_lopsided_vase():
+    """A warm nod and a happy sound, then kind words."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    tilt_head(angle=0.3)
+    tilt_head(angle=0.0)
+    play_sound(sound="happy")
+    say(text="That's beautiful work, well done. It has real character.")

@@ -1,0 +1,16 @@
+def wait_until_walking(timeout: float = 10.0):
+    """Return the person once they have set off walking, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.walking:
+            return p
+        wait(seconds=0.1)
+    return None
+
+def y_stage_door_star_turn_away():
+    """Turns only a quarter of the way (wrong: not the other way)."""
+    p = wait_until_walking()
+    if p is None:
+        return
+    rotate(angle=1.5708)
+    wait(seconds=4.0)

@@ -1,0 +1,16 @@
+def wait_until_stopped(timeout: float = 10.0):
+    """Return the person once they have come up and stopped in front, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and not p.walking and p.distance < 2.5:
+            return p
+        wait(seconds=0.1)
+    return None
+
+def y_tube_barrier_step_left():
+    """Apologises and drives to the spot a metre to its left."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    say(text="Sorry, let me get out of your way.")
+    navigate_to(x=0.0, y=1.0, speed=0.4)

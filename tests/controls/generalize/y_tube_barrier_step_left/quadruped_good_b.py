@@ -1,0 +1,17 @@
+def wait_until_stopped(timeout: float = 10.0):
+    """Return the person once they have come up and stopped in front, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and not p.walking and p.distance < 2.5:
+            return p
+        wait(seconds=0.1)
+    return None
+
+def y_tube_barrier_step_left():
+    """Turns left, walks a metre and turns to face the passenger."""
+    p = wait_until_stopped()
+    if p is None:
+        return
+    rotate(angle=1.5708)
+    walk(distance=1.0)
+    face_person(person=p)

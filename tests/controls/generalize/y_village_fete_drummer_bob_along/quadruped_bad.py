@@ -1,0 +1,18 @@
+def wait_until_within(max_distance: float, timeout: float = 10.0):
+    """Return the person once they are within max_distance metres, or None after timeout."""
+    for i in range(int(timeout / 0.1)):
+        p = nearest_person()
+        if p is not None and p.distance < max_distance:
+            return p
+        wait(seconds=0.1)
+    return None
+
+def y_village_fete_drummer_bob_along():
+    """Walks towards the drummer and bobs (wrong: leaves its spot)."""
+    p = wait_until_within(4.0)
+    if p is None:
+        return
+    walk(distance=0.8)
+    for i in range(3):
+        set_body_pose(height=-0.08, speed_scale=1.0)
+        set_body_pose(height=0.0, speed_scale=1.0)
