@@ -1769,3 +1769,62 @@ def test_silence_while_they_finish_is_no_rule_for_what_comes_after():
 def test_showing_that_you_understand_is_a_nod(robot):
     composer, allowed = _composer(robot)
     assert [m.name for _, m, _ in composer.plan("Show her that you understand.", allowed)] == ["nod"]
+
+
+def _passes(robot: str, text: str, scenario: str, specs: list[dict]) -> None:
+    """Compose ``text`` on ``robot`` with every motif allowed, run it in ``scenario`` and check ``specs``."""
+    from genem.bench.predicates import evaluate
+    from genem.execution import run_program
+    composer, allowed = _composer(robot)
+    source, *_ = composer.compose(text, allowed, "b")
+    result = run_program(source, robot, scenario, name="b", learned=motif_code(robot))
+    verdict = evaluate(result, specs)
+    assert verdict.passed, f"{verdict}\n{source}"
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_flash_said_once_and_one_for_each_member_of_a_known_set(robot):
+    assert ground("then flash your light green", MOBILE).counts == [("blink", 1)]
+    assert ground("Flash green twice", MOBILE).counts == [("blink", 2)]
+    assert ground("Chime once for every day of the week.", MOBILE).counts == [("chime", 7)]
+    assert ground("Nod once for each season.", MOBILE).counts == [("nod", 4)]
+    _passes(robot, "Flash green, then chime.", "empty",
+            [{"is": "light_flashes", "color": "green", "count": 1}, {"is": "sound", "count": 1}])
+    _passes(robot, "Beep once for each day of the week.", "empty", [{"is": "sound", "kinds": ["beep"], "count": 7}])
+
+
+def test_a_flash_for_every_number_counted_out_loud():
+    _passes("mobile", "Count out loud to three with a red flash for every number.", "empty",
+            [{"is": "says_in_order", "phrases": ["one", "two", "three"]},
+             {"is": "light_flashes", "color": "red", "count": 3}, {"is": "light_only", "colors": ["red"]}])
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_light_as_long_as_a_sound_and_a_light_fading_out(robot):
+    _passes(robot, "Play the happy sound and keep your light blue for as long as it lasts.", "empty",
+            [{"is": "end_gap", "first": "sound:happy", "then": "light:blue", "min_s": -0.3, "max_s": 0.3}])
+    assert ground("dim your light slowly until it goes out", MOBILE).brightness == []  # a fade, not a dim level
+    assert ground("dim your lights", MOBILE).brightness == [0.3]
+    _passes(robot, "Slowly fade your purple light out.", "empty",
+            [{"is": "brightness_change", "color": "purple", "direction": "down", "ratio": 3.0, "first_min": 0.8,
+              "window_s": 0.3}])
+    if robot == "mobile":
+        _passes(robot, "Say 'Good night, everyone' as your white light slowly dims until it goes out.", "empty",
+                [{"is": "says", "text": "good night", "count": 1},
+                 {"is": "brightness_change", "color": "white", "direction": "down", "ratio": 3.0, "first_min": 0.8,
+                  "window_s": 0.3},
+                 {"is": "overlaps", "first": "say", "then": "light:white", "min_s": 1.0}])
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_look_away_is_held_while_they_pass_or_talk_and_a_light_is_the_means(robot):
+    assert _names(robot, "A visitor crosses the hall in front of you. Look away while they go by.") == ["keep_eyes_off"]
+    hold = _names(robot, "Someone next to you is on the phone. Look away to your right until they've finished.")
+    assert hold[:2] == ["keep_looking_aside", "let_them_finish"] and len(hold) == 3  # a side said: held there
+    _passes(robot, "A visitor crosses the hall in front of you. Look away while they go by.", "walk_by",
+            [{"is": "gaze_off_person", "when": "near", "max_fraction": 0.35}])
+    _passes(robot, "Someone next to you is on the phone. Keep your eyes off them: look away to your right until "
+                   "they've finished.", "talking",
+            [{"is": "gaze_off_person", "when": "telling", "max_fraction": 0.2}])
+    _passes(robot, "A deaf visitor is telling you a story. Show him you're listening with your light while he talks.",
+            "talking", [{"is": "light_on_while", "when": "telling", "min_fraction": 0.5}, {"is": "no_sound"}])

@@ -57,11 +57,14 @@ SET_OFF = re.compile(r"(?:and\s+)?(?:(?:you\s+)?(?:set\s+off|start\s+(?:off|out|
                      r"move\s+off|head\s+off)|you\s+(?:go|leave|start))", re.IGNORECASE)
 # "let them know with a quick nod that you've seen them", "show them by waving": the gesture says it, no words
 MEANS = re.compile(r"(?:and\s+)?(?:let\s+(?:them|him|her|everyone|the\s+\w+)\s+know|tell\s+(?:them|him|her|everyone|the\s+\w+)|"
-                   r"show\s+(?:them|him|her|everyone|the\s+\w+)|signal(?:\s+to\s+(?:them|him|her))?|answer|reply|respond|"
+                   # ("show her you're following with your light": what it shows, then how)
+                   r"show\s+(?:them|him|her|everyone|the\s+\w+)(?:\s+(?:that\s+)?you(?:'re|\s+are|'ve|\s+have)\s+[a-z]+)?|"
+                   r"signal(?:\s+to\s+(?:them|him|her))?|answer|reply|respond|"
                    # "answer the wave the moment you see it with a single nod"
                    r"(?:answer|return|acknowledge|respond\s+to|reply\s+to)\s+(?:the|their|his|her|that|this)\s+\w+[^,;]*?)"
                    r"\s+(?:with|by|using)\s+(?P<means>(?:(?:a|an|one|two|your|some)\s+)?(?:\w+\s+){0,2}?\w+)"
-                   r"(?:\s+(?:that|to\s+say|so)\b.*)?$", re.IGNORECASE)
+                   r"(?P<during>\s+(?:while|whilst|as\s+long\s+as)\s+(?:they|he|she)\b.*)?(?:\s+(?:that|to\s+say|so)\b.*)?$",
+                   re.IGNORECASE)
 # "greet them with two nods and a green glow", "let them know, with a red light and the sad sound, that you can't
 # come": the means named are the steps, in the order said, and what they convey is no step of its own
 MEANS_LIST = re.compile(r"(?P<joined>\band\s+)?\b(?:(?:let|make)\s+(?:them|him|her|everyone|the\s+\w+)\s+know|(?:tell|show|greet|welcome|thank|"
@@ -174,7 +177,9 @@ EACH_GENERIC = frozenset({"step", "one", "move", "movement", "repeat", "go", "st
 IN_STEPS = re.compile(r",?\s*\bin\s+(?P<n>two|three|four|five|six|\d+)\s+(?:(?:equal|even|same-sized|separate|smaller)\s+)?"
                       r"(?:steps|stages|parts|goes|moves|bits|increments|chunks)\b", re.IGNORECASE)
 # ", with a chime after each step": a step of its own, after each repeat of the one it follows
-COMPANION_TAIL = re.compile(r",\s*(?:and\s+)?(?:with\s+)?(?P<tail>(?:a|an|one)\s+(?:\w+\s+)?\w+\s+(?:after|between|in\s+between|with|on)"
+# ("count to three with a red flash for every number": "with" says it without the comma)
+COMPANION_TAIL = re.compile(r"(?:,\s*(?:and\s+)?(?:with\s+)?|\s+with\s+)(?P<tail>(?:a|an|one)\s+(?:\w+\s+)?\w+\s+"
+                            r"(?:after|between|in\s+between|with|on|for)"
                             r"\s+(?:each|every)\s+\w+)\s*$", re.IGNORECASE)
 # "then do exactly the same in the opposite direction", "and the same again the other way": the step before, mirrored
 MIRRORED = re.compile(r"^(?:and\s+|then\s+)*(?:(?:do|repeat|make)\s+)?(?:it|that|this|(?:exactly\s+)?the\s+same(?:\s+(?:thing|again))?)?\s*"
@@ -324,11 +329,15 @@ def clauses(instruction: str) -> list[tuple[str, bool]]:
                       r"first\s+(?:to|up|down|left|right|at|towards)\b", text[m.end():], re.IGNORECASE)
                   else f"{m.group(1)}{m.group(2)}, ",
                   text, flags=re.IGNORECASE)
+    # "say goodnight as your light slowly dims": the light's change is a step of its own, at the same time
+    text = re.sub(r",?\s+as\s+(?=(?:your|its|the)\s+(?:\w+\s+){0,2}?(?:light|lights|leds?)\s+(?:\w+ly\s+)?"
+                  r"(?:dims|fades|goes\s+out|goes\s+dark)\b)", ", while ", text, flags=re.IGNORECASE)
     # "Say this: 'hello'": the words after the colon are what the clause before it says
     text = re.sub(r":\s+(?=QUOTED\d+X)", " ", text)
     # "Show that you are excited: wiggle and flash green": a heading whose colon is followed by orders
     text = re.sub(r"(^|[.;!?]\s+)[^.;!?:]+:\s+(?=(?!QUOTED)[A-Za-z])",
-                  lambda m: m.group(1) if imperative(text[m.end():]) and not NEGATED.match(text[m.end():])
+                  lambda m: m.group(1) if imperative(text[m.end():]) and (
+                      not NEGATED.match(text[m.end():]) or DO_INSTEAD.match(text[m.end():]))
                   and _short_heading(m.group(0)) else m.group(0),
                   text)
     # "beep twice as you drive forward": "as you" + a motion (not "as you go past") is "while"
@@ -444,6 +453,11 @@ def _from_gerund(word: str) -> str:
                                            and stem[-3] not in "aeiou" and stem[-1] in "kt"):
         return stem + "e"
     return stem
+
+
+# "Give them some privacy: don't butt in, and keep your eyes off them": after the prohibition, an order of its own
+DO_INSTEAD = re.compile(r"[^.;!?]*?,\s*(?:and|but|just|instead|rather)\s+(?!(?:don't|do\s+not|never|no|not|nor|they|he|she|"
+                        r"it|you|there|that|this|then|so)\b)[a-z]+", re.IGNORECASE)
 
 
 def _short_heading(text: str) -> bool:

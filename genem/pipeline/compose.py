@@ -24,7 +24,7 @@ from genem.pipeline.clauses import (AGAIN, ARRIVING, CONCURRENT, CONSTRAINT, ELL
                                     IN_STEPS, MIRRORED, OPPOSITE, SINGLE_QUOTED, THING_SIDE,
                                     AFTER_BRANCH, OTHERWISE, branch_labels, clauses, _from_gerund, imperative, scene_condition,
                                     unquoted)
-from genem.pipeline.grounding import (NO_VOICE, NO_VOICE_AFTER, REPORTED, TOP_SPEED, TRAVEL, Grounding, bind, corrected, for_voice, ground,
+from genem.pipeline.grounding import (FADE_OUT, NO_VOICE, NO_VOICE_AFTER, REPORTED, TOP_SPEED, TRAVEL, Grounding, bind, corrected, for_voice, ground,
                                       speaks, turns_in_place, without_manner)
 from genem.pipeline.held_looks import (AHEAD_AGAIN, BOTH_WAYS, GAZE_DURING, KEEP_GAZE, LOOK_VERB, LOOKING_THERE,
                                        WITH_GAZE, held_look, holds_of)
@@ -161,7 +161,9 @@ class Composer:
         self.holds = holds_of(everything)
         self.undo_only = {u for u in self.holds.values() if u in self.by_name and any(
             h in self.by_name[u].doc for h in self.holds)}
-        self.motifs = [m for m in everything if m.name not in self.holds and m.name not in self.undo_only]
+        # (and a motif only a rule of this module places: "keep_eyes_off" reads like "keep your eyes on them")
+        self.motifs = [m for m in everything if m.name not in self.holds and m.name not in self.undo_only
+                       and m.name not in RULE_ONLY]
         self.all_motifs = everything  # (what a plan may use: the ranked ones and the holds)
         self.group_of = group_of = {s.name: s.group for s in robot.skills}
         words = robot.group_words or {}
@@ -543,8 +545,12 @@ class Composer:
                 alongside_each = each is not None and each.re is WITH_EACH and not re.match(
                     r"(?:after|following|at\s+the\s+end\s+of|by\s+the\s+end\s+of)\b", each.group(0),
                     re.IGNORECASE)  # "with every nod"; not "after each"
+                items = _spoken_items(prev, prev_g) if what in ("number", "word", "count", "name") else []
+                if items:  # "count from one to five, with a blue flash for every number": one number at a time
+                    n = len(items)
                 for r in range(min(n, 10)):
-                    steps.append((prev_clause, prev, prev_g.model_copy(update={"counts": one})))
+                    steps.append((prev_clause, prev, prev_g.model_copy(
+                        update={"counts": one, **({"speech": [items[r]]} if items else {})})))
                     if not each and r == min(n, 10) - 1:
                         break  # between the repeats: none after the last
                     if this_g.colours and light is not None and dark and alongside_each:  # the light on during each one
@@ -561,7 +567,9 @@ class Composer:
                                       means.group("means").strip()):
                 means = None  # "reply using only your body": how (no words), not what; the answer comes after
             if means:  # "let them know with a quick nod that you saw them": the nod is the step
-                clause = means.group("means")
+                clause = means.group("means") + (means.group("during") or "")  # ("... with your light while she talks")
+                if re.fullmatch(r"(?:your|the|its)\s+lights?", means.group("means").strip(), re.IGNORECASE):
+                    clause = f"keep {means.group('means').strip()} on{means.group('during') or ''}"  # lit, not switched
                 gerund = re.match(r"([a-z]+ing)\b", clause)
                 clause = _from_gerund(gerund.group(1)) + clause[gerund.end():] if gerund else clause
                 low = clause.lower()
@@ -718,7 +726,8 @@ class Composer:
                 # "keep your eyes on the floor while you say ...": done while the look is held, not beside it
                 during, concurrent = False, False
                 clause, low = re.sub(r"^you\s+", "", clause), re.sub(r"^you\s+", "", low)
-            acting_too = (during or alongside) and bool(steps) and self._own_action(low) and not CONSTRAINT.fullmatch(low)
+            acting_too = (during or alongside) and bool(steps) and (self._own_action(low) or (
+                "fade_light" in allowed and bool(FADE_OUT.search(low)))) and not CONSTRAINT.fullmatch(low)
             alongside = False
             if acting_too:  # "say 'hi' while you turn around": two steps at once, the one that can go on alone first
                 self._alongside(steps, clause, g, allowed)
@@ -1091,6 +1100,15 @@ class Composer:
                     j + 1 >= len(steps) or steps[j + 1][1].name != "watch_person"):
                 # "keep a light shining for them until they've turned the corner": lit while watching them go
                 out.append((c, self._motif("watch_person"), Grounding(durations_s=[WATCH_UNTIL_GONE_S])))
+        steps = self._averted(out, allowed)
+        out, lasting = [], False
+        for c, m, gs in steps:  # "keep your light orange for just as long as the sound lasts": off once it is over
+            out.append((c, m, gs))
+            if lasting and not self._light_only(m):
+                out.append(("the light off as it ends", self._motif("lights_off_now"), Grounding()))
+                lasting = False
+            elif AS_LONG_AS_IT.search(c) and self._light_only(m) and not gs.durations_s and "lights_off_now" in allowed:
+                lasting = True
         steps = out
         hues = "|".join(COLORS)
         listed = re.compile(rf"\s*\(?\s*(?:(?:{hues})\s*(?:,|and|then|,\s*and|,\s*then)\s*)+(?:{hues})\s*\)?\s*[.,]?\s*", re.IGNORECASE)
@@ -1273,19 +1291,56 @@ class Composer:
                 return clause, low, None, True
         return None
 
+    def _averted(self, steps: list, allowed: set[str]) -> list:
+        """"look away while they go by", "look away ... until they've finished": the look held (a hold motif) for
+        as long as the wait that follows it, waited for without looking at them, then undone. A look away that
+        comes back by itself would come back while they are still there, and a wait that watches them undoes it."""
+        out, j = [], 0
+        while j < len(steps):
+            c, m, gs = steps[j]
+            nxt = steps[j + 1] if j + 1 < len(steps) else None
+            during_them = WHILE_THEY.search(c) or UNTIL_THEY.search(c)
+            verb = during_them.group("verb").lower() if during_them else ""
+            waiter = "let_them_finish" if re.match(r"talk|speak|tell|explain|chat|say|read|finish|done", verb) else \
+                "let_them_pass" if re.match(r"cross|pass|walk|go|stroll|get|com|mak", verb) else None
+            then_waits = nxt is not None and nxt[1].name in ("let_them_finish", "let_them_pass", "wait_until_leaving") \
+                and re.match(r"\s*(?:and\s+)?(?:until|till)\b", nxt[0], re.IGNORECASE)
+            if m.name == "look_away" and (waiter or then_waits):
+                side = [d for d in gs.directions if d in ("left", "right")]
+                if not side and "keep_eyes_off" in allowed:  # away from them, wherever they go
+                    out.append((c, self._motif("keep_eyes_off"), gs.model_copy(update={"still": True})))
+                    j += 2 if then_waits else 1
+                    continue
+                side = side or [_side_default(m)]
+                made = held_look("look " + side[0], Grounding(directions=side[:1], angles_deg=gs.angles_deg[:1],
+                                                              prohibited=gs.prohibited),
+                                 self.by_name, self.holds, allowed)
+                wait_with = nxt[1].name if then_waits else waiter
+                if made is not None and wait_with in allowed:
+                    # (at once, without first waiting for them and facing them: the look is away from them)
+                    out += [(c, h, hg.model_copy(update={"still": True})) for _, h, hg in made[0]]
+                    out.append((nxt[0] if then_waits else c, self._motif(wait_with), Grounding(still=True)))
+                    out += made[1]
+                    j += 2 if then_waits else 1
+                    continue
+            out.append((c, m, gs))
+            j += 1
+        return out
+
     def _alongside(self, steps: list, clause: str, g: Grounding, allowed: set[str]) -> None:
         """Add ``clause`` to run at the same time as the last step: words, a sound or a colour start first without
         waiting (say(wait=False), play_sound, the light); a motion beside words already planned goes after them,
         the words no longer waited for; otherwise one after the other."""
         own = {s.name: s for s in self.robot.skills if s.name in allowed}
         light = self._light_skill(allowed)
+        fading = "fade_light" in allowed and bool(FADE_OUT.search(clause))  # a light that dims takes its time
         quick = ("say" if g.speech and "say" in own else "play_sound" if g.sounds and "play_sound" in own
-                 else light.name if g.colours and light is not None else None)
+                 else light.name if g.colours and light is not None and not fading else None)
         if quick is not None:
             steps.insert(len(steps) - 1, (clause, own[quick], g.model_copy(update={"alongside": True})))
             return
         last_clause, last_motif, last_g = steps[-1]
-        motif = self.pick(re.sub(r"^you\s+", "", clause), allowed, g)
+        motif = self._motif("fade_light") if fading else self.pick(re.sub(r"^you\s+", "", clause), allowed, g)
         if motif is None:
             return
         if last_g.speech and "say" in own:
@@ -1647,6 +1702,10 @@ LIGHT_ON = re.compile(r"\b(?:(?:keep|leave|have|switch|turn|put|get)\s+(?:a|the|
                       r"with\s+(?:a|the|your)\s+(?:\w+\s+)?lights?\s+(?:on|shining|lit|glowing)|"
                       r"(?:switch|turn|put)\s+on\s+(?:a|the|your|some)\s+(?:\w+\s+)?lights?)\b", re.IGNORECASE)
 # "All at the same moment: ...", "Do these together: ...": the steps listed after the colon start together
+# "keep your light orange for just as long as it lasts": lit for the length of the step it goes with, no longer
+AS_LONG_AS_IT = re.compile(r"\bfor\s+(?:just\s+|exactly\s+|precisely\s+)?(?:as\s+long\s+as|the\s+(?:length|duration)\s+of)\s+"
+                           r"(?:it|that|this|the\s+(?:sound|noise|tune|jingle|chime|beep|words?|sentence|nod|move|turn))"
+                           r"(?:\s+(?:lasts|plays|goes\s+on|is\s+playing|runs|takes))?\b", re.IGNORECASE)
 ALL_AT_ONCE = re.compile(r"(?:^|[.;!?]\s+)[^.;!?:]*\b(?:at\s+the\s+(?:same|very\s+same)\s+(?:time|moment|instant)|all\s+at\s+once|"
                          r"together|simultaneously)\s*:\s*(?P<rest>[^.;!?]+)", re.IGNORECASE)
 # "beep at the same moment", "... simultaneously": at once with the step before
@@ -1728,6 +1787,11 @@ STILL_BEFORE = re.compile(r"\b(?:(?:don't|do\s+not|never)\s+(?:move|budge|stir)(
 # "while they're crossing", "the whole time they're talking": a step kept up during what the person does
 WHILE_THEY = re.compile(r"(?:\b(?:while|whilst|as\s+long\s+as|the\s+whole\s+time|all\s+the\s+time|for\s+as\s+long\s+as)|,)\s+(?:they|he|she)"
                         r"(?:'re|\s+are|'s|\s+is|\s+keep|\s+keeps)?\s+(?:still\s+)?(?P<verb>[a-z]+)", re.IGNORECASE)
+# motifs placed by a rule of this module alone, never ranked by their words
+RULE_ONLY = frozenset({"keep_eyes_off"})
+# "look away until they've finished", "until she has gone by": the look lasts as long as what they do
+UNTIL_THEY = re.compile(r"\b(?:until|till)\s+(?:they|he|she)(?:'ve|\s+have|'re|\s+are|'s|\s+has|\s+is)?\s+(?:\w+ly\s+)?"
+                        r"(?P<verb>[a-z]+)(?:\s+(?:by|past))?", re.IGNORECASE)
 # "no faster than 20 centimetres a second", "at most 0.3 m/s": a cap on the step before's speed
 SPEED_CAP = re.compile(r"(?:and\s+)?(?:no|not|never)\s+(?:faster|quicker|more)\s+than|(?:and\s+)?(?:at|under|below|at\s+most|up\s+to|"
                        r"max(?:imum)?)\b")
@@ -1754,6 +1818,14 @@ def _without_reported(clause: str, instead: str = "") -> str:
     clause = without_manner(clause)
     reported = REPORTED.search(clause)
     return clause[:reported.start("words")] + instead if reported else clause
+
+
+def _spoken_items(motif: Skill, g: Grounding) -> list[str]:
+    """The items of a spoken list ("One, two, three!"), when the step says nothing else; else []."""
+    if not g.speech or len(g.speech) != 1 or not any(p.name == "text" for p in motif.params):
+        return []
+    items = [w.strip(" !.?") for w in g.speech[0].split(",")]
+    return items if len(items) > 1 and all(w and len(w.split()) <= 2 for w in items) else []
 
 
 def _speaks(m: Skill) -> bool:

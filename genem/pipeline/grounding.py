@@ -765,6 +765,21 @@ def _shorthand(text: str, quoted: list[tuple[int, int]]) -> str:
 
 
 # one gesture named with an article ("a quick nod", "a single bow of your head", "one slow, reassuring nod")
+# "as your white light slowly dims until it goes out", "fade your light out": the light dimmed to dark over a while
+FADE_OUT = re.compile(r"\b(?:dim|dims|dimming|dimmed|fade|fades|fading|faded)\s+(?:(?:your|the|its)\s+(?:\w+\s+){0,2}?"
+                      r"(?:light|lights|leds?)\s+)?(?:(?:slowly|gradually|gently)\s+)?(?:out|away|down|to\s+(?:nothing|black|"
+                      r"dark|off)|until|till|from)\b|\b(?:slowly|gradually|gently)\s+(?:dim|dims|dimming|fade|fades|fading)\b",
+                      re.IGNORECASE)
+# sets whose size everybody knows, for "once for every day of the week" (the keys are patterns)
+SET_SIZES = {r"days?\s+of\s+the\s+week": 7, r"weekdays?|working\s+days?|work\s*days?|school\s+days?": 5,
+             r"months?(?:\s+of\s+the\s+year)?": 12, r"seasons?(?:\s+of\s+the\s+year)?": 4,
+             r"days?\s+of\s+the\s+weekend": 2, r"colou?rs?\s+of\s+the\s+rainbow": 7, r"continents?": 7,
+             r"points?\s+of\s+the\s+compass|compass\s+points?": 4, r"wheels?\s+(?:on|of)\s+a\s+car": 4,
+             r"legs?\s+(?:on|of)\s+a\s+(?:dog|cat|table|chair)": 4, r"sides?\s+of\s+a\s+(?:square|box|cube)": 4}
+PER_MEMBER = re.compile(r"\b(?:for|on|with)\s+(?:each|every|every\s+single)\s+(?:one\s+of\s+the\s+|of\s+the\s+)?"
+                        r"(?P<what>" + "|".join(f"(?:{k})" for k in SET_SIZES) + r")\b")
+FLASH_ONCE = re.compile(r"\s*(?:(?:and|then|now|also)\s+)*flash\s+(?:(?:your|the|its)\s+(?:lights?|leds?|light\s+strip)\s+)?"
+                        r"(?:a\s+)?(?:(?:bright|brief|quick)\s+)?(?P<c>[a-z]+)(?:\s+(?:again|too|once))?\s*[.!]?\s*")
 ONE_ACTION = re.compile(r"\b(?:a|an|1)\s+(?:(?:quick|slow|small|little|short|tiny|brief|single|gentle|deep|low|big|"
                         r"polite|friendly|reassuring|respectful|curt|firm|happy|sad|soft|cheerful|slight|long|proper|"
                         r"green|red|blue|yellow|white|orange|purple|pink|cyan),?\s+){0,3}"
@@ -832,6 +847,18 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
         # "beep; nod; beep", "then nod": a bare verb in a list of steps is one of it ("Nod your head." says no count)
         g.counts.append((_action(word), 1))
         counted.add(_action(word))
+    per = PER_MEMBER.search(t)
+    if per:  # "beep once for every day of the week": as many as the set has, once each
+        size = next(n for k, n in SET_SIZES.items() if re.fullmatch(k, per.group("what")))
+        before = re.findall(r"[a-z]+", t[:per.start()])
+        action = next((_action(w) for w in reversed(before) if _action(w)), "")
+        g.counts = [(a, n) for a, n in g.counts if not (a == action and n == 1)] + [(action, size)]
+        counted.add(action)
+    flashed = FLASH_ONCE.fullmatch(t)
+    if flashed and "blink" not in counted and flashed.group("c") in COLORS:
+        # "flash white", "then flash your light red": the verb without a count is one flash ("blink" says no number)
+        g.counts.append(("blink", 1))
+        counted.add("blink")
     for m in ONE_ACTION.finditer(t):  # "give them a quick nod", "one slow, reassuring nod": one of it
         action = _action(m.group("w"))
         if action and action not in counted:
@@ -857,6 +884,8 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
         word = m.group(1) or m.group(3)
         value = {"half": 0.5, "full": 1.0, "low": 0.3, "dim": 0.3, "dimly": 0.3, "faint": 0.2,
                  "faintly": 0.2}.get(word) if not m.group(2) else float(m.group(2)) / 100
+        if m.group(3) and FADE_OUT.search(t[m.start():]) and FADE_OUT.search(t[m.start():]).start() == 0:
+            continue  # "dim your light slowly until it goes out": a fade to dark, not a dim level
         if value is not None and 0.0 < value <= 1.0:
             (dim if m.group(3) else stated).append(value)
     # "at about a quarter brightness", "a third of full brightness at most", "three quarters of its brightness"
