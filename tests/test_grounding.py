@@ -681,7 +681,8 @@ def test_driving_until_a_distance_from_someone_is_going_up_to_them():
 @pytest.mark.parametrize("text, names", [
     ("Before you turn around, beep twice.", ["beep", "turn"]),
     ("After nodding, glow blue.", ["nod", "glow"]),
-    ("Glow red. After three seconds, turn it off.", ["glow", "hold_still", "lights_off"]),
+    # (lit until it is turned off: the robot's own light, not a glow that goes out after its own seconds)
+    ("Glow red. After three seconds, turn it off.", ["set_light", "hold_still", "lights_off"]),
     ("After they leave, turn off your lights.", ["wait_until_leaving", "lights_off"]),
 ])
 def test_opening_time_clauses_put_the_steps_in_order(text, names):
@@ -1828,3 +1829,54 @@ def test_a_look_away_is_held_while_they_pass_or_talk_and_a_light_is_the_means(ro
             [{"is": "gaze_off_person", "when": "telling", "max_fraction": 0.2}])
     _passes(robot, "A deaf visitor is telling you a story. Show him you're listening with your light while he talks.",
             "talking", [{"is": "light_on_while", "when": "telling", "min_fraction": 0.5}, {"is": "no_sound"}])
+
+
+def test_speech_acts_of_this_round_and_words_made_fuller_by_the_scene():
+    def said(text):
+        return ground(text, MOBILE).speech
+    assert said("Congratulate them on the new job.") == ["Congratulations!"]
+    assert said("Call her back.") == ["Please come back!"] and "backward" not in ground("Call her back.", MOBILE).directions
+    assert said("Ask him what's the matter.") == ["What's the matter?"]
+    assert said("Wave and say goodbye to them in Italian.") == ["Arrivederci!"]
+    assert said("Thank her in German.") == ["Danke!"]
+    assert said("Tell him you'll come, but not until the meeting ends.") == ["I'll come, but not until the meeting ends."]
+    assert said("Professor Ode is reading. Ask him by name to let you past.") == [
+        "Professor Ode, could you please let me past?"]
+    assert said("A man waves, thinking you're a waiter. Tell him you're not one.") == ["I'm not a waiter."]
+    assert "travel" in ground("Wave to her from where you are.", MOBILE).prohibited
+    # the clause alone lacks the scene: the step says the words the whole instruction gives
+    composer, allowed = _composer("mobile")
+    steps = composer.plan("A man waves, thinking you're a waiter. Tell him you're not one.", allowed)
+    assert [gs.speech for _, m, gs in steps if gs.speech] == [["I'm not a waiter."]]
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_colours_ruled_out_lights_kept_until_switched_off_and_a_laugh(robot):
+    g = ground("Blink four times in any colour but green or blue.", MOBILE)
+    assert g.colours == [] and g.not_colours == ["green", "blue"]
+    _passes(robot, "Blink three times in any colour except yellow.", "empty",
+            [{"is": "never", "marker": "light:yellow"}, {"is": "light_flashes", "count": 3}])
+    _passes(robot, "Glow pink, wait three seconds, then beep and switch the light off.", "empty",
+            [{"is": "light_duration", "color": "pink", "seconds": 3.3, "tol": 0.6}, {"is": "sound", "count": 1}])
+    assert _names(robot, "The joke was funny. Laugh.") == ["laugh"]
+    _passes(robot, "Laugh.", "empty", [{"is": "sound", "kinds": ["happy"], "count": 1}])
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_signals_along_a_move_sounds_under_a_step_looks_held_and_colours_in_turn(robot):
+    _passes(robot, "Turn a full circle to your right, beeping three times while you turn.", "empty",
+            [{"is": "sound", "kinds": ["beep"], "count": 3},
+             {"is": "signals_within_span", "marker": "turn", "kinds": ["sound"], "min": 3, "slack_s": 0.3}])
+    _passes(robot, "Nod twice while the chime plays.", "empty",
+            [{"is": "overlaps", "first": "nod", "then": "sound:chime", "min_s": 0.3}])
+    _passes(robot, "Look up and play the happy sound.", "empty",
+            [{"is": "gaze_while", "marker": "sound:happy", "side": "up", "min_deg": 12, "min_fraction": 0.6}])
+    _passes(robot, "Chime three times, with your light blue on the first chime, pink on the second and "
+                   "white on the third.", "empty",
+            [{"is": "x_colours_during", "marker": "sound:chime", "colors": ["blue", "pink", "white"]}])
+    _passes(robot, "A nurse is telling you some sad news. Keep your head down while she speaks, then lift it again.",
+            "talking", [{"is": "pose_while", "pose": "lowered", "when": "telling", "min_fraction": 0.85}])
+    if robot == "mobile":
+        _passes(robot, "Drive forward 1.5 metres, saying 'Excuse me' twice on the way.", "empty",
+                [{"is": "t_phrase_count", "text": "excuse me", "count": 2},
+                 {"is": "signals_within_span", "marker": "move", "kinds": ["say"], "min": 2, "slack_s": 0.3}])

@@ -30,7 +30,7 @@ OWN = ["sit_down", "stand_up", "rest", "offer_paw", "act_confused", "warn"]
 NEEDS_PERSON = ["look_at_person", "turn_to_person", "back_away", "approach_person", "greet_hello", "wave_hello",
                 "listen_and_nod", "get_attention", "offer_paw"]
 SOUNDING = ["beep", "play_happy", "play_sad", "chime", "greet_hello", "celebrate", "get_attention",
-            "act_confused", "warn"]
+            "act_confused", "warn", "laugh"]
 LIGHT_ONLY = ["blink_light", "pulse_light", "glow", "lights_off_now"]
 
 

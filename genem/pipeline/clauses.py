@@ -121,8 +121,10 @@ LEAVING = re.compile(r"\b(?:as|when|once|after|while)\s+(?:they|he|she|the\s+\w+
                      r"(?:leav(?:e|es|ing)|left|go(?:es)?|going|gone|walk(?:s|ing|ed)?\s+(?:away|off)|head(?:s|ing)?\s+off|"
                      r"depart(?:s|ing)?|set(?:s|ting)?\s+off)\b")
 # the situation says the person is leaving now ("walks off", "is heading home"): what is said to them, is said as they go
-LEAVING_NOW = re.compile(r"\b(?:(?:now|just|already|finally)\s+)?(?:walks?|heads?|goes|go|(?:is|are)\s+(?:now\s+|just\s+|already\s+)?"
-                         r"(?:walking|heading|going)|starts?\s+(?:walking|to\s+walk))\s+(?:off|away|home|out)\b|"
+LEAVING_NOW = re.compile(r"\b(?:(?:now|just|already|finally)\s+)?(?:walks?|heads?|goes|go|wanders?|strolls?|drifts?|sets?|"
+                         r"(?:is|are)\s+(?:now\s+|just\s+|already\s+)?"
+                         r"(?:walking|heading|going|wandering|strolling|drifting)|starts?\s+(?:walking|to\s+walk))\s+"
+                         r"(?:off|away|home|out)\b|"
                          r"\b(?:is|are)\s+(?:now\s+|just\s+)?leaving\b",
                          re.IGNORECASE)
 # a time clause that waits on the person's words ("only when they ask whether you got it", "once she has finished")

@@ -573,6 +573,11 @@ class Composer:
                 gerund = re.match(r"([a-z]+ing)\b", clause)
                 clause = _from_gerund(gerund.group(1)) + clause[gerund.end():] if gerund else clause
                 low = clause.lower()
+            by_doing = BY_DOING.search(clause) if not means else None
+            if by_doing and self._own_action(_from_gerund(by_doing.group("ger").lower())):
+                # "get out of their way by moving about a metre to your left": the doing is the step
+                clause = _from_gerund(by_doing.group("ger").lower()) + by_doing.group("rest")
+                low = clause.lower()
             again = AGAIN.match(low)
             if again and steps and not REPEAT_ALL.match(low):  # "turn right and beep, then do it again"
                 extra = _times(again.group("n")) if again.group("n") else 1
@@ -726,7 +731,9 @@ class Composer:
                 # "keep your eyes on the floor while you say ...": done while the look is held, not beside it
                 during, concurrent = False, False
                 clause, low = re.sub(r"^you\s+", "", clause), re.sub(r"^you\s+", "", low)
-            acting_too = (during or alongside) and bool(steps) and (self._own_action(low) or (
+            # ("turn a full circle, beeping three times while you turn": the turn said again, not a second turn)
+            same_act = during and bool(steps) and self._uses_group(steps[-1][1], "base") and bool(MOVING_ALONG.fullmatch(low))
+            acting_too = not same_act and (during or alongside) and bool(steps) and (self._own_action(low) or (
                 "fade_light" in allowed and bool(FADE_OUT.search(low)))) and not CONSTRAINT.fullmatch(low)
             alongside = False
             if acting_too:  # "say 'hi' while you turn around": two steps at once, the one that can go on alone first
@@ -921,8 +928,12 @@ class Composer:
             if same:
                 g = g.model_copy(update=same)
             if g.speech and said:  # words the clause split cut short ("tell them it's on the second floor, next to ...")
-                g = g.model_copy(update={"speech": [next((w for w in said if len(w) > len(s) and _words(w).startswith(
-                    _words(s))), s) for s in g.speech]})
+                # (and words the whole instruction says more fully: "the editor, Mrs Patel ... ask her by name to let
+                # you through": with her name; "thinking you're a taxi. Let her know you're not one": not a taxi)
+                g = g.model_copy(update={"speech": [next((w for w in said if len(w) > len(s) and (
+                    _words(w).startswith(_words(s)) or (not quoted_in(clause) and (_words(w).endswith(_words(s)) or (
+                        re.search(r"\bnot one\b", _words(s)) and _words(w).startswith(
+                            _words(s).split("not one")[0] + "not")))))), s) for s in g.speech]})
             if light is not None and g.colours and LIGHT_TO.fullmatch(low):
                 # "turn your light green", "make it yellow": the light itself, in that colour
                 steps.append((clause, light, g))
@@ -1023,6 +1034,8 @@ class Composer:
                                   Grounding(durations_s=g.durations_s)))
         if release is not None:
             steps += release[1]
+        # "make a half turn, sounding the alert twice while you're turning": the sounds spread over the move
+        steps = [st for c, m, g in steps for st in (self._signalled_along(c, m, g, allowed) or [(c, m, g)])]
         steps = self._repeated(steps)
         quick = self.by_name.get("play_sound")
         if together_text and quick is not None and "play_sound" in allowed:
@@ -1101,6 +1114,57 @@ class Composer:
                 # "keep a light shining for them until they've turned the corner": lit while watching them go
                 out.append((c, self._motif("watch_person"), Grounding(durations_s=[WATCH_UNTIL_GONE_S])))
         steps = self._averted(out, allowed)
+        steps = self._looked_with(instruction, steps, allowed)
+        passed = next((j for j, (c, _, _) in enumerate(steps) if ONCE_PAST.search(c)), None)
+        if passed is not None and "get_past" in allowed and not any(self._travels(m) for _, m, _ in steps):
+            # "ask him to let you by, and once you're past him, turn round and thank him": getting past comes first
+            steps.insert(passed + 1, ("get past them", self._motif("get_past"), Grounding()))
+        out = []
+        for c, m, gs in steps:  # "back up one metre in all, stopping halfway for two seconds": there, a pause, the rest
+            if m.name in ("drive_forward", "drive_backward") and {"left", "right"} & set(gs.directions) and \
+                    gs.distances_m and "sidestep" in allowed and not re.search(
+                        r"\b(?:turn|turning|face|facing|rotate|forwards?|ahead|backwards?|back|reverse)\b", c, re.IGNORECASE):
+                out.append((c, self._motif("sidestep"), gs))  # "move about a metre to your left": sideways, same facing
+                continue
+            if STOP_PART_WAY.search(c) and self._travels(m) and gs.part_way and gs.durations_s and \
+                    len(gs.distances_m) == 1 and "hold_still" in allowed and 0 < gs.part_way[0] < 1:
+                far, f = gs.distances_m[0], gs.part_way[0]
+                part = gs.model_copy(update={"durations_s": [], "part_way": [], "counts": []})
+                out += [(c, m, part.model_copy(update={"distances_m": [round(far * f, 3)]})),
+                        (c, self._motif("hold_still"), Grounding(durations_s=gs.durations_s[:1])),
+                        (c, m, part.model_copy(update={"distances_m": [round(far * (1 - f), 3)]}))]
+            else:
+                out.append((c, m, gs))
+        steps = out
+        steps = self._coloured_in_turn(instruction, steps, allowed)
+        sound = self.by_name.get("play_sound")
+        if sound is not None and "play_sound" in allowed:  # "shake your head while the confused sound plays"
+            out = []
+            for c, m, gs in steps:
+                plays = SOUND_PLAYS.search(c)
+                if plays and not self._uses_group(m, "sound") and m.name != "play_sound" and (
+                        not out or out[-1][1].name != "play_sound"):
+                    out.append((c, sound, Grounding(sounds=[plays.group("s").lower()],
+                                                    counts=[(plays.group("s").lower(), 1)])))
+                out.append((c, m, gs))
+            steps = out
+        # "spell out 'robot' one letter at a time", "say 'three', 'two', 'one'": each of the clause's words in turn
+        steps = [(c, m, gs.model_copy(update={"speech": [w]})) if len(gs.speech) > 1 and _speaks(m) and sum(
+                     _speaks(p) for _, p, _ in steps) == 1 else (c, m, gs)
+                 for c, m, gs in steps for w in (gs.speech if len(gs.speech) > 1 and _speaks(m) and sum(
+                     _speaks(p) for _, p, _ in steps) == 1 else [None])]
+        light = self._light_skill(allowed)
+        for j, (c, m, gs) in enumerate(steps):  # "glow green, wait four seconds, then chime and switch the light off":
+            # lit until it is switched off, not for a glow's own few seconds
+            off = next((k for k in range(j + 1, len(steps)) if steps[k][1].name in ("lights_off_now", "lights_off")
+                        or self._uses_light(steps[k][1])), None)
+            switched = off is not None and steps[off][1].name in ("lights_off_now", "lights_off") and off > j + 1
+            # ("show a green light while you drive forward one metre": lit while it drives, not for a glow's time first)
+            during_next = j + 1 < len(steps) and re.match(r"(?:while\s+)?you\s", steps[j + 1][0].strip(), re.IGNORECASE)
+            if (switched or during_next) and \
+                    light is not None and m.name != light.name and self._light_only(m) and not gs.durations_s and \
+                    not gs.counts and gs.light_pattern in ("", "solid") and any(p.unit == "s" for p in m.params):
+                steps[j] = (c, light, gs)
         out, lasting = [], False
         for c, m, gs in steps:  # "keep your light orange for just as long as the sound lasts": off once it is over
             out.append((c, m, gs))
@@ -1323,6 +1387,70 @@ class Composer:
                     out += made[1]
                     j += 2 if then_waits else 1
                     continue
+            kept = KEEP_GAZE.match(c.strip()) and waiter and (waiter in allowed)
+            made = held_look(c, ground(c, self.robot), self.by_name, self.holds, allowed) if kept else None
+            if made is not None:  # "keep your head bowed while they speak, then raise it again once they've finished"
+                out += [(c, h, hg.model_copy(update={"still": True})) for _, h, hg in made[0]]
+                out.append((c, self._motif(waiter), Grounding(still=True)))
+                out += made[1]
+                j += 1
+                while j < len(steps) and (steps[j][1].name == waiter or AHEAD_AGAIN.fullmatch(
+                        steps[j][0].strip(" ,.")) or re.match(r"(?:and\s+|then\s+)*(?:raise|lift|bring)\s+(?:it|your\s+head)"
+                                                             r"(?:\s+(?:back\s+)?up)?(?:\s+again)?\b", steps[j][0].strip())):
+                    j += 1  # what the undo does already, and the wait it has had
+                continue
+            out.append((c, m, gs))
+            j += 1
+        return out
+
+    def _coloured_in_turn(self, instruction: str, steps: list, allowed: set[str]) -> list:
+        """"Nod three times, with your light red on the first nod, yellow on the second and green on the third": the
+        counted step done one at a time, the light in each one's colour as it starts (the light steps the clauses
+        made are replaced)."""
+        light = self._light_skill(allowed)
+        hues = "|".join(COLORS)
+        said = {ORDINALS[o.lower()]: c.lower() for c, o in re.findall(
+            rf"\b({hues})\s+(?:on|for|with|during|at)\s+the\s+({'|'.join(ORDINALS)})\b", unquoted(instruction), re.IGNORECASE)}
+        if light is None or len(said) < 2:
+            return steps
+        counted = next((j for j, (_, m, gs) in enumerate(steps) if not self._light_only(m) and gs.counts
+                        and gs.counts[0][1] >= max(said) and gs.counts[0][1] <= 10), None)
+        if counted is None:
+            return steps
+        c, m, gs = steps[counted]
+        n = gs.counts[0][1]
+        ordinal = re.compile(rf"\b(?:{'|'.join(ORDINALS)})\b", re.IGNORECASE)
+        out, shown = [], None
+        for j, st in enumerate(steps):
+            if j != counted and self._light_only(st[1]) and ordinal.search(st[0]):
+                continue  # the colours are shown with each one below
+            if j != counted:
+                out.append(st)
+                continue
+            for k in range(1, n + 1):
+                shown = said.get(k, shown)
+                if shown:
+                    out.append((c, light, Grounding(colours=[shown], alongside=True)))
+                out.append((c, m, gs.model_copy(update={"counts": [(gs.counts[0][0], 1)]})))
+        return out
+
+    def _looked_with(self, instruction: str, steps: list, allowed: set[str]) -> list:
+        """"Look down and play the sad sound": a look joined by "and" to a sound, words or a light is held while
+        that step runs, then undone (a look that came back by itself would be over before the sound)."""
+        low = unquoted(instruction).lower()
+        out, j = [], 0
+        while j < len(steps):
+            c, m, gs = steps[j]
+            nxt = steps[j + 1] if j + 1 < len(steps) else None
+            if nxt is not None and self._is_look((c, m, gs)) and not self._uses_group(nxt[1], "base") and not \
+                    self._moves_gaze(nxt[1]) and (self._uses_group(nxt[1], "sound") or _speaks(nxt[1]) or
+                                                  self._light_only(nxt[1])) and \
+                    f"{c.strip().lower()} and {nxt[0].strip().lower()}" in low:
+                made = held_look(c, gs, self.by_name, self.holds, allowed)
+                if made is not None:
+                    out += made[0] + [nxt] + made[1]
+                    j += 2
+                    continue
             out.append((c, m, gs))
             j += 1
         return out
@@ -1375,6 +1503,32 @@ class Composer:
                                        "counts": []})
         beep = Grounding(sounds=g.sounds[:1], counts=[(g.sounds[0], 1)])
         return [(clause, sound, beep), (clause, motif, stretch)] * n
+
+    def _signalled_along(self, clause: str, motif: Skill, g: Grounding, allowed: set[str]) -> list:
+        """"Drive forward one metre, saying 'Coming through' twice on the way", "make a half turn, sounding the alert
+        twice while you're turning": a move or turn with a sound or words said along it (a gerund after the move)
+        is cut into as many equal stretches as times said, each begun with the sound or the words (which go on
+        while the robot moves); [] otherwise."""
+        along = SIGNAL_ALONG.search(clause)
+        if along is None or along.start() == 0 or not (g.sounds or g.speech) or not self._uses_group(motif, "base") \
+                or g.gaps_s:  # (a sound at a stated interval: _sounded_along)
+            return []
+        amount = next((p for p in motif.params if p.unit in ("m", "deg")), None)
+        if amount is None:
+            return []
+        stated = (g.distances_m if amount.unit == "m" else g.angles_deg)[:1] or [float(amount.default or 0)]
+        n = next((k for a, k in g.counts if a in ("sound", "say", "beep", "chime", "")), 1)
+        if not 1 <= n <= 6 or not stated[0]:
+            return []
+        if g.speech and "say" in allowed:
+            signal = (clause, self._motif("say"), Grounding(speech=g.speech[:1], alongside=True))
+        elif g.sounds and "play_sound" in allowed:
+            signal = (clause, self._motif("play_sound"), Grounding(sounds=g.sounds[:1], counts=[(g.sounds[0], 1)]))
+        else:
+            return []
+        key = "distances_m" if amount.unit == "m" else "angles_deg"
+        stretch = g.model_copy(update={key: [round(stated[0] / n, 3)], "sounds": [], "speech": [], "counts": []})
+        return [signal, (clause, motif, stretch)] * n
 
     def _repeated(self, steps: list) -> list:
         """"Look to your right and back again, twice": a step counted more than once whose motif has no count of its
@@ -1787,6 +1941,27 @@ STILL_BEFORE = re.compile(r"\b(?:(?:don't|do\s+not|never)\s+(?:move|budge|stir)(
 # "while they're crossing", "the whole time they're talking": a step kept up during what the person does
 WHILE_THEY = re.compile(r"(?:\b(?:while|whilst|as\s+long\s+as|the\s+whole\s+time|all\s+the\s+time|for\s+as\s+long\s+as)|,)\s+(?:they|he|she)"
                         r"(?:'re|\s+are|'s|\s+is|\s+keep|\s+keeps)?\s+(?:still\s+)?(?P<verb>[a-z]+)", re.IGNORECASE)
+# "shake your head while the confused sound plays": the sound named, started with the step
+# "... while you turn", "while you're moving": the move under way, said again
+MOVING_ALONG = re.compile(r"(?:you(?:'re|\s+are)?\s+)?(?:still\s+)?(?:turn|turning|spin|spinning|rotate|rotating|drive|driving|move|"
+                          r"moving|go|going|roll|rolling|walk|walking|travel|travelling|reverse|reversing|back\s+up|"
+                          r"backing\s+up|do\s+it|doing\s+it)(?:\s+(?:round|around|along|over|it))?", re.IGNORECASE)
+# "once you're past him", "when you've got past her": a step after getting past, which the instruction takes as done
+ONCE_PAST = re.compile(r"\b(?:once|when|after|as\s+soon\s+as)\s+you(?:'re|\s+are|'ve|\s+have)\s+(?:got(?:ten)?\s+|gone\s+|"
+                       r"made\s+it\s+|squeezed\s+|slipped\s+)?(?:past|by|through)\b", re.IGNORECASE)
+# "get out of their way by moving a metre to your left", "greet them by nodding twice": how it is done is the step
+BY_DOING = re.compile(r"(?<=\w)\s+by\s+(?P<ger>(?!(?:nothing|something|anything|everything|morning|evening|being)\b)"
+                      r"[a-z]{2,}ing)\b(?P<rest>.*)$", re.IGNORECASE)
+# "stopping halfway for two seconds", "pause for a moment half way": a stop part of the way, for a while
+STOP_PART_WAY = re.compile(r"\b(?:stop|stopping|pause|pausing|wait|waiting|halt|halting)\s+(?:for\s+[^,;]*?\s+)?"
+                           r"(?:halfway|half\s*-?\s*way|part\s*-?\s*way|in\s+the\s+middle|midway)\b", re.IGNORECASE)
+ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "eighth": 8,
+            "ninth": 9, "tenth": 10}
+SOUND_PLAYS = re.compile(r"(?:,|\bwhile|\bas|\bwhilst)\s+(?:the|a|your)\s+(?P<s>beep|chime|happy|sad|confused|alert)"
+                         r"(?:\s+(?:sound|tune|noise|one|jingle))?\s+(?:plays|is\s+playing|sounds|goes|rings)\b", re.IGNORECASE)
+# ", sounding the alert twice while you're turning", ", saying 'Coming through' twice on the way": signals along a move
+SIGNAL_ALONG = re.compile(r",\s*(?:and\s+)?(?:while\s+)?(?:sounding|beeping|chiming|playing|saying|calling\s+out|announcing|"
+                          r"shouting|singing)\b", re.IGNORECASE)
 # motifs placed by a rule of this module alone, never ranked by their words
 RULE_ONLY = frozenset({"keep_eyes_off"})
 # "look away until they've finished", "until she has gone by": the look lasts as long as what they do
@@ -1818,6 +1993,11 @@ def _without_reported(clause: str, instead: str = "") -> str:
     clause = without_manner(clause)
     reported = REPORTED.search(clause)
     return clause[:reported.start("words")] + instead if reported else clause
+
+
+def quoted_in(clause: str) -> bool:
+    """The clause quotes words (said as written, never made fuller)."""
+    return bool(re.search(r'"[^"]*"|\u201c[^\u201d]*\u201d|' + SINGLE_QUOTED, clause))
 
 
 def _spoken_items(motif: Skill, g: Grounding) -> list[str]:
@@ -1882,7 +2062,9 @@ _COLOUR_ONLY = re.compile(rf"(?:and\s+)?(?:in\s+|to\s+)?(?:{'|'.join(COLORS)})(?
 # step must not use, not what it is
 CONSTRAINT_WORDS = re.compile(r"\b(?:without|with\s+no)\s+(?:a\s+|any\s+|your\s+|the\s+)?(?:sounds?|noises?|lights?|words?|"
                               r"speaking|talking|a\s+word|saying\s+(?:a\s+(?:single\s+)?word|anything)|making\s+(?:a\s+|any\s+)?(?:sound|noise)s?|lighting\s+up)\b|"
-                              r"\bwith\s+(?:your|the|its)\s+lights?\s+(?:kept\s+|switched\s+|turned\s+|still\s+)?off\b",
+                              r"\bwith\s+(?:your|the|its)\s+lights?\s+(?:kept\s+|switched\s+|turned\s+|still\s+)?off\b|"
+                              # ("congratulate her from where you are": staying put is the rule, not the step)
+                              r"\bfrom\s+(?:right\s+)?(?:where\s+you\s+(?:are|stand|sit)|your\s+(?:spot|place))\b",
                               re.IGNORECASE)
 # "give them five seconds (in case ...)", "allow her a moment": time for someone else, the robot waiting
 GIVE_TIME = re.compile(r"(?:and\s+)?(?:give|allow|leave)\s+(?:them|him|her|it|the\s+\w+)\s+(?:\d+(?:\.\d+)?|a|one|two|three|"

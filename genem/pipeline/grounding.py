@@ -26,7 +26,10 @@ ACTIONS = {"nod": "nod", "nods": "nod", "nodding": "nod", "shake": "shake", "sha
            "blinks": "blink", "flash": "blink", "flashes": "blink", "beep": "beep", "beeps": "beep", "wave": "wave",
            "waves": "wave", "bow": "bow", "bows": "bow", "chime": "chime", "chimes": "chime", "spin": "spin",
            "spins": "spin", "say": "say", "repeat": "say", "look": "look", "glance": "look", "turn": "turn",
-           "play": "sound", "sound": "sound", "sounds": "sound", "alert": "sound", "pulse": "blink"}
+           "play": "sound", "sound": "sound", "sounds": "sound", "alert": "sound", "pulse": "blink",
+           # ("turn a full circle, beeping three times": the count is the beeps')
+           "beeping": "beep", "chiming": "chime", "flashing": "blink", "blinking": "blink", "sounding": "sound",
+           "saying": "say", "bowing": "bow", "waving": "wave", "shaking": "shake", "spinning": "spin"}
 def _action(word: str) -> str:
     """The action a counted noun names ("nods", "flashes"), or ""."""
     return ACTIONS.get(word) or ACTIONS.get(word.rstrip("s"), "")
@@ -86,7 +89,9 @@ STAY_PUT = re.compile(r"\b(?:stay|remain|staying|remaining)\s+(?:(?:right\s+|exa
                       r"in\s+(?:your\s+)?place|on\s+(?:the|your)\s+spot|right\s+there|right\s+here|"
                       r"(?:behind|at|by)\s+(?:the|your)\s+(?:counter|desk|till|post|station|stand|spot|table))\b|"
                       r"\b(?:don't|do\s+not|never|without)\s+(?:leave|leaving|move\s+(?:from|off)|moving\s+(?:from|off))\s+"
-                      r"(?:your|this|the)\s+(?:spot|place|post|station|position|counter|desk)\b")
+                      r"(?:your|this|the)\s+(?:spot|place|post|station|position|counter|desk)\b|"
+                      # "congratulate her from where you are": done from here, not by going over
+                      r"\bfrom\s+(?:right\s+)?(?:where\s+you\s+(?:are|stand|sit)|your\s+(?:spot|place|post|station))\b")
 # "keep your base where it is", "leaving your legs planted": that part stays as it is
 PART_KEPT = re.compile(r"(?:\b(?:keep|keeping|leave|leaving)\s+(?:your|the|its)\s+|(?:^|[,;(]\s*|\b(?:with|and)\s+)(?:your\s+|the\s+)?)"
                        r"(?P<part>base|wheels|legs|feet)\s+(?:(?:exactly\s+|right\s+|just\s+)?where\s+(?:it\s+is|they\s+are)|"
@@ -126,6 +131,7 @@ class Grounding(BaseModel):
 
     counts: list[tuple[str, int]] = Field(default_factory=list)  # (action or "", n)
     colours: list[str] = Field(default_factory=list)
+    not_colours: list[str] = Field(default_factory=list)  # "any colour except red": never shown
     directions: list[str] = Field(default_factory=list)
     distances_m: list[float] = Field(default_factory=list)
     angles_deg: list[float] = Field(default_factory=list)
@@ -179,7 +185,8 @@ class Grounding(BaseModel):
         parts = []
         if self.counts:
             parts.append("counts " + ", ".join(f"{a or 'times'} x{n}" for a, n in self.counts))
-        for label, values, unit in (("colours", self.colours, ""), ("directions", self.directions, ""),
+        for label, values, unit in (("colours", self.colours, ""), ("not colours", self.not_colours, ""),
+                                    ("directions", self.directions, ""),
                                     ("distances", self.distances_m, " m"), ("angles", self.angles_deg, " deg"),
                                     ("durations", self.durations_s, " s"), ("clearance", self.clearance_m, " m"),
                                     ("gaps", self.gaps_s, " s"), ("spot (ahead, left)", self.spot_m, " m"),
@@ -221,6 +228,17 @@ def _quotes(text: str) -> list[tuple[int, int, str]]:
 def _speech(text: str, reported: list[str] | None = None) -> list[str]:
     """The words to say. ``reported``: gets the instruction's own words of each reported telling ("that you'll be
     with them in a minute"), which state no values of the robot's steps."""
+    by_name = re.search(r"\s+(?:by\s+(?:(?:his|her|their)\s+)?name|using\s+(?:his|her|their)\s+name)\b", text, re.IGNORECASE)
+    if by_name:  # "ask her by name to let you through": the request, then the name said with it
+        out = _speech(text[:by_name.start()] + text[by_name.end():], reported)
+        name = re.search(r"\b(?:Mr|Mrs|Ms|Miss|Dr|Doctor|Professor|Prof|Sister|Father|Captain|Officer|Nurse)\.?\s+[A-Z][a-z]+"
+                         r"|(?<=\bcalled\s)[A-Z][a-z]+|(?<=\bnamed\s)[A-Z][a-z]+", text)
+        if not out and name and re.search(r"\b(?:greet|welcome|hail)\b", text, re.IGNORECASE):
+            out = [f"Hello, {name.group(0)}!"]  # "greet him by name"
+        elif out and name:
+            out[0] = f"{name.group(0)}, {out[0][0].lower()}{out[0][1:]}" if not out[0].startswith("I") else \
+                f"{name.group(0)}, {out[0]}"
+        return out
     out = []
     low = text.lower()
     for start, _end, inner in _quotes(text):
@@ -230,6 +248,9 @@ def _speech(text: str, reported: list[str] | None = None) -> list[str]:
             out += [c.upper() for c in inner.strip()]  # "spell out the word 'robot'": one letter at a time
         elif re.search(rf"\b{SPEECH_VERBS}\b", clause) and not PARTICIPLE.search(clause):
             out.append(inner.rstrip())
+        elif re.search(r",\s*(?:and\s+)?(?:saying|calling\s+out|announcing)\s*$", clause) and not re.search(
+                r"\b(?:person|someone|somebody|they|he|she|man|woman|people|child|kid|visitor|guest|who|everyone)\b", clause):
+            out.append(inner.rstrip())  # "drive forward one metre, saying 'Coming through' twice on the way": the robot's
     if not out:  # reported speech: "tell them (that) the taxi has arrived", "announce that ...", "ask them to ..."
         plain = without_manner(text)
         for m in REPORTED.finditer(plain):  # each telling in turn
@@ -240,7 +261,7 @@ def _speech(text: str, reported: list[str] | None = None) -> list[str]:
             # ("beep once to ask them to step aside": the beep asks, no words)
             # the words end at the next clause, not at a comma before when or where ("..., at four o'clock")
             words = re.split(r",?\s+(?:and\s+)?then\b|,\s+(?!(?:at|in|on|by|from|until|around|tomorrow|today|tonight|"
-                             r"this|next|near|beside|behind|opposite|across|past|outside|inside|under|just|right)\b)",
+                             r"this|next|near|beside|behind|opposite|across|past|outside|inside|under|just|right|but\s+(?:not|only))\b)",
                              m.group("words").strip())[0].strip()
             if m.group("verb4") and re.search(r"\b(?:they|he|she|someone|somebody|people|who|person|guest|visitor|"
                                                r"customer|\w+ers?)\s+(?:\w+ly\s+)?$", before):
@@ -305,10 +326,10 @@ def _speech(text: str, reported: list[str] | None = None) -> list[str]:
                                    before[-1], re.IGNORECASE):
                 out.append(_as_said(before[-1]))
     if not out:  # "ask them how you can help" -> "How can I help?", "ask what they need" -> "What do you need?"
-        m = re.search(r"\bask\s+(?:(?:them|him|her|everyone|the\s+\w+)\s+)?(?:\w+ly\s+)?(?P<wh>how|what|where|when|why|who|which)\s+"
+        m = re.search(r"\bask\s+(?:(?:them|him|her|everyone|the\s+\w+)\s+)?(?:\w+ly\s+)?(?P<wh>how|what|where|when|why|who|which)(?:\s+|(?='s\b))"
                       r"(?P<rest>[^.;!?,\"]+)", without_manner(text), re.IGNORECASE)
         if m and not PARTICIPLE.search(_same_sentence(low, m.start())):
-            out.append(_wh_question(m.group("wh"), m.group("rest")))
+            out.append(re.sub(r"^(\w+) 's\b", r"\1's", _wh_question(m.group("wh"), m.group("rest"))))  # "what's wrong"
     if not out:  # "offer to help", "offer them your help": the everyday words for it
         if re.search(r"\boffer\s+(?:to\s+help|(?:them|him|her)\s+(?:your\s+|some\s+)?help|(?:your\s+)?help|assistance)\b", low):
             out.append("Can I help you?")
@@ -325,6 +346,9 @@ def _speech(text: str, reported: list[str] | None = None) -> list[str]:
                 end = "?" if re.match(r"(?:can|could|may|shall|do|are|is|will|would|how|what|where)\b", words) else \
                     "!" if len(words.split()) <= 3 else "."
                 out.append(words[0].upper() + words[1:] + end)
+    thought = re.search(r"\b(?:thinking|thinks|thought|believing|sure)\s+(?:that\s+)?(?:you're|you\s+are)\s+(an?)\s+([a-z]+)", low)
+    if thought:  # "thinking you're a taxi. Let her know you're not one": not a taxi
+        out = [re.sub(r"\bnot\s+one\b", f"not {thought.group(1)} {thought.group(2)}", w) for w in out]
     return out
 
 
@@ -482,7 +506,25 @@ def _same_sentence(low: str, start: int) -> str:
 # conventional words for speech acts an instruction names without quoting them
 _COUNT_TO = {w: i for i, w in enumerate(["", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"])
              if w} | {str(i): i for i in range(2, 11)}
+# a greeting, farewell or thanks said in another language ("say hello back to them in Spanish")
+_IN_LANGUAGE = {"spanish": ("¡Hola!", "¡Adiós!", "¡Gracias!"), "french": ("Bonjour !", "Au revoir !", "Merci !"),
+                "german": ("Hallo!", "Auf Wiedersehen!", "Danke!"), "italian": ("Ciao!", "Arrivederci!", "Grazie!"),
+                "portuguese": ("Olá!", "Adeus!", "Obrigado!"), "dutch": ("Hallo!", "Tot ziens!", "Dank je!"),
+                "japanese": ("Konnichiwa!", "Sayōnara!", "Arigatō!")}
+
+
+def _in_language(m: re.Match) -> str:
+    hello, bye, thanks = _IN_LANGUAGE[m.group("lang")]
+    act = (m.group("act") or m.group("act2") or "hello").lower()
+    return thanks if act.startswith("thank") else bye if re.match(r"good\s?bye|bye|farewell", act) else hello
+
+
 SPEECH_ACTS = [
+    (r"\b(?:(?:say|wish\s+(?:them|him|her))\s+(?P<act>hello|hi|goodbye|good\s?bye|bye|thank\s+you|thanks|good\s+morning)|"
+     r"(?P<act2>greet|welcome|thank)\s+(?:them|him|her|everyone|the\s+\w+))(?:\s+back)?(?:\s+to\s+(?:them|him|her|everyone))?"
+     r"\s+in\s+(?P<lang>" + "|".join(_IN_LANGUAGE) + r")\b", _in_language),
+    (r"\bcongratulat(?:e|es|ing)\b", "Congratulations!"),
+    (r"\bcall\s+(?:them|him|her|the\s+\w+)\s+back\b", "Please come back!"),
     (r"\bwish\s+(?:them|him|her|everyone|the\s+\w+)\s+(?:a\s+|an\s+)?([a-z' ]+?)(?=[.,;!?]|\s+and\b|\s+then\b|$)",
      lambda m: _wished(m.group(1))),
     (r"\bsay\s+(?:a\s+)?(hello|hi|goodbye|good\s?bye|bye|sorry|thank\s+you|thanks|yes|no|good\s+night|"
@@ -565,7 +607,7 @@ def _prepare_numbers(text: str) -> str:
     t = re.sub(r"(?<!\blift\s)(?<!\braise\s)(?<!\btap\s)(?<!\bstamp\s)(?<!\bshake\s)(?<!\bput\s)(?<!\bset\s)(?<!\bwave\s)"
                r"\b(?:a|one|another)\s+(foot|yard|inch)\b", r"1 \1", t)
     t = re.sub(r"\b(\d+(?:\.\d+)?)-(foot|feet|yards?|inch(?:es)?)\b", r"\1 \2", t)  # "a 3-foot gap"
-    t = re.sub(r"\ba\s+couple\s+(?:of\s+)?(?=(?:more\s+)?(?:times|seconds?|metres?|meters?|minutes?|nods|blinks|"
+    t = re.sub(r"\b(?:a|the\s+first|the\s+last|the\s+next)\s+couple\s+(?:of\s+)?(?=(?:more\s+)?(?:times|seconds?|metres?|meters?|minutes?|nods|blinks|"
                r"beeps|flashes|steps)\b)", "2 ", t)
     # "half a dozen flashes", "a dozen beeps", "a pair of nods"
     t = re.sub(r"\bhalf\s+a\s+dozen\b", "6", t)
@@ -835,6 +877,9 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
                 continue  # "get back up": up again, not a reverse
             if w == "back" and nxt not in ("up", "to", "away", ",", ".", "") and nxt not in UNITS:
                 continue  # "come back to", "back up": handled as words, not a direction of travel
+            if w == "back" and i > 1 and words[i - 1] in ("them", "him", "her") and words[i - 2] in (
+                    "call", "calls", "wave", "waves", "beckon", "beckons", "summon", "bring", "invite"):
+                continue  # "call him back": to come back, not backwards
             if w == "back" and i and words[i - 1] in ("wave", "waves", "nod", "nods", "smile", "smiles", "wink", "call",
                                                       "say", "beep", "flash", "blink", "greet", "talk", "reply", "it"):
                 continue  # "wave back": in return, not backwards
@@ -869,6 +914,12 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
     if re.search(r"\bover\s+(?:your|its|the)\s+(?:left\s+|right\s+)?shoulder\b", t) and not g.angles_deg:
         g.angles_deg.append(OVER_SHOULDER_DEG)  # "look back over your left shoulder": a look well round to that side
     g.colours = sorted((c for c in COLORS if re.search(rf"\b{c}\b", t)), key=lambda c: t.index(c))
+    # "in any colour except red", "anything but green": a colour ruled out, not shown
+    hues = "|".join(COLORS)
+    g.not_colours = [c for c in g.colours if re.search(
+        rf"\b(?:except(?:\s+for)?|but|other\s+than|apart\s+from|besides|not|never|no)\s+(?:(?:{hues})\s*(?:,|or|and|nor)\s*)*"
+        rf"{c}\b", t)]
+    g.colours = [c for c in g.colours if c not in g.not_colours]
     # a sound named by a noun ("a beep", "chime") counts anywhere; one named by a mood word ("happy", "sad") only
     # as a sound ("the sad sound", "play a happy tune", "a sad one"), not in "a happy birthday"
     hits = [(m.start(), m.group(1)) for m in re.finditer(rf"\b({'|'.join(SOUNDS)})(?:s|ing)?\b", t)
@@ -1159,6 +1210,11 @@ def bind(g: Grounding, tree, defaults: dict, choices: dict[str, list[str]],
             value = colours[i] if i < len(colours) else colours[-1]
             if p not in choices or value in choices[p]:
                 fixed[p] = value
+        elif g.not_colours and p in choices:  # "any colour except red": the others only (the first, if it was one)
+            narrowed[p] = [c for c in choices[p] if c not in g.not_colours]
+            if defaults.get(p) in g.not_colours and narrowed[p]:
+                fixed[p] = narrowed[p][0]
+            notes.append(f"{p}: not {', '.join(g.not_colours)}")
     for p, default in defaults.items():
         if p in fixed:
             continue

@@ -1,5 +1,5 @@
 def celebrate(color: str = "green"):
-    """Celebrate: joyful triumph (happy sound, running lights, a full spin and quick happy nods).
+    """Celebrate: joyful triumph or congratulations (happy sound, running lights, a full spin and quick happy nods).
 
     color: colour
     """

@@ -1,5 +1,5 @@
 def celebrate(color: str = "green", hops: int = 2):
-    """Celebrate: joyful happy sound, flashing lights, little hops and a paw wave, for a success or good news.
+    """Celebrate: joyful happy sound, flashing lights, little hops and a paw wave, to congratulate or for good news.
 
     color: colour
     hops: 1..5
