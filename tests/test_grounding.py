@@ -1880,3 +1880,10 @@ def test_signals_along_a_move_sounds_under_a_step_looks_held_and_colours_in_turn
         _passes(robot, "Drive forward 1.5 metres, saying 'Excuse me' twice on the way.", "empty",
                 [{"is": "t_phrase_count", "text": "excuse me", "count": 2},
                  {"is": "signals_within_span", "marker": "move", "kinds": ["say"], "min": 2, "slack_s": 0.3}])
+
+
+@pytest.mark.parametrize("robot", ["mobile", "quadruped"])
+def test_a_signal_each_time_a_look_reaches_a_side_is_made_there(robot):
+    _passes(robot, "Look to your left and then to your right, chiming once each time you reach a side.", "empty",
+            [{"is": "x_sides_at", "marker": "sound", "sides": ["left", "right"], "min_deg": 15},
+             {"is": "sound", "kinds": ["chime"], "count": 2}, {"is": "turns", "angle_deg": 0, "tol_deg": 10}])

@@ -170,6 +170,7 @@ BETWEEN_EACH = re.compile(r"\b(?:in\s+)?between\s+(?:each|every|all|the|your|tho
                           r"\bin\s+between\b", re.IGNORECASE)
 # "play a chime each time you stop", "every time you finish one", "after each one": after every repeat of the step before
 EACH_TIME = re.compile(r"\b(?:each|every)\s+time\s+(?:you|it)\s+(?:stop|finish|arrive|get\s+there|end|halt|"
+                       r"(?:reach|get\s+to|arrive\s+at|come\s+to)\s+(?:a|the|each|one)\s+\w+|"
                        r"(?:come\s+to\s+a\s+)?(?:stop|halt)|are\s+done|do\s+(?:it|one|that)|complete\s+(?:one|it))(?:s)?"
                        r"(?:\s+(?:one|it|moving|turning))?\b|\b(?:after|following)\s+each\s+(?:one|of\s+them)\b", re.IGNORECASE)
 # "a chime after each step", "one after each": words that stand for whatever the step before is

@@ -515,7 +515,10 @@ class Composer:
                 # between each turn": a beep between the turns, not after the last
                 companion = (each.re if each else BETWEEN_EACH).sub("", clause)
                 run = len(steps) - 1  # '"three", "two", "one", with a beep after each number': a run of the same step
-                while run > 0 and steps[run - 1][1].name == steps[-1][1].name and not steps[-1][2].counts:
+                # (looks one way and another are a run too: "look right, then left, beeping each time you reach a side")
+                at_side = bool(each and re.search(r"\b(?:reach|get\s+to|arrive\s+at|come\s+to)\b", each.group(0)))
+                while run > 0 and (steps[run - 1][1].name == steps[-1][1].name or (
+                        at_side and self._is_look(steps[run - 1]) and self._is_look(steps[-1]))) and not steps[-1][2].counts:
                     run -= 1
                 if len(steps) - run > 1:
                     bare = companion
@@ -525,9 +528,12 @@ class Composer:
                         ran = steps[run:]
                         del steps[run:]
                         for r, st in enumerate(ran):
-                            steps.append(st)
+                            held = held_look(st[0], st[2], self.by_name, self.holds, allowed) if at_side and \
+                                self._is_look(st) else None
+                            steps += held[0] if held else [st]  # (at the side: the look held while it happens)
                             if each or r < len(ran) - 1:
                                 steps.append((clause, this, this_g.model_copy(update={"counts": [("", 1)]})))
+                            steps += held[1] if held else []
                         continue
                 prev_clause, prev, prev_g = steps.pop()
                 what = (each or between).groupdict().get("what") or ""
@@ -599,7 +605,8 @@ class Composer:
                     steps.append((clause, self._motif("turn"), Grounding(directions=[where.group("side").lower()],
                                                                          angles_deg=[90.0])))
                     continue
-            turned = [st for st in steps if {"angle", "side"} <= _param_kinds(st[1]) and self._uses_group(st[1], "base")]
+            turned = [st for st in steps if {"angle", "side"} <= _param_kinds(st[1]) and self._uses_group(st[1], "base")
+                      and st[1].name not in self.holds and st[1].name not in self.undo_only]  # (a held look is undone)
             front = FACE_FRONT.match(low)
             if front and not turned:  # "look over your shoulder, then face the front again": the gaze comes back
                 # (and "go back to facing forward" after facing someone: the base turns back to where it faced)
@@ -1832,8 +1839,9 @@ RISES = re.compile(r"\b(?:rises|and\s+rises|then\s+stands?\s+again|straightens|c
 ALTERNATE = re.compile(r"^(?:and\s+|then\s+)*alternat(?:e|ing)\s+(?:between\s+)?(?P<a>[^,]+?)\s+(?:and|with)\s+(?P<b>[^,]+?)"
                        r"(?P<rest>(?:,|\s+(?:\d+|one|two|three|four|five|six|twice|once|starting|beginning)\b).*)?$", re.IGNORECASE)
 # ", beeping once at the end of each spin", ", chiming after every turn": a step done after each repeat of the one before
-GERUND_EACH = re.compile(r",\s*(?:and\s+)?(?P<ger>[a-z]{3,}ing)\b(?P<rest>[^,]*?\b(?:at\s+the\s+end\s+of|after|with|on|at|following)\s+"
-                         r"(?:each|every)\s+\w+)\s*$", re.IGNORECASE)
+GERUND_EACH = re.compile(r",\s*(?:and\s+)?(?P<ger>[a-z]{3,}ing)\b(?P<rest>[^,]*?\b(?:(?:at\s+the\s+end\s+of|after|with|on|at|"
+                         r"following)\s+(?:each|every)\s+\w+|(?:each|every)\s+time\s+you\s+(?:reach|get\s+to|arrive\s+at|come\s+to)"
+                         r"\s+(?:a|the|each|one)\s+\w+))\s*$", re.IGNORECASE)
 # "(if you use your light at all, keep it dim: a third of full brightness at most)": how, if at all
 IF_AT_ALL = re.compile(r"\s*\(\s*if\s+you\s+(?:use|show|turn\s+on|switch\s+on|light)\s+(?:your|the|a|any)?\s*\w+(?:\s+\w+)?\s+at\s+all\b"
                        r"[^)]*\)|(?:^|(?<=[.;!?]))\s*if\s+you\s+(?:use|show|turn\s+on|switch\s+on)\s+(?:your|the|a|any)?\s*\w+"
