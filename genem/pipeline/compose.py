@@ -1122,65 +1122,7 @@ class Composer:
                 out.append((c, self._motif("watch_person"), Grounding(durations_s=[WATCH_UNTIL_GONE_S])))
         steps = self._averted(out, allowed)
         steps = self._looked_with(instruction, steps, allowed)
-        passed = next((j for j, (c, _, _) in enumerate(steps) if ONCE_PAST.search(c)), None)
-        if passed is not None and "get_past" in allowed and not any(self._travels(m) for _, m, _ in steps):
-            # "ask him to let you by, and once you're past him, turn round and thank him": getting past comes first
-            steps.insert(passed + 1, ("get past them", self._motif("get_past"), Grounding()))
-        out = []
-        for c, m, gs in steps:  # "back up one metre in all, stopping halfway for two seconds": there, a pause, the rest
-            if m.name in ("drive_forward", "drive_backward") and {"left", "right"} & set(gs.directions) and \
-                    gs.distances_m and "sidestep" in allowed and not re.search(
-                        r"\b(?:turn|turning|face|facing|rotate|forwards?|ahead|backwards?|back|reverse)\b", c, re.IGNORECASE):
-                out.append((c, self._motif("sidestep"), gs))  # "move about a metre to your left": sideways, same facing
-                continue
-            if STOP_PART_WAY.search(c) and self._travels(m) and gs.part_way and gs.durations_s and \
-                    len(gs.distances_m) == 1 and "hold_still" in allowed and 0 < gs.part_way[0] < 1:
-                far, f = gs.distances_m[0], gs.part_way[0]
-                part = gs.model_copy(update={"durations_s": [], "part_way": [], "counts": []})
-                out += [(c, m, part.model_copy(update={"distances_m": [round(far * f, 3)]})),
-                        (c, self._motif("hold_still"), Grounding(durations_s=gs.durations_s[:1])),
-                        (c, m, part.model_copy(update={"distances_m": [round(far * (1 - f), 3)]}))]
-            else:
-                out.append((c, m, gs))
-        steps = out
-        steps = self._coloured_in_turn(instruction, steps, allowed)
-        sound = self.by_name.get("play_sound")
-        if sound is not None and "play_sound" in allowed:  # "shake your head while the confused sound plays"
-            out = []
-            for c, m, gs in steps:
-                plays = SOUND_PLAYS.search(c)
-                if plays and not self._uses_group(m, "sound") and m.name != "play_sound" and (
-                        not out or out[-1][1].name != "play_sound"):
-                    out.append((c, sound, Grounding(sounds=[plays.group("s").lower()],
-                                                    counts=[(plays.group("s").lower(), 1)])))
-                out.append((c, m, gs))
-            steps = out
-        # "spell out 'robot' one letter at a time", "say 'three', 'two', 'one'": each of the clause's words in turn
-        steps = [(c, m, gs.model_copy(update={"speech": [w]})) if len(gs.speech) > 1 and _speaks(m) and sum(
-                     _speaks(p) for _, p, _ in steps) == 1 else (c, m, gs)
-                 for c, m, gs in steps for w in (gs.speech if len(gs.speech) > 1 and _speaks(m) and sum(
-                     _speaks(p) for _, p, _ in steps) == 1 else [None])]
-        light = self._light_skill(allowed)
-        for j, (c, m, gs) in enumerate(steps):  # "glow green, wait four seconds, then chime and switch the light off":
-            # lit until it is switched off, not for a glow's own few seconds
-            off = next((k for k in range(j + 1, len(steps)) if steps[k][1].name in ("lights_off_now", "lights_off")
-                        or self._uses_light(steps[k][1])), None)
-            switched = off is not None and steps[off][1].name in ("lights_off_now", "lights_off") and off > j + 1
-            # ("show a green light while you drive forward one metre": lit while it drives, not for a glow's time first)
-            during_next = j + 1 < len(steps) and re.match(r"(?:while\s+)?you\s", steps[j + 1][0].strip(), re.IGNORECASE)
-            if (switched or during_next) and \
-                    light is not None and m.name != light.name and self._light_only(m) and not gs.durations_s and \
-                    not gs.counts and gs.light_pattern in ("", "solid") and any(p.unit == "s" for p in m.params):
-                steps[j] = (c, light, gs)
-        out, lasting = [], False
-        for c, m, gs in steps:  # "keep your light orange for just as long as the sound lasts": off once it is over
-            out.append((c, m, gs))
-            if lasting and not self._light_only(m):
-                out.append(("the light off as it ends", self._motif("lights_off_now"), Grounding()))
-                lasting = False
-            elif AS_LONG_AS_IT.search(c) and self._light_only(m) and not gs.durations_s and "lights_off_now" in allowed:
-                lasting = True
-        steps = out
+        steps = self._after_reading(instruction, steps, allowed)
         hues = "|".join(COLORS)
         listed = re.compile(rf"\s*\(?\s*(?:(?:{hues})\s*(?:,|and|then|,\s*and|,\s*then)\s*)+(?:{hues})\s*\)?\s*[.,]?\s*", re.IGNORECASE)
         out = []
@@ -1361,6 +1303,70 @@ class Composer:
                 steps += made[1]
                 return clause, low, None, True
         return None
+
+    def _after_reading(self, instruction: str, steps: list, allowed: set[str]) -> list:
+        """The plan read as a whole once every clause has made its steps: a step the instruction takes as done
+        ("once you're past him"), a move to a side or with a stop part of the way, colours in turn, a sound named
+        as playing during a step, each of a clause's words said in turn, a light kept on for as long as it is meant
+        to be."""
+        passed = next((j for j, (c, _, _) in enumerate(steps) if ONCE_PAST.search(c)), None)
+        if passed is not None and "get_past" in allowed and not any(self._travels(m) for _, m, _ in steps):
+            # "ask him to let you by, and once you're past him, turn round and thank him": getting past comes first
+            steps.insert(passed + 1, ("get past them", self._motif("get_past"), Grounding()))
+        out = []
+        for c, m, gs in steps:  # "back up one metre in all, stopping halfway for two seconds": there, a pause, the rest
+            if m.name in ("drive_forward", "drive_backward") and {"left", "right"} & set(gs.directions) and \
+                    gs.distances_m and "sidestep" in allowed and not re.search(
+                        r"\b(?:turn|turning|face|facing|rotate|forwards?|ahead|backwards?|back|reverse)\b", c, re.IGNORECASE):
+                out.append((c, self._motif("sidestep"), gs))  # "move about a metre to your left": sideways, same facing
+                continue
+            if STOP_PART_WAY.search(c) and self._travels(m) and gs.part_way and gs.durations_s and \
+                    len(gs.distances_m) == 1 and "hold_still" in allowed and 0 < gs.part_way[0] < 1:
+                far, f = gs.distances_m[0], gs.part_way[0]
+                part = gs.model_copy(update={"durations_s": [], "part_way": [], "counts": []})
+                out += [(c, m, part.model_copy(update={"distances_m": [round(far * f, 3)]})),
+                        (c, self._motif("hold_still"), Grounding(durations_s=gs.durations_s[:1])),
+                        (c, m, part.model_copy(update={"distances_m": [round(far * (1 - f), 3)]}))]
+            else:
+                out.append((c, m, gs))
+        steps = out
+        steps = self._coloured_in_turn(instruction, steps, allowed)
+        sound = self.by_name.get("play_sound")
+        if sound is not None and "play_sound" in allowed:  # "shake your head while the confused sound plays"
+            out = []
+            for c, m, gs in steps:
+                plays = SOUND_PLAYS.search(c)
+                if plays and not self._uses_group(m, "sound") and m.name != "play_sound" and (
+                        not out or out[-1][1].name != "play_sound"):
+                    out.append((c, sound, Grounding(sounds=[plays.group("s").lower()],
+                                                    counts=[(plays.group("s").lower(), 1)])))
+                out.append((c, m, gs))
+            steps = out
+        # "spell out 'robot' one letter at a time", "say 'three', 'two', 'one'": each of the clause's words in turn
+        if sum(_speaks(m) for _, m, _ in steps) == 1:
+            steps = [(c, m, gs.model_copy(update={"speech": [w]}) if len(gs.speech) > 1 and _speaks(m) else gs)
+                     for c, m, gs in steps for w in (gs.speech if len(gs.speech) > 1 and _speaks(m) else [None])]
+        light = self._light_skill(allowed)
+        for j, (c, m, gs) in enumerate(steps):  # "glow green, wait four seconds, then chime and switch the light off":
+            # lit until it is switched off, not for a glow's own few seconds
+            off = next((k for k in range(j + 1, len(steps)) if steps[k][1].name in ("lights_off_now", "lights_off")
+                        or self._uses_light(steps[k][1])), None)
+            switched = off is not None and steps[off][1].name in ("lights_off_now", "lights_off") and off > j + 1
+            # ("show a green light while you drive forward one metre": lit while it drives, not for a glow's time first)
+            during_next = j + 1 < len(steps) and re.match(r"(?:while\s+)?you\s", steps[j + 1][0].strip(), re.IGNORECASE)
+            if (switched or during_next) and \
+                    light is not None and m.name != light.name and self._light_only(m) and not gs.durations_s and \
+                    not gs.counts and gs.light_pattern in ("", "solid") and any(p.unit == "s" for p in m.params):
+                steps[j] = (c, light, gs)
+        out, lasting = [], False
+        for c, m, gs in steps:  # "keep your light orange for just as long as the sound lasts": off once it is over
+            out.append((c, m, gs))
+            if lasting and not self._light_only(m):
+                out.append(("the light off as it ends", self._motif("lights_off_now"), Grounding()))
+                lasting = False
+            elif AS_LONG_AS_IT.search(c) and self._light_only(m) and not gs.durations_s and "lights_off_now" in allowed:
+                lasting = True
+        return out
 
     def _averted(self, steps: list, allowed: set[str]) -> list:
         """"look away while they go by", "look away ... until they've finished": the look held (a hold motif) for
@@ -1863,11 +1869,11 @@ LIGHT_ON = re.compile(r"\b(?:(?:keep|leave|have|switch|turn|put|get)\s+(?:a|the|
                       r"(?:keep|leave|have)\s+(?:a|the|your|some)\s+(?:\w+\s+)?lights?\s+(?:shining|lit|glowing|burning|going)|"
                       r"with\s+(?:a|the|your)\s+(?:\w+\s+)?lights?\s+(?:on|shining|lit|glowing)|"
                       r"(?:switch|turn|put)\s+on\s+(?:a|the|your|some)\s+(?:\w+\s+)?lights?)\b", re.IGNORECASE)
-# "All at the same moment: ...", "Do these together: ...": the steps listed after the colon start together
 # "keep your light orange for just as long as it lasts": lit for the length of the step it goes with, no longer
 AS_LONG_AS_IT = re.compile(r"\bfor\s+(?:just\s+|exactly\s+|precisely\s+)?(?:as\s+long\s+as|the\s+(?:length|duration)\s+of)\s+"
                            r"(?:it|that|this|the\s+(?:sound|noise|tune|jingle|chime|beep|words?|sentence|nod|move|turn))"
                            r"(?:\s+(?:lasts|plays|goes\s+on|is\s+playing|runs|takes))?\b", re.IGNORECASE)
+# "All at the same moment: ...", "Do these together: ...": the steps listed after the colon start together
 ALL_AT_ONCE = re.compile(r"(?:^|[.;!?]\s+)[^.;!?:]*\b(?:at\s+the\s+(?:same|very\s+same)\s+(?:time|moment|instant)|all\s+at\s+once|"
                          r"together|simultaneously)\s*:\s*(?P<rest>[^.;!?]+)", re.IGNORECASE)
 # "beep at the same moment", "... simultaneously": at once with the step before
@@ -1949,7 +1955,6 @@ STILL_BEFORE = re.compile(r"\b(?:(?:don't|do\s+not|never)\s+(?:move|budge|stir)(
 # "while they're crossing", "the whole time they're talking": a step kept up during what the person does
 WHILE_THEY = re.compile(r"(?:\b(?:while|whilst|as\s+long\s+as|the\s+whole\s+time|all\s+the\s+time|for\s+as\s+long\s+as)|,)\s+(?:they|he|she)"
                         r"(?:'re|\s+are|'s|\s+is|\s+keep|\s+keeps)?\s+(?:still\s+)?(?P<verb>[a-z]+)", re.IGNORECASE)
-# "shake your head while the confused sound plays": the sound named, started with the step
 # "... while you turn", "while you're moving": the move under way, said again
 MOVING_ALONG = re.compile(r"(?:you(?:'re|\s+are)?\s+)?(?:still\s+)?(?:turn|turning|spin|spinning|rotate|rotating|drive|driving|move|"
                           r"moving|go|going|roll|rolling|walk|walking|travel|travelling|reverse|reversing|back\s+up|"
@@ -1965,6 +1970,7 @@ STOP_PART_WAY = re.compile(r"\b(?:stop|stopping|pause|pausing|wait|waiting|halt|
                            r"(?:halfway|half\s*-?\s*way|part\s*-?\s*way|in\s+the\s+middle|midway)\b", re.IGNORECASE)
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "eighth": 8,
             "ninth": 9, "tenth": 10}
+# "shake your head while the confused sound plays": the sound named, started with the step
 SOUND_PLAYS = re.compile(r"(?:,|\bwhile|\bas|\bwhilst)\s+(?:the|a|your)\s+(?P<s>beep|chime|happy|sad|confused|alert)"
                          r"(?:\s+(?:sound|tune|noise|one|jingle))?\s+(?:plays|is\s+playing|sounds|goes|rings)\b", re.IGNORECASE)
 # ", sounding the alert twice while you're turning", ", saying 'Coming through' twice on the way": signals along a move

@@ -935,7 +935,7 @@ def ground(instruction: str, robot: RobotDescription | None = None) -> Grounding
         word = m.group(1) or m.group(3)
         value = {"half": 0.5, "full": 1.0, "low": 0.3, "dim": 0.3, "dimly": 0.3, "faint": 0.2,
                  "faintly": 0.2}.get(word) if not m.group(2) else float(m.group(2)) / 100
-        if m.group(3) and FADE_OUT.search(t[m.start():]) and FADE_OUT.search(t[m.start():]).start() == 0:
+        if m.group(3) and FADE_OUT.match(t, m.start()):
             continue  # "dim your light slowly until it goes out": a fade to dark, not a dim level
         if value is not None and 0.0 < value <= 1.0:
             (dim if m.group(3) else stated).append(value)
